@@ -1,0 +1,30 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<project xmlns="http://maven.apache.org/POM/4.0.0"
+         xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
+         xsi:schemaLocation="http://maven.apache.org/POM/4.0.0 https://maven.apache.org/xsd/maven-4.0.0.xsd">
+  <modelVersion>4.0.0</modelVersion>
+  <parent>
+    <groupId>org.glovearm</groupId>
+    <artifactId>glovearm-parent</artifactId>
+    <version>0.1.0-SNAPSHOT</version>
+  </parent>
+  <artifactId>client</artifactId>
+  <name>glovearm client</name>
+  <description>The Raspberry Pi client: capture, vision, fuzzy control, serial and server links.</description>
+  <dependencies>
+    <dependency><groupId>org.glovearm</groupId><artifactId>common-protocol</artifactId></dependency>
+    <dependency><groupId>org.slf4j</groupId><artifactId>slf4j-api</artifactId></dependency>
+    <dependency><groupId>info.picocli</groupId><artifactId>picocli</artifactId></dependency>
+    <dependency><groupId>org.slf4j</groupId><artifactId>slf4j-simple</artifactId><scope>runtime</scope></dependency>
+    <dependency><groupId>org.opencv</groupId><artifactId>opencv</artifactId></dependency>
+    <dependency><groupId>com.fazecast</groupId><artifactId>jSerialComm</artifactId></dependency>
+    <!-- Test scope only: the end-to-end test runs the real server in-process and the
+         simulated arm; main code never sees either. -->
+    <dependency><groupId>org.glovearm</groupId><artifactId>sim</artifactId><scope>test</scope></dependency>
+    <dependency><groupId>org.glovearm</groupId><artifactId>server</artifactId><scope>test</scope></dependency>
+    <!-- JMH benchmarks live in src/test/java/org/glovearm/client/bench and run through
+         scripts/benchmark.sh, never inside the unit tests. -->
+    <dependency><groupId>org.openjdk.jmh</groupId><artifactId>jmh-core</artifactId><scope>test</scope></dependency>
+    <dependency><groupId>org.openjdk.jmh</groupId><artifactId>jmh-generator-annprocess</artifactId><scope>test</scope></dependency>
+  </dependencies>
+</project>

@@ -1,0 +1,93 @@
+package org.glovearm.protocol;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+
+import java.nio.charset.StandardCharsets;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.CsvSource;
+import org.junit.jupiter.params.provider.ValueSource;
+
+class ArmCommandCodecTest {
+
+    @Test
+    void encodesThePapersFormatWithOneLf() {
+        byte[] bytes = ArmCommandCodec.encodeLine(new ArmCommand(90, 0, 180));
+        assertArrayEquals("(90,0,180)\n".getBytes(StandardCharsets.US_ASCII), bytes);
+    }
+
+    @Test
+    void everyCommandRoundTrips() throws ProtocolException {
+        for (int x = 0; x <= 180; x += 7) {
+            for (int y = 0; y <= 180; y += 11) {
+                for (int z : new int[] {0, 1, 9, 10, 99, 100, 179, 180}) {
+                    ArmCommand c = new ArmCommand(x, y, z);
+                    assertEquals(c, ArmCommandCodec.parse(ArmCommandCodec.format(c)));
+                }
+            }
+        }
+    }
+
+    @ParameterizedTest
+    @CsvSource({"'(0,0,0)',0,0,0", "'(180,180,180)',180,180,180", "'(007,90,1)',7,90,1",
+        "'(1,2,3)\r',1,2,3"})
+    void parsesValidLines(String line, int x, int y, int z) throws ProtocolException {
+        assertEquals(new ArmCommand(x, y, z), ArmCommandCodec.parse(line));
+    }
+
+    @ParameterizedTest
+    @ValueSource(strings = {"", "(", "()", "(1,2)", "(1,2,3", "1,2,3)", "(1,,3)", "( 1,2,3)",
+        "(1,2,3) ", "(-1,2,3)", "(+1,2,3)", "(1.5,2,3)", "(a,2,3)", "[1,2,3]", "(1;2;3)",
+        "(1,2,3,4)", "(1234,2,3)", "(1,2,3)x", "\u0000\u0000", "(1,2,\u00ff)", "(0x1,2,3)"})
+    void rejectsMalformedLinesAsBadSyntaxOrTooLong(String line) {
+        ProtocolException e = assertThrows(ProtocolException.class, () -> ArmCommandCodec.parse(line));
+        // Each malformed line is typed: syntax, or length when it cannot be a command at all.
+        if (line.length() > ArmCommandCodec.MAX_COMMAND_CHARS) {
+            assertEquals(ErrorCode.LINE_TOO_LONG, e.code());
+        } else {
+            assertEquals(ErrorCode.BAD_SYNTAX, e.code(), e.getMessage());
+        }
+    }
+
+    @ParameterizedTest
+    @ValueSource(strings = {"(181,0,0)", "(0,999,0)", "(0,0,200)"})
+    void rejectsAnglesAbove180(String line) {
+        ProtocolException e = assertThrows(ProtocolException.class, () -> ArmCommandCodec.parse(line));
+        assertEquals(ErrorCode.ANGLE_OUT_OF_RANGE, e.code());
+    }
+
+    @Test
+    void rejectsOverlongLinesBeforeLookingInside() {
+        ProtocolException e = assertThrows(ProtocolException.class,
+                () -> ArmCommandCodec.parse("(180,180,1800)"));
+        assertEquals(ErrorCode.LINE_TOO_LONG, e.code());
+        String huge = "(" + "9".repeat(100_000) + ",1,1)";
+        assertEquals(ErrorCode.LINE_TOO_LONG,
+                assertThrows(ProtocolException.class, () -> ArmCommandCodec.parse(huge)).code());
+    }
+
+    @Test
+    void errorMessagesNameTheColumn() {
+        ProtocolException e = assertThrows(ProtocolException.class, () -> ArmCommandCodec.parse("(1,2;3)"));
+        assertEquals("line does not match the grammar: expected ',' at column 5, found ';'", e.getMessage());
+    }
+
+    @Test
+    void commandRefusesAnglesOutsideRangeAndClampedRounds() {
+        assertThrows(IllegalArgumentException.class, () -> new ArmCommand(-1, 0, 0));
+        assertThrows(IllegalArgumentException.class, () -> new ArmCommand(0, 181, 0));
+        assertEquals(new ArmCommand(0, 180, 91), ArmCommand.clamped(-20.2, 500, 90.5));
+        assertThrows(IllegalArgumentException.class, () -> ArmCommand.clamped(Double.NaN, 0, 0));
+    }
+
+    @Test
+    void errorCodesAreUniqueAndLookedUpByNumber() {
+        for (ErrorCode c : ErrorCode.values()) {
+            assertEquals(c, ErrorCode.ofCode(c.code()));
+            assertEquals("error:" + c.code(), c.replyLine());
+        }
+        assertThrows(IllegalArgumentException.class, () -> ErrorCode.ofCode(0));
+    }
+}

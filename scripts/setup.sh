@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Installs what glovearm needs on Debian 12 / Raspberry Pi OS, idempotently:
+#  1. the Debian packages listed in scripts/debian-packages.txt (apt-get, only when missing);
+#  2. Debian's OpenCV jar into the local Maven repository as org.opencv:opencv:4.6.0, because
+#     Debian's /usr/share/maven-repo carries only its pom;
+#  3. every Maven dependency and plugin of the build (mvn dependency:go-offline).
+# Run by `make deps`, which `make test` and `make demo` call first.
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+cd "$here"
+
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
+
+mapfile -t wanted < <(grep -v '^\s*#' scripts/debian-packages.txt | tr -s ' \t' '\n' | grep -v '^$')
+missing=()
+for pkg in "${wanted[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$pkg")
+  fi
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing Debian packages: ${missing[*]}"
+  "${sudo_cmd[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -q
+  "${sudo_cmd[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing[@]}"
+else
+  echo "setup: Debian packages present"
+fi
+
+opencv_jar=/usr/share/java/opencv-460.jar
+repo="${MAVEN_REPO_LOCAL:-$HOME/.m2/repository}"
+if [ ! -f "$repo/org/opencv/opencv/4.6.0/opencv-4.6.0.jar" ] \
+   || ! cmp -s "$opencv_jar" "$repo/org/opencv/opencv/4.6.0/opencv-4.6.0.jar"; then
+  echo "setup: installing $opencv_jar into $repo as org.opencv:opencv:4.6.0"
+  mvn -B -q org.apache.maven.plugins:maven-install-plugin:3.1.3:install-file \
+    -Dfile="$opencv_jar" -DgroupId=org.opencv -DartifactId=opencv -Dversion=4.6.0 -Dpackaging=jar
+fi
+echo "setup: done"
