@@ -1,0 +1,10 @@
+package org.glovearm.client.link;
+
+/**
+ * Counters of a link. {@code acknowledged} counts replies that confirmed a command ({@code ok});
+ * {@code rejected} counts {@code error:N} replies; {@code superseded} counts commands replaced by a
+ * newer one before they could be sent (latest value wins).
+ */
+public record LinkStats(long submitted, long sent, long acknowledged, long rejected, long superseded,
+        long timeouts, long reconnects) {
+}
