@@ -1,0 +1,44 @@
+package org.glovearm.client.link;
+
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.locks.Condition;
+import java.util.concurrent.locks.ReentrantLock;
+
+/**
+ * A one-slot mailbox where the newest value replaces an unread one: the capture loop never waits
+ * for a slow link, and the link always sends the freshest command.
+ */
+final class LatestValue<T> {
+    private final ReentrantLock lock = new ReentrantLock();
+    private final Condition filled = lock.newCondition();
+    private T value;
+
+    /** Stores {@code v}; returns true when it replaced a value nobody had taken. */
+    boolean put(T v) {
+        lock.lock();
+        try {
+            boolean replaced = value != null;
+            value = v;
+            filled.signal();
+            return replaced;
+        } finally {
+            lock.unlock();
+        }
+    }
+
+    /** Takes the value, waiting at most {@code timeoutMs}; null when none came. */
+    T take(long timeoutMs) throws InterruptedException {
+        lock.lock();
+        try {
+            long remainingNs = TimeUnit.MILLISECONDS.toNanos(timeoutMs);
+            while (value == null && remainingNs > 0) {
+                remainingNs = filled.awaitNanos(remainingNs);
+            }
+            T v = value;
+            value = null;
+            return v;
+        } finally {
+            lock.unlock();
+        }
+    }
+}

@@ -1,0 +1,92 @@
+package org.glovearm.client.link;
+
+import com.fazecast.jSerialComm.SerialPort;
+import com.fazecast.jSerialComm.SerialPortTimeoutException;
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.OutputStream;
+
+/**
+ * Opens a serial device by path with jSerialComm, 8N1, and turns its boolean results into one
+ * exception that names the port. Works on ptys too (where the baud rate is ignored and
+ * {@code getLastErrorCode()} reads ENOTTY after a successful open, which is harmless).
+ */
+public final class SerialPortOpener implements DeviceConnection.Opener {
+    /** How long one read waits before the stream reports "no data yet" (it is then retried). */
+    private static final int READ_TIMEOUT_MS = 200;
+
+    private final String path;
+    private final int baud;
+
+    public SerialPortOpener(String path, int baud) {
+        this.path = path;
+        this.baud = baud;
+    }
+
+    @Override
+    public DeviceConnection open() throws IOException {
+        SerialPort port = SerialPort.getCommPort(path);
+        port.setComPortParameters(baud, 8, SerialPort.ONE_STOP_BIT, SerialPort.NO_PARITY);
+        port.setComPortTimeouts(SerialPort.TIMEOUT_READ_SEMI_BLOCKING | SerialPort.TIMEOUT_WRITE_BLOCKING,
+                READ_TIMEOUT_MS, 1_000);
+        if (!port.openPort()) {
+            throw new IOException("cannot open serial port " + path + " (error " + port.getLastErrorCode()
+                    + "; is the device there, and are you in the dialout group?)");
+        }
+        return new Connection(port);
+    }
+
+    @Override
+    public String describe() {
+        return path;
+    }
+
+    /** jSerialComm's stream throws on a read timeout; here a timeout just means "read again". */
+    private static final class Connection implements DeviceConnection {
+        private final SerialPort port;
+        private final InputStream input;
+        private final OutputStream output;
+
+        Connection(SerialPort port) {
+            this.port = port;
+            InputStream raw = port.getInputStream();
+            this.output = port.getOutputStream();
+            this.input = new InputStream() {
+                @Override
+                public int read() throws IOException {
+                    byte[] one = new byte[1];
+                    return read(one, 0, 1) < 0 ? -1 : one[0] & 0xff;
+                }
+
+                @Override
+                public int read(byte[] b, int off, int len) throws IOException {
+                    while (true) {
+                        if (!port.isOpen()) {
+                            return -1;
+                        }
+                        try {
+                            return raw.read(b, off, len);
+                        } catch (SerialPortTimeoutException e) {
+                            // No byte within READ_TIMEOUT_MS: the line is quiet, keep waiting.
+                        }
+                    }
+                }
+            };
+        }
+
+        @Override
+        public InputStream input() {
+            return input;
+        }
+
+        @Override
+        public OutputStream output() {
+            return output;
+        }
+
+        @Override
+        public void close() {
+            port.closePort();
+        }
+    }
+}

@@ -1,0 +1,93 @@
+package org.glovearm.client.link;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.time.Duration;
+import java.util.function.BooleanSupplier;
+import org.glovearm.protocol.ArmCommand;
+import org.junit.jupiter.api.Test;
+
+class SerialArmLinkTest {
+    private static final SerialArmLink.Timing FAST = new SerialArmLink.Timing(200, 10, 80);
+
+    static void await(String what, BooleanSupplier condition) throws InterruptedException {
+        long deadline = System.nanoTime() + Duration.ofSeconds(10).toNanos();
+        while (!condition.getAsBoolean()) {
+            if (System.nanoTime() > deadline) {
+                throw new AssertionError("timed out waiting for " + what);
+            }
+            Thread.sleep(5);
+        }
+    }
+
+    @Test
+    void commandsReachTheArmAndAreAcknowledged() throws Exception {
+        SimulatedArmDevice device = new SimulatedArmDevice();
+        try (SerialArmLink link = new SerialArmLink(device, FAST)) {
+            ArmCommand last = new ArmCommand(10, 20, 30);
+            link.submit(new ArmCommand(90, 90, 90));
+            await("first ack", () -> link.stats().acknowledged() == 1);
+            link.submit(last);
+            await("second ack", () -> link.stats().acknowledged() == 2);
+            assertEquals(last, device.arm().pose());
+            LinkStats s = link.stats();
+            assertEquals(2, s.sent());
+            assertEquals(0, s.rejected());
+            assertEquals(0, s.timeouts());
+        }
+    }
+
+    @Test
+    void latestValueWinsWhileTheBoardIsBusyAndSubmitNeverBlocks() throws Exception {
+        SimulatedArmDevice device = new SimulatedArmDevice();
+        try (SerialArmLink link = new SerialArmLink(device, FAST)) {
+            device.mute(true); // the first command's reply never comes: the link is busy for 200 ms
+            link.submit(new ArmCommand(1, 1, 1));
+            await("first command written", () -> link.stats().sent() == 1);
+            long startNs = System.nanoTime();
+            for (int i = 0; i <= 180; i++) {
+                link.submit(new ArmCommand(i, 0, 0));
+            }
+            long tookMs = (System.nanoTime() - startNs) / 1_000_000;
+            assertTrue(tookMs < 150, "181 submits took " + tookMs + " ms while the link was busy");
+            device.mute(false);
+            await("timeout then newest command acknowledged", () -> link.stats().acknowledged() == 1);
+            assertEquals(new ArmCommand(180, 0, 0), device.arm().pose());
+            assertEquals(1, link.stats().timeouts());
+            assertEquals(180, link.stats().superseded());
+        }
+    }
+
+    @Test
+    void aVanishedDeviceIsReopenedAndCommandsFlowAgain() throws Exception {
+        SimulatedArmDevice device = new SimulatedArmDevice();
+        try (SerialArmLink link = new SerialArmLink(device, FAST)) {
+            link.submit(new ArmCommand(5, 5, 5));
+            await("ack before unplug", () -> link.stats().acknowledged() == 1);
+            device.refuseOpen(true);
+            device.unplug();
+            for (int i = 0; i < 20; i++) { // the camera loop keeps submitting while the cable is out
+                link.submit(new ArmCommand(6, 6, i));
+                Thread.sleep(10);
+            }
+            device.refuseOpen(false);
+            await("reconnected", () -> link.stats().reconnects() >= 1);
+            link.submit(new ArmCommand(7, 7, 7));
+            await("pose after reconnect", () -> new ArmCommand(7, 7, 7).equals(device.arm().pose()));
+            assertTrue(device.opens() >= 2);
+        }
+    }
+
+    @Test
+    void closeStopsTheLinkEvenWhileThePortIsMissing() throws Exception {
+        SimulatedArmDevice device = new SimulatedArmDevice();
+        device.refuseOpen(true);
+        SerialArmLink link = new SerialArmLink(device, FAST);
+        link.submit(new ArmCommand(1, 2, 3));
+        Thread.sleep(50);
+        link.close();
+        assertEquals(0, link.stats().sent());
+        assertEquals(0, device.opens());
+    }
+}
