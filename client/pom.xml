@@ -11,6 +11,9 @@
   <artifactId>client</artifactId>
   <name>glovearm client</name>
   <description>The Raspberry Pi client: capture, vision, fuzzy control, serial and server links.</description>
+  <properties>
+    <glovearm.main.class>org.glovearm.client.app.ClientMain</glovearm.main.class>
+  </properties>
   <dependencies>
     <dependency><groupId>org.glovearm</groupId><artifactId>common-protocol</artifactId></dependency>
     <dependency><groupId>org.slf4j</groupId><artifactId>slf4j-api</artifactId></dependency>
@@ -27,4 +30,10 @@
     <dependency><groupId>org.openjdk.jmh</groupId><artifactId>jmh-core</artifactId><scope>test</scope></dependency>
     <dependency><groupId>org.openjdk.jmh</groupId><artifactId>jmh-generator-annprocess</artifactId><scope>test</scope></dependency>
   </dependencies>
+  <build>
+    <plugins>
+      <plugin><groupId>org.apache.maven.plugins</groupId><artifactId>maven-jar-plugin</artifactId></plugin>
+      <plugin><groupId>org.apache.maven.plugins</groupId><artifactId>maven-dependency-plugin</artifactId></plugin>
+    </plugins>
+  </build>
 </project>

@@ -11,10 +11,19 @@
   <artifactId>sim</artifactId>
   <name>glovearm sim</name>
   <description>Simulated hardware: the glove video generator, a simulated arm behind a serial line, the firmware emulation harness.</description>
+  <properties>
+    <glovearm.main.class>org.glovearm.sim.arm.SimulatedArmMain</glovearm.main.class>
+  </properties>
   <dependencies>
     <dependency><groupId>org.glovearm</groupId><artifactId>common-protocol</artifactId></dependency>
     <dependency><groupId>org.slf4j</groupId><artifactId>slf4j-api</artifactId></dependency>
     <dependency><groupId>info.picocli</groupId><artifactId>picocli</artifactId></dependency>
     <dependency><groupId>org.slf4j</groupId><artifactId>slf4j-simple</artifactId><scope>runtime</scope></dependency>
   </dependencies>
+  <build>
+    <plugins>
+      <plugin><groupId>org.apache.maven.plugins</groupId><artifactId>maven-jar-plugin</artifactId></plugin>
+      <plugin><groupId>org.apache.maven.plugins</groupId><artifactId>maven-dependency-plugin</artifactId></plugin>
+    </plugins>
+  </build>
 </project>

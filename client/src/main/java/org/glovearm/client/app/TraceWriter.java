@@ -1,0 +1,52 @@
+package org.glovearm.client.app;
+
+import java.io.BufferedWriter;
+import java.io.Closeable;
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Locale;
+import org.glovearm.client.vision.HandDetection;
+import org.glovearm.protocol.ArmCommand;
+
+/**
+ * The {@code --trace} file: one CSV row per frame, frames numbered from 0 in file order. Columns
+ * (docs/vision.md): frame, t_ms, leds, cx_px, cy_px, z, x_deg, y_deg, z_deg, status. Angle columns
+ * are empty on frames where no command was sent; centre columns are empty when the hand was lost.
+ */
+public final class TraceWriter implements Closeable {
+    public static final String HEADER = "frame,t_ms,leds,cx_px,cy_px,z,x_deg,y_deg,z_deg,status";
+
+    private final BufferedWriter out;
+
+    public TraceWriter(Path path) throws IOException {
+        out = Files.newBufferedWriter(path, StandardCharsets.US_ASCII);
+        out.write(HEADER);
+        out.write('\n');
+    }
+
+    public void write(FrameResult r) throws IOException {
+        HandDetection d = r.detection();
+        ArmCommand c = r.command();
+        StringBuilder b = new StringBuilder(96);
+        b.append(r.frame()).append(',').append(r.tMs()).append(',').append(d.leds().size()).append(',')
+                .append(num(d.cxPx())).append(',').append(num(d.cyPx())).append(',').append(num(d.z())).append(',');
+        if (c != null) {
+            b.append(c.xDeg()).append(',').append(c.yDeg()).append(',').append(c.zDeg());
+        } else {
+            b.append(",,");
+        }
+        b.append(',').append(d.status().word()).append('\n');
+        out.write(b.toString());
+    }
+
+    private static String num(double v) {
+        return Double.isNaN(v) ? "" : String.format(Locale.ROOT, "%.3f", v);
+    }
+
+    @Override
+    public void close() throws IOException {
+        out.close();
+    }
+}

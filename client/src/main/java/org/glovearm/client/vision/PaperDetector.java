@@ -1,0 +1,43 @@
+package org.glovearm.client.vision;
+
+import java.util.List;
+import org.glovearm.client.control.TrackingStatus;
+import org.opencv.core.Mat;
+
+/**
+ * The paper's pipeline as printed, stage by stage: stretch, keep 240..255, Hough circles, the five
+ * circles of most similar diameter, the hand centre of Fig. 4. Kept for comparison and for readers
+ * of the paper; it searches the whole frame every time and has no defence against a stray light.
+ */
+public final class PaperDetector implements HandDetector {
+    private final Mat stretched = new Mat();
+    private final Mat binary = new Mat();
+    private final CircleSearch circles = new CircleSearch();
+
+    @Override
+    public HandDetection detect(Mat gray) {
+        RangeStretch.apply(gray, stretched);
+        BrightPass.apply(stretched, binary);
+        // LED radii scale with the image: about 1% of the height at arm's length.
+        int maxRadius = Math.max(4, gray.rows() / 20);
+        List<LedSpot> found = circles.find(binary, 1, maxRadius);
+        List<LedSpot> five = FiveCircleChooser.choose(found);
+        if (five.isEmpty()) {
+            return HandDetection.lost();
+        }
+        TrackingStatus status = five.size() == FiveCircleChooser.LEDS ? TrackingStatus.OK : TrackingStatus.PARTIAL;
+        return HandDetection.of(status, five);
+    }
+
+    @Override
+    public Mat lastBinary() {
+        return binary;
+    }
+
+    @Override
+    public void close() {
+        stretched.release();
+        binary.release();
+        circles.close();
+    }
+}
