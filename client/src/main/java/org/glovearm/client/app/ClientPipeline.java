@@ -30,20 +30,49 @@ public final class ClientPipeline {
         this.links = List.copyOf(links);
     }
 
-    /** Processes one grey frame captured at {@code tMs}. */
+    /** Processes one grey frame captured at {@code tMs}: the four stages below in order. */
     public FrameResult process(Mat gray, long tMs) {
-        HandDetection d = detector.detect(gray);
-        HandSample sample;
+        HandDetection d = detect(gray);
+        Optional<ArmCommand> command = control(measure(d, gray.rows(), tMs));
+        command.ifPresent(this::send);
+        return result(tMs, d, command.orElse(null));
+    }
+
+    /** Stage 1: finds the glove in the frame. */
+    public HandDetection detect(Mat gray) {
+        return detector.detect(gray);
+    }
+
+    /**
+     * Stage 2: the hand centre's displacement from the reference, normalised by the frame height;
+     * the first seen hand becomes the reference (displacement zero).
+     */
+    public HandSample measure(HandDetection d, int heightPx, long tMs) {
         if (d.status() == TrackingStatus.LOST) {
-            sample = HandSample.lost(tMs);
-        } else {
-            double[] delta = reference.displacement(d.cxPx(), d.cyPx(), d.z());
-            double heightPx = gray.rows();
-            sample = new HandSample(tMs, d.status(), delta[0] / heightPx, delta[1] / heightPx, delta[2] / heightPx);
+            return HandSample.lost(tMs);
         }
-        Optional<ArmCommand> command = controller.update(sample);
-        command.ifPresent(c -> links.forEach(link -> link.submit(c)));
-        return new FrameResult(frames++, tMs, d, command.orElse(null));
+        double[] delta = reference.displacement(d.cxPx(), d.cyPx(), d.z());
+        return new HandSample(tMs, d.status(), delta[0] / heightPx, delta[1] / heightPx, delta[2] / heightPx);
+    }
+
+    /** Stage 3: the controller's command for this sample, empty when the arm should hold. */
+    public Optional<ArmCommand> control(HandSample sample) {
+        return controller.update(sample);
+    }
+
+    /** Stage 4: hands the command to every link; returns at once (links never block). */
+    public void send(ArmCommand command) {
+        links.forEach(link -> link.submit(command));
+    }
+
+    /** Numbers the frame and bundles what was made of it. */
+    public FrameResult result(long tMs, HandDetection d, ArmCommand commandOrNull) {
+        return new FrameResult(frames++, tMs, d, commandOrNull);
+    }
+
+    /** True once a reference hand centre is held. */
+    public boolean hasReference() {
+        return reference.hasReference();
     }
 
     /** Takes the reference again at the next frame that sees the hand. */

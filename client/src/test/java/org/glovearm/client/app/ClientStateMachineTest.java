@@ -1,0 +1,170 @@
+package org.glovearm.client.app;
+
+import static org.glovearm.client.app.ClientState.CAPTURE;
+import static org.glovearm.client.app.ClientState.CONNECT;
+import static org.glovearm.client.app.ClientState.ERROR;
+import static org.glovearm.client.app.ClientState.FUZZY;
+import static org.glovearm.client.app.ClientState.PROCESS;
+import static org.glovearm.client.app.ClientState.SEND;
+import static org.glovearm.client.app.ClientState.START;
+import static org.glovearm.client.app.ClientState.STOPPED;
+import static org.glovearm.client.app.ClientState.TAKE_REFERENCE;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.ArrayList;
+import java.util.List;
+import org.glovearm.client.control.LinearArmController;
+import org.glovearm.client.testing.FakeClock;
+import org.glovearm.client.testing.RecordingLink;
+import org.glovearm.client.testing.ScriptedDetector;
+import org.glovearm.client.testing.ScriptedSource;
+import org.glovearm.client.testing.ScriptedSources;
+import org.glovearm.client.vision.HandDetection;
+import org.glovearm.client.vision.OpenCv;
+import org.glovearm.protocol.ArmCommand;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+
+class ClientStateMachineTest {
+    private final FakeClock clock = new FakeClock();
+    private final RecordingLink link = new RecordingLink();
+    private final ScriptedDetector detector = new ScriptedDetector();
+    private final List<String> transitions = new ArrayList<>();
+    private final List<FrameResult> frames = new ArrayList<>();
+    private final List<FrameTiming> timings = new ArrayList<>();
+
+    @BeforeAll
+    static void loadOpenCv() {
+        OpenCv.load();
+    }
+
+    private ClientStateMachine machine(ScriptedSources sources) {
+        ClientPipeline pipeline = new ClientPipeline(detector, new LinearArmController(180), List.of(link));
+        return new ClientStateMachine(sources, pipeline, clock, new Backoff(100, 400),
+                (from, to, why) -> transitions.add(from + ">" + to),
+                (gray, r, t) -> {
+                    frames.add(r);
+                    timings.add(t);
+                    clock.advanceMs(33);
+                });
+    }
+
+    private static String path(ClientState... states) {
+        List<String> steps = new ArrayList<>();
+        for (int i = 1; i < states.length; i++) {
+            steps.add(states[i - 1] + ">" + states[i]);
+        }
+        return String.join(" ", steps);
+    }
+
+    @Test
+    void aRecordingGoesThroughEveryStateOfFig9AndEndsCleanly() throws Exception {
+        ScriptedSource video = new ScriptedSource(3, false, 30);
+        ScriptedSources sources = new ScriptedSources(false).then(video);
+        detector.then(ScriptedDetector.hand(100, 100)).then(ScriptedDetector.hand(124, 100))
+                .then(ScriptedDetector.hand(100, 88));
+        ClientStateMachine m = machine(sources);
+
+        assertTrue(m.run());
+
+        assertEquals(path(START, CONNECT, TAKE_REFERENCE, CAPTURE, PROCESS, FUZZY, SEND, CAPTURE, PROCESS, FUZZY,
+                SEND, CAPTURE, STOPPED), String.join(" ", transitions));
+        // Frame heights are 4 px: 24 px right is 6 heights, clamped at 180; 12 px up raises y to 180.
+        assertEquals(List.of(new ArmCommand(180, 90, 90), new ArmCommand(90, 180, 90)), link.submitted());
+        assertEquals(List.of(0L, 33L, 67L), frames.stream().map(FrameResult::tMs).toList(),
+                "recorded frames are stamped with video time");
+        assertFalse(timings.get(0).submitted(), "the reference frame sends nothing");
+        assertTrue(timings.get(1).submitted());
+        assertTrue(video.closed());
+        assertNull(m.failure());
+    }
+
+    @Test
+    void noReferenceIsTakenUntilAllFiveLedsAreSeenAndNothingIsSentMeanwhile() throws Exception {
+        ScriptedSources sources = new ScriptedSources(false).then(new ScriptedSource(3, false, 30));
+        detector.then(HandDetection.lost()).then(HandDetection.lost()).then(ScriptedDetector.hand(50, 50));
+        ClientStateMachine m = machine(sources);
+
+        assertTrue(m.run());
+
+        assertEquals(path(START, CONNECT, TAKE_REFERENCE, TAKE_REFERENCE, TAKE_REFERENCE, CAPTURE, STOPPED),
+                String.join(" ", transitions));
+        assertEquals(List.of(), link.submitted());
+        assertEquals(3, frames.size(), "every frame is reported, also those before the reference");
+    }
+
+    @Test
+    void aLostHandHoldsTheArmWithoutSending() throws Exception {
+        ScriptedSources sources = new ScriptedSources(false).then(new ScriptedSource(2, false, 30));
+        detector.then(ScriptedDetector.hand(50, 50)).then(HandDetection.lost());
+        ClientStateMachine m = machine(sources);
+
+        assertTrue(m.run());
+
+        assertTrue(String.join(" ", transitions).contains(path(CAPTURE, PROCESS, FUZZY, CAPTURE)));
+        assertFalse(transitions.contains(FUZZY + ">" + SEND));
+        assertEquals(List.of(), link.submitted());
+    }
+
+    @Test
+    void aCameraThatDisappearsIsRetriedWithBackoffWhileTheArmHolds() throws Exception {
+        ScriptedSource first = new ScriptedSource(2, true, 30);
+        ScriptedSource second = new ScriptedSource(1, true, 30);
+        ScriptedSources camera = new ScriptedSources(true).then(first).thenMissing().thenMissing().thenMissing()
+                .then(second);
+        detector.then(ScriptedDetector.hand(100, 100)).then(ScriptedDetector.hand(101, 100))
+                .then(ScriptedDetector.hand(108, 100));
+        ClientStateMachine m = machine(camera);
+
+        // Run until the second camera has failed too: 1 + 3 + 1 opens, then stop.
+        for (int guard = 0; guard < 200 && !(camera.opens() == 5 && m.state() == ERROR); guard++) {
+            m.step();
+        }
+        assertEquals(ERROR, m.state());
+        m.requestStop();
+        assertTrue(m.run(), "a stop request is not a failure");
+
+        String all = String.join(" ", transitions);
+        assertTrue(all.contains(path(CAPTURE, ERROR, CONNECT, ERROR, CONNECT, ERROR, CONNECT, ERROR, CONNECT,
+                CAPTURE, PROCESS)), all);
+        assertEquals(1, all.split(TAKE_REFERENCE + ">").length - 1, "the reference survives a camera failure");
+        // Back-off doubles up to its 400 ms cap and starts again after frames came back.
+        assertEquals(List.of(100L, 200L, 400L, 400L), clock.sleepsMs());
+        // Frame 1 and the frame after recovery were sent; none while the camera was away.
+        assertEquals(List.of(new ArmCommand(135, 90, 90), new ArmCommand(180, 90, 90)), link.submitted());
+        assertTrue(frames.get(2).tMs() >= frames.get(1).tMs() + 1100, "camera frames carry clock time");
+        assertTrue(first.closed() && second.closed());
+        assertEquals(5, m.errors());
+        assertEquals(STOPPED, m.state());
+    }
+
+    @Test
+    void aRecordingThatCannotBeOpenedEndsTheRunWithItsReason() throws Exception {
+        ClientStateMachine m = machine(new ScriptedSources(false).thenMissing());
+
+        assertFalse(m.run());
+
+        assertEquals(path(START, CONNECT, ERROR, STOPPED), String.join(" ", transitions));
+        assertEquals("cannot open recording twin: no such device", m.failure());
+        assertEquals(List.of(), clock.sleepsMs(), "a broken file is not retried");
+    }
+
+    @Test
+    void aStopRequestEndsTheRunAtTheNextStepAndClosesTheSource() throws Exception {
+        ScriptedSource camera = new ScriptedSource(1000, true, 30);
+        detector.then(ScriptedDetector.hand(10, 10));
+        ClientStateMachine m = machine(new ScriptedSources(true).then(camera));
+        while (m.state() != CAPTURE) {
+            m.step();
+        }
+        m.requestStop();
+
+        assertTrue(m.run());
+
+        assertEquals(CAPTURE + ">" + STOPPED, transitions.get(transitions.size() - 1));
+        assertTrue(camera.closed());
+    }
+}

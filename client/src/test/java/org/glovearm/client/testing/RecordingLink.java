@@ -1,0 +1,36 @@
+package org.glovearm.client.testing;
+
+import java.util.ArrayList;
+import java.util.List;
+import org.glovearm.client.link.ArmLink;
+import org.glovearm.client.link.LinkStats;
+import org.glovearm.protocol.ArmCommand;
+
+/** An arm link that only remembers what it was given. */
+public final class RecordingLink implements ArmLink {
+    private final List<ArmCommand> submitted = new ArrayList<>();
+    private boolean closed;
+
+    @Override
+    public synchronized void submit(ArmCommand command) {
+        submitted.add(command);
+    }
+
+    public synchronized List<ArmCommand> submitted() {
+        return List.copyOf(submitted);
+    }
+
+    public synchronized boolean closed() {
+        return closed;
+    }
+
+    @Override
+    public synchronized LinkStats stats() {
+        return new LinkStats(submitted.size(), submitted.size(), submitted.size(), 0, 0, 0, 0);
+    }
+
+    @Override
+    public synchronized void close() {
+        closed = true;
+    }
+}
