@@ -74,4 +74,28 @@ public final class VideoFileSource implements FrameSource {
         capture.release();
         colour.release();
     }
+
+    /**
+     * Opens the recording for the state machine: at its own frame rate when {@code paced}, else as
+     * fast as frames can be processed.
+     */
+    public static FrameSourceFactory factory(Path path, boolean paced, Clock clock) {
+        return new FrameSourceFactory() {
+            @Override
+            public FrameSource open() throws IOException {
+                VideoFileSource file = new VideoFileSource(path);
+                return paced ? new PacedSource(file, clock) : file;
+            }
+
+            @Override
+            public boolean live() {
+                return false;
+            }
+
+            @Override
+            public String describe() {
+                return "video " + path;
+            }
+        };
+    }
 }
