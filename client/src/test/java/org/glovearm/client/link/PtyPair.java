@@ -9,12 +9,12 @@ import java.time.Duration;
  * A pseudo-terminal pair made by {@code socat} (Debian package socat), for tests that need a real
  * serial device file: whatever is written to one end comes out of the other.
  */
-final class PtyPair implements AutoCloseable {
+public final class PtyPair implements AutoCloseable {
     private final Process socat;
-    final Path a;
-    final Path b;
+    public final Path a;
+    public final Path b;
 
-    PtyPair(Path dir) throws IOException, InterruptedException {
+    public PtyPair(Path dir) throws IOException, InterruptedException {
         a = dir.resolve("pty-a");
         b = dir.resolve("pty-b");
         socat = new ProcessBuilder("socat", "pty,raw,echo=0,link=" + a, "pty,raw,echo=0,link=" + b)

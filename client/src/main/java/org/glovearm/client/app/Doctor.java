@@ -1,0 +1,294 @@
+package org.glovearm.client.app;
+
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.OutputStream;
+import java.net.ConnectException;
+import java.net.InetSocketAddress;
+import java.net.Socket;
+import java.net.SocketTimeoutException;
+import java.net.UnknownHostException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.Set;
+import java.util.concurrent.BlockingQueue;
+import java.util.concurrent.LinkedBlockingQueue;
+import java.util.concurrent.TimeUnit;
+import org.glovearm.client.capture.CameraSettings;
+import org.glovearm.client.capture.Clock;
+import org.glovearm.client.capture.WebcamSource;
+import org.glovearm.client.link.DeviceConnection;
+import org.glovearm.client.link.SerialPortOpener;
+import org.glovearm.client.vision.OpenCv;
+import org.glovearm.protocol.LineFramer;
+import org.opencv.core.Core;
+import org.opencv.core.Mat;
+
+/**
+ * The {@code doctor} command's checks: each looks at one part of the set-up and says in plain
+ * words what it found and, when something is wrong, what to do. Nothing here moves the arm: the
+ * serial check only listens for the firmware's banner (and asks for one with a soft reset).
+ */
+public final class Doctor {
+    /** The outcome of one check. */
+    public enum Verdict {
+        OK("ok"), WARN("warn"), FAIL("FAIL"), SKIP("skip");
+
+        private final String word;
+
+        Verdict(String word) {
+            this.word = word;
+        }
+    }
+
+    /** One line of the report. */
+    public record Finding(Verdict verdict, String words) {
+        public String line() {
+            return String.format(Locale.ROOT, "%-5s %s", verdict.word, words);
+        }
+    }
+
+    /** How long each check waits; short in tests. */
+    public record Timeouts(long connectMs, long bannerMs) {
+        /** An Uno resets when its port opens and needs about 1.5 s to boot and print its banner. */
+        public static final Timeouts DEFAULT = new Timeouts(2_000, 2_500);
+    }
+
+    /** The firmware's soft-reset byte (ctrl-x, docs/protocol.md): the board answers with its banner. */
+    static final int SOFT_RESET = 0x18;
+    private static final String BANNER_PREFIX = "glovearm ";
+
+    private final Timeouts timeouts;
+
+    public Doctor(Timeouts timeouts) {
+        this.timeouts = timeouts;
+    }
+
+    /** Every check the config calls for, in the order a user would fix them. */
+    public List<Finding> examine(ClientConfig config) {
+        List<Finding> report = new ArrayList<>();
+        report.add(openCv());
+        if (config.isSet("video")) {
+            report.add(new Finding(Verdict.SKIP, "camera: not used, replaying " + config.string("video")));
+        } else if (report.get(0).verdict() == Verdict.OK) {
+            report.addAll(camera(config.camera()));
+        }
+        if (config.isSet("serial.port")) {
+            report.addAll(serial(config.string("serial.port"), config.integer("serial.baud")));
+        } else {
+            report.add(new Finding(Verdict.SKIP, "serial: no serial.port configured, the arm is not driven directly"));
+        }
+        if (config.isSet("server.host")) {
+            report.add(server(config.string("server.host"), config.integer("server.port"),
+                    config.string("server.name"), config.string("server.token")));
+        } else {
+            report.add(new Finding(Verdict.SKIP, "server: no server.host configured, nothing is sent to a server"));
+        }
+        return report;
+    }
+
+    public static boolean healthy(List<Finding> report) {
+        return report.stream().noneMatch(f -> f.verdict() == Verdict.FAIL);
+    }
+
+    Finding openCv() {
+        try {
+            OpenCv.load();
+            return new Finding(Verdict.OK, "OpenCV native library found (OpenCV " + Core.VERSION + ")");
+        } catch (IllegalStateException e) {
+            return new Finding(Verdict.FAIL, e.getMessage());
+        }
+    }
+
+    List<Finding> camera(CameraSettings settings) {
+        List<Finding> found = new ArrayList<>();
+        OpenCv.load();
+        Mat frame = new Mat();
+        try (WebcamSource cam = new WebcamSource(settings, Clock.SYSTEM)) {
+            cam.read(frame);
+            found.add(new Finding(Verdict.OK, String.format(Locale.ROOT, "camera %s opens and delivers %dx%d frames",
+                    settings.device(), frame.cols(), frame.rows())));
+            cam.mismatches().forEach(m -> found.add(new Finding(Verdict.WARN, m)));
+        } catch (IOException e) {
+            found.add(new Finding(Verdict.FAIL, e.getMessage() + videoDevicesHint()));
+        } finally {
+            frame.release();
+        }
+        return found;
+    }
+
+    private static String videoDevicesHint() {
+        try (var list = Files.list(Path.of("/dev"))) {
+            List<String> cams = list.map(p -> p.getFileName().toString()).filter(n -> n.startsWith("video"))
+                    .sorted().toList();
+            return cams.isEmpty() ? "; no camera is plugged in (no /dev/video* device)"
+                    : "; cameras present: " + String.join(", ", cams);
+        } catch (IOException e) {
+            return "";
+        }
+    }
+
+    List<Finding> serial(String portPath, int baud) {
+        Path port = Path.of(portPath);
+        if (!Files.exists(port)) {
+            return List.of(new Finding(Verdict.FAIL, "serial port " + portPath + " does not exist: is the board"
+                    + " plugged in? Boards appear as /dev/ttyACM0 (Uno) or /dev/ttyUSB0 (FTDI/CH340)"));
+        }
+        if (!Files.isReadable(port) || !Files.isWritable(port)) {
+            return List.of(new Finding(Verdict.FAIL, permissionAdvice(portPath, System.getProperty("user.name"))));
+        }
+        List<Finding> found = new ArrayList<>();
+        found.add(new Finding(Verdict.OK, "serial port " + portPath + " is present and writable"));
+        found.add(banner(new SerialPortOpener(portPath, baud), portPath, baud));
+        return found;
+    }
+
+    /** What to do when the port exists but this user may not use it. */
+    static String permissionAdvice(String portPath, String user) {
+        return "serial port " + portPath + " is not readable and writable by user " + user + ": add the user to"
+                + " the dialout group (sudo usermod -aG dialout " + user + ") and log in again";
+    }
+
+    /** Listens for the firmware's banner; asks for it with a soft reset when the board stays quiet. */
+    Finding banner(DeviceConnection.Opener opener, String portPath, int baud) {
+        try (DeviceConnection c = opener.open()) {
+            BlockingQueue<String> lines = new LinkedBlockingQueue<>();
+            Thread reader = new Thread(() -> readLines(c.input(), lines), "doctor-serial-reader");
+            reader.setDaemon(true);
+            reader.start();
+            String banner = awaitBanner(lines);
+            if (banner == null) {
+                OutputStream out = c.output();
+                out.write(SOFT_RESET);
+                out.flush();
+                banner = awaitBanner(lines);
+            }
+            if (banner == null) {
+                return new Finding(Verdict.FAIL, "the board on " + portPath + " did not answer with the glovearm"
+                        + " banner within " + 2 * timeouts.bannerMs() + " ms: check the speed (" + baud + " bps),"
+                        + " that this is the arm's board, and that the glovearm firmware is flashed");
+            }
+            return new Finding(Verdict.OK, "firmware answers: " + banner);
+        } catch (IOException e) {
+            return new Finding(Verdict.FAIL, e.getMessage());
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            return new Finding(Verdict.FAIL, "interrupted while waiting for the firmware's banner");
+        }
+    }
+
+    private String awaitBanner(BlockingQueue<String> lines) throws InterruptedException {
+        long deadlineNs = System.nanoTime() + TimeUnit.MILLISECONDS.toNanos(timeouts.bannerMs());
+        while (true) {
+            String line = lines.poll(Math.max(0, deadlineNs - System.nanoTime()), TimeUnit.NANOSECONDS);
+            if (line == null) {
+                return null;
+            }
+            if (line.startsWith(BANNER_PREFIX)) {
+                return line;
+            }
+        }
+    }
+
+    private static void readLines(InputStream in, BlockingQueue<String> lines) {
+        LineFramer framer = new LineFramer(128);
+        LineFramer.Sink sink = new LineFramer.Sink() {
+            @Override
+            public void onLine(String line) {
+                lines.add(line);
+            }
+
+            @Override
+            public void onOverflow(long droppedBytes) {
+                lines.add("(a " + droppedBytes + "-byte line)");
+            }
+        };
+        byte[] buffer = new byte[128];
+        try {
+            int n;
+            while ((n = in.read(buffer)) >= 0) {
+                framer.feed(buffer, 0, n, sink);
+            }
+        } catch (IOException e) {
+            // The port was closed when the check ended, or the board vanished: either ends listening.
+        }
+    }
+
+    /** Connects, says hello as a source and reads the server's verdict (docs/protocol.md, TCP). */
+    Finding server(String host, int port, String name, String token) {
+        String where = host + ":" + port;
+        try (Socket s = new Socket()) {
+            s.connect(new InetSocketAddress(host, port), (int) timeouts.connectMs());
+            s.setSoTimeout((int) timeouts.connectMs());
+            String hello = "hello v=1 role=source name=" + name + (token.isEmpty() ? "" : " token=" + token) + "\n";
+            s.getOutputStream().write(hello.getBytes(StandardCharsets.US_ASCII));
+            s.getOutputStream().flush();
+            String reply = firstLine(s.getInputStream());
+            if (reply == null) {
+                return new Finding(Verdict.FAIL, "server " + where + " closed the connection without answering");
+            }
+            Finding f = verdictOn(where, name, reply);
+            if (f.verdict() == Verdict.OK) {
+                s.getOutputStream().write("bye\n".getBytes(StandardCharsets.US_ASCII));
+            }
+            return f;
+        } catch (UnknownHostException e) {
+            return new Finding(Verdict.FAIL, "server host " + host + " is unknown: check server.host");
+        } catch (ConnectException e) {
+            return new Finding(Verdict.FAIL, "nothing listens on " + where + ": is glovearm-server running there,"
+                    + " and does a firewall let port " + port + " through?");
+        } catch (SocketTimeoutException e) {
+            return new Finding(Verdict.FAIL, "server " + where + " did not answer within " + timeouts.connectMs()
+                    + " ms");
+        } catch (IOException e) {
+            return new Finding(Verdict.FAIL, "server " + where + ": " + e.getMessage());
+        }
+    }
+
+    /** Turns the server's first reply into words; pure, so every reply is tested. */
+    static Finding verdictOn(String where, String name, String reply) {
+        if (reply.startsWith("welcome ")) {
+            return new Finding(Verdict.OK, "server " + where + " accepted " + name + " as a source (" + reply + ")");
+        }
+        if (reply.startsWith("error:12")) {
+            return new Finding(Verdict.FAIL, "server " + where + " refused the token: set server.token to the"
+                    + " server's source token");
+        }
+        if (reply.startsWith("error:13")) {
+            return new Finding(Verdict.WARN, "server " + where + " is reachable and the token was not refused, but"
+                    + " the name " + name + " is in use (another client running?)");
+        }
+        if (reply.startsWith("error:10")) {
+            return new Finding(Verdict.FAIL, "server " + where + " speaks another protocol version: update client"
+                    + " or server (" + reply + ")");
+        }
+        return new Finding(Verdict.FAIL, "server " + where + " answered '" + printable(reply) + "'");
+    }
+
+    private static final Set<Character> SAFE = Set.of(' ', ':', '=', '.', '_', '-', '(', ')', ',');
+
+    private static String printable(String s) {
+        StringBuilder b = new StringBuilder();
+        for (char ch : s.substring(0, Math.min(80, s.length())).toCharArray()) {
+            b.append(Character.isLetterOrDigit(ch) || SAFE.contains(ch) ? ch : '?');
+        }
+        return b.toString();
+    }
+
+    /** The first line, at most 512 bytes (the server's cap); null if the peer closed first. */
+    private static String firstLine(InputStream in) throws IOException {
+        StringBuilder b = new StringBuilder();
+        int ch;
+        while ((ch = in.read()) >= 0 && ch != '\n') {
+            if (b.length() == 512) {
+                return b.toString();
+            }
+            b.append((char) ch);
+        }
+        return ch < 0 && b.length() == 0 ? null : b.toString().stripTrailing();
+    }
+}

@@ -1,0 +1,175 @@
+package org.glovearm.client.app;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.BufferedReader;
+import java.io.FileInputStream;
+import java.io.FileOutputStream;
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.InputStreamReader;
+import java.io.OutputStream;
+import java.net.InetAddress;
+import java.net.ServerSocket;
+import java.net.Socket;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.concurrent.atomic.AtomicReference;
+import org.glovearm.client.app.Doctor.Finding;
+import org.glovearm.client.app.Doctor.Verdict;
+import org.glovearm.client.capture.CameraSettings;
+import org.glovearm.client.link.PtyPair;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+class DoctorTest {
+    private static final Doctor.Timeouts SHORT = new Doctor.Timeouts(1_000, 400);
+    private final Doctor doctor = new Doctor(SHORT);
+
+    @TempDir
+    Path dir;
+
+    @Test
+    void openCvIsFoundOnThisMachine() {
+        Finding f = doctor.openCv();
+        assertEquals(Verdict.OK, f.verdict(), f.line());
+        assertTrue(f.line().startsWith("ok    OpenCV native library found (OpenCV 4.6"), f.line());
+    }
+
+    @Test
+    void noCameraOnThisMachineIsSaidPlainly() {
+        List<Finding> f = doctor.camera(new CameraSettings("/dev/video0", 640, 480, 30, "MJPG", Double.NaN));
+        assertEquals(1, f.size());
+        assertEquals(Verdict.FAIL, f.get(0).verdict());
+        assertTrue(f.get(0).words().contains("camera /dev/video0 does not exist")
+                && f.get(0).words().contains("no camera is plugged in"), f.get(0).words());
+    }
+
+    @Test
+    void anAbsentSerialPortIsNamedWithWhereBoardsAppear() {
+        List<Finding> f = doctor.serial("/dev/ttyACM9", 9600);
+        assertEquals(Verdict.FAIL, f.get(0).verdict());
+        assertTrue(f.get(0).words().contains("/dev/ttyACM9 does not exist"), f.get(0).words());
+    }
+
+    @Test
+    void thePermissionAdviceNamesTheDialoutGroup() {
+        String advice = Doctor.permissionAdvice("/dev/ttyACM0", "pi");
+        assertTrue(advice.contains("sudo usermod -aG dialout pi"), advice);
+    }
+
+    /** The far end of a pty answers like the firmware: its banner after a soft reset only. */
+    @Test
+    void theFirmwareBannerIsFoundOverAPtyAfterASoftReset() throws Exception {
+        try (PtyPair pty = new PtyPair(dir)) {
+            Thread board = new Thread(() -> answerSoftReset(pty.b), "test-board-twin");
+            board.setDaemon(true);
+            board.start();
+            List<Finding> f = doctor.serial(pty.a.toString(), 9600);
+            assertEquals(2, f.size(), f.toString());
+            assertEquals(Verdict.OK, f.get(0).verdict(), f.get(0).line());
+            assertEquals(Verdict.OK, f.get(1).verdict(), f.get(1).line());
+            assertEquals("firmware answers: glovearm 0.1.0 reset:soft", f.get(1).words());
+        }
+    }
+
+    private static void answerSoftReset(Path end) {
+        try (InputStream in = new FileInputStream(end.toFile()); OutputStream out = new FileOutputStream(end.toFile())) {
+            out.write("noise from a previous session\n".getBytes(StandardCharsets.US_ASCII));
+            out.flush();
+            int b;
+            while ((b = in.read()) >= 0) {
+                if (b == Doctor.SOFT_RESET) {
+                    out.write("glovearm 0.1.0 reset:soft\n".getBytes(StandardCharsets.US_ASCII));
+                    out.flush();
+                }
+            }
+        } catch (IOException e) {
+            // The pty closed at the end of the test.
+        }
+    }
+
+    @Test
+    void aSilentBoardIsReportedWithWhatToCheck() throws Exception {
+        try (PtyPair pty = new PtyPair(dir)) {
+            List<Finding> f = doctor.serial(pty.a.toString(), 9600);
+            assertEquals(Verdict.FAIL, f.get(1).verdict(), f.toString());
+            assertTrue(f.get(1).words().contains("did not answer with the glovearm banner within 800 ms"),
+                    f.get(1).words());
+        }
+    }
+
+    /** A loopback server twin that reads the hello line and answers {@code reply}. */
+    private static Finding askServer(Doctor doctor, String reply, AtomicReference<String> hello) throws Exception {
+        try (ServerSocket server = new ServerSocket(0, 1, InetAddress.getLoopbackAddress())) {
+            Thread t = new Thread(() -> {
+                try (Socket s = server.accept()) {
+                    BufferedReader r = new BufferedReader(new InputStreamReader(s.getInputStream(),
+                            StandardCharsets.US_ASCII));
+                    hello.set(r.readLine());
+                    if (reply != null) {
+                        s.getOutputStream().write((reply + "\n").getBytes(StandardCharsets.US_ASCII));
+                        s.getOutputStream().flush();
+                        r.readLine();
+                    }
+                } catch (IOException e) {
+                    // The doctor hung up.
+                }
+            }, "test-server-twin");
+            t.setDaemon(true);
+            t.start();
+            Finding f = doctor.server("127.0.0.1", server.getLocalPort(), "glove", "s3cret");
+            t.join(2_000);
+            return f;
+        }
+    }
+
+    @Test
+    void anAcceptedTokenIsOk() throws Exception {
+        AtomicReference<String> hello = new AtomicReference<>();
+        Finding f = askServer(doctor, "welcome v=1 name=glove role=source", hello);
+        assertEquals(Verdict.OK, f.verdict(), f.line());
+        assertEquals("hello v=1 role=source name=glove token=s3cret", hello.get());
+    }
+
+    @Test
+    void aRefusedTokenSaysWhichSettingToFix() throws Exception {
+        Finding f = askServer(doctor, "error:12 token refused", new AtomicReference<>());
+        assertEquals(Verdict.FAIL, f.verdict());
+        assertTrue(f.words().contains("refused the token: set server.token"), f.words());
+    }
+
+    @Test
+    void aServerThatHangsUpOrIsAbsentIsReported() throws Exception {
+        Finding f = askServer(doctor, null, new AtomicReference<>());
+        assertEquals(Verdict.FAIL, f.verdict());
+        assertTrue(f.words().contains("closed the connection without answering"), f.words());
+
+        int freePort;
+        try (ServerSocket s = new ServerSocket(0, 1, InetAddress.getLoopbackAddress())) {
+            freePort = s.getLocalPort();
+        }
+        f = doctor.server("127.0.0.1", freePort, "glove", "");
+        assertTrue(f.words().contains("nothing listens on 127.0.0.1:" + freePort), f.words());
+    }
+
+    @Test
+    void otherRepliesAreNamedAndHostileTextIsDefused() {
+        assertEquals(Verdict.WARN, Doctor.verdictOn("h:1", "glove", "error:13 name in use").verdict());
+        assertTrue(Doctor.verdictOn("h:1", "g", "error:10 v").words().contains("another protocol version"));
+        Finding f = Doctor.verdictOn("h:1", "g", "\u001b[2Jgarbage\u0007");
+        assertEquals(Verdict.FAIL, f.verdict());
+        assertEquals("server h:1 answered '??2Jgarbage?'", f.words());
+    }
+
+    @Test
+    void theDefaultSetUpOnThisMachineIsUnhealthyOnlyForTheMissingCamera() {
+        List<Finding> report = doctor.examine(ClientConfig.defaults());
+        assertEquals(List.of(Verdict.OK, Verdict.FAIL, Verdict.SKIP, Verdict.SKIP),
+                report.stream().map(Finding::verdict).toList(), report.toString());
+        assertFalse(Doctor.healthy(report));
+    }
+}
