@@ -16,13 +16,14 @@ public final class CircleSearch implements AutoCloseable {
     private final Mat circles = new Mat();
 
     /**
-     * Finds circles with radii in {@code minRadiusPx..maxRadiusPx}.
+     * Finds circles with radii in {@code minRadiusPx..maxRadiusPx}, centres at least
+     * {@code minDistancePx} apart (closer ones are taken as the same circle).
      *
      * @return circles as LED spots, strongest first (HoughCircles' order)
      */
-    public List<LedSpot> find(Mat binary, int minRadiusPx, int maxRadiusPx) {
+    public List<LedSpot> find(Mat binary, int minRadiusPx, int maxRadiusPx, double minDistancePx) {
         Imgproc.GaussianBlur(binary, blurred, new Size(5, 5), 1.5);
-        Imgproc.HoughCircles(blurred, circles, Imgproc.HOUGH_GRADIENT, 1, Math.max(2, 2 * minRadiusPx),
+        Imgproc.HoughCircles(blurred, circles, Imgproc.HOUGH_GRADIENT, 1, minDistancePx,
                 100, 8, minRadiusPx, maxRadiusPx);
         List<LedSpot> found = new ArrayList<>();
         float[] c = new float[3];

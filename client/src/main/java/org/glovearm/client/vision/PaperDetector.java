@@ -20,7 +20,9 @@ public final class PaperDetector implements HandDetector {
         BrightPass.apply(stretched, binary);
         // LED radii scale with the image: about 1% of the height at arm's length.
         int maxRadius = Math.max(4, gray.rows() / 20);
-        List<LedSpot> found = circles.find(binary, 1, maxRadius);
+        // Neighbouring fingertips are never closer than ~1/15 of the height; 1/40 merges the
+        // duplicate circles Hough reports on one LED without merging two LEDs.
+        List<LedSpot> found = circles.find(binary, 1, maxRadius, Math.max(4, gray.rows() / 40.0));
         List<LedSpot> five = FiveCircleChooser.choose(found);
         if (five.isEmpty()) {
             return HandDetection.lost();

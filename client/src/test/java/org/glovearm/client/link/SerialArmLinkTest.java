@@ -23,7 +23,7 @@ class SerialArmLinkTest {
 
     @Test
     void commandsReachTheArmAndAreAcknowledged() throws Exception {
-        SimulatedArmDevice device = new SimulatedArmDevice();
+        SimulatedArmTwin device = new SimulatedArmTwin();
         try (SerialArmLink link = new SerialArmLink(device, FAST)) {
             ArmCommand last = new ArmCommand(10, 20, 30);
             link.submit(new ArmCommand(90, 90, 90));
@@ -40,7 +40,7 @@ class SerialArmLinkTest {
 
     @Test
     void latestValueWinsWhileTheBoardIsBusyAndSubmitNeverBlocks() throws Exception {
-        SimulatedArmDevice device = new SimulatedArmDevice();
+        SimulatedArmTwin device = new SimulatedArmTwin();
         try (SerialArmLink link = new SerialArmLink(device, FAST)) {
             device.mute(true); // the first command's reply never comes: the link is busy for 200 ms
             link.submit(new ArmCommand(1, 1, 1));
@@ -61,7 +61,7 @@ class SerialArmLinkTest {
 
     @Test
     void aVanishedDeviceIsReopenedAndCommandsFlowAgain() throws Exception {
-        SimulatedArmDevice device = new SimulatedArmDevice();
+        SimulatedArmTwin device = new SimulatedArmTwin();
         try (SerialArmLink link = new SerialArmLink(device, FAST)) {
             link.submit(new ArmCommand(5, 5, 5));
             await("ack before unplug", () -> link.stats().acknowledged() == 1);
@@ -81,7 +81,7 @@ class SerialArmLinkTest {
 
     @Test
     void closeStopsTheLinkEvenWhileThePortIsMissing() throws Exception {
-        SimulatedArmDevice device = new SimulatedArmDevice();
+        SimulatedArmTwin device = new SimulatedArmTwin();
         device.refuseOpen(true);
         SerialArmLink link = new SerialArmLink(device, FAST);
         link.submit(new ArmCommand(1, 2, 3));

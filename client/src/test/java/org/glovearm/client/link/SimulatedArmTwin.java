@@ -13,30 +13,30 @@ import org.glovearm.sim.arm.SimulatedArm;
  * fresh cable to the same arm; {@link #unplug()} pulls the current one out mid-stream, as a USB
  * cable does; {@link #refuseOpen} makes the port vanish; {@link #mute} makes the board hang.
  */
-final class SimulatedArmDevice implements DeviceConnection.Opener {
+public final class SimulatedArmTwin implements DeviceConnection.Opener {
     private final SimulatedArm arm = new SimulatedArm(System::currentTimeMillis);
     private final AtomicInteger opens = new AtomicInteger();
     private volatile Cable current;
     private volatile boolean refuseOpen;
     private volatile boolean mute;
 
-    SimulatedArm arm() {
+    public SimulatedArm arm() {
         return arm;
     }
 
-    int opens() {
+    public int opens() {
         return opens.get();
     }
 
-    void refuseOpen(boolean refuse) {
+    public void refuseOpen(boolean refuse) {
         this.refuseOpen = refuse;
     }
 
-    void mute(boolean mute) {
+    public void mute(boolean mute) {
         this.mute = mute;
     }
 
-    void unplug() throws IOException {
+    public void unplug() throws IOException {
         Cable c = current;
         if (c != null) {
             c.close();

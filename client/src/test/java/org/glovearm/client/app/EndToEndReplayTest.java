@@ -1,0 +1,100 @@
+package org.glovearm.client.app;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.ArrayList;
+import java.util.List;
+import org.glovearm.client.TestVideos;
+import org.glovearm.client.capture.VideoFileSource;
+import org.glovearm.client.control.LinearArmController;
+import org.glovearm.client.link.ArmLink;
+import org.glovearm.client.link.LinkStats;
+import org.glovearm.client.link.SerialArmLink;
+import org.glovearm.client.link.SimulatedArmTwin;
+import org.glovearm.client.vision.OpenCv;
+import org.glovearm.client.vision.PaperDetector;
+import org.glovearm.protocol.ArmCommand;
+import org.glovearm.sim.arm.SimulatedArm;
+import org.glovearm.sim.video.FrameTruth;
+import org.glovearm.sim.video.TruthCsv;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+
+/**
+ * The whole chain on a committed video: frames are decoded, the glove found, angles computed and
+ * sent over the serial link's protocol to the simulated arm. The angles the arm receives must be
+ * those the ground truth implies, frame by frame.
+ */
+class EndToEndReplayTest {
+    /**
+     * Allowed difference, degrees. The paper detector's hand centre is within about 1 px of the
+     * truth on this video; at 180 degrees per frame height (480 px) that is 0.4 degrees, plus 0.5
+     * of rounding on each side; z, a mean of five differences, moves more with LED jitter.
+     */
+    private static final int TOLERANCE_XY_DEG = 2;
+    private static final int TOLERANCE_Z_DEG = 3;
+    private static final String VIDEO = "circle_640x480_ambient";
+
+    @BeforeAll
+    static void loadOpenCv() {
+        OpenCv.load();
+    }
+
+    @Test
+    void theArmReceivesTheAnglesTheTruthImplies() throws Exception {
+        List<FrameTruth> truth = TruthCsv.read(TestVideos.truth(VIDEO));
+        LinearArmController controller = new LinearArmController(LinearArmController.DEFAULT_DEG_PER_NORM);
+        SimulatedArmTwin device = new SimulatedArmTwin();
+        List<ArmCommand> expected = new ArrayList<>();
+        try (VideoFileSource source = new VideoFileSource(TestVideos.video(VIDEO));
+             PaperDetector detector = new PaperDetector();
+             SerialArmLink serial = new SerialArmLink(device, new SerialArmLink.Timing(1_000, 10, 100))) {
+            List<ArmLink> links = List.of(serial);
+            ClientPipeline pipeline = new ClientPipeline(detector, controller, links);
+            double h = source.heightPx();
+            long frames = VideoReplay.run(source, pipeline, false, (gray, r) -> {
+                FrameTruth t = truth.get((int) r.frame());
+                FrameTruth t0 = truth.get(0);
+                expected.add(controller.angles((t.handCxPx() - t0.handCxPx()) / h, (t.handCyPx() - t0.handCyPx()) / h,
+                        (t.z() - t0.z()) / h));
+                // One command per frame reaches the arm: wait for each to be answered before the
+                // next frame, so latest-value-wins never drops one and frames pair up with commands.
+                awaitSettled(serial, r.frame() + 1);
+            });
+            assertEquals(truth.size(), frames);
+        }
+        SimulatedArm arm = device.arm();
+        List<SimulatedArm.Received> received = arm.received();
+        assertEquals(expected.size(), received.size(), "one command per frame");
+        assertEquals(0, arm.errors());
+        int worstXy = 0;
+        int worstZ = 0;
+        for (int k = 0; k < expected.size(); k++) {
+            ArmCommand want = expected.get(k);
+            ArmCommand got = received.get(k).command();
+            worstXy = Math.max(worstXy, Math.max(Math.abs(want.xDeg() - got.xDeg()), Math.abs(want.yDeg() - got.yDeg())));
+            worstZ = Math.max(worstZ, Math.abs(want.zDeg() - got.zDeg()));
+        }
+        assertTrue(worstXy <= TOLERANCE_XY_DEG, "x/y off by up to " + worstXy + " deg");
+        assertTrue(worstZ <= TOLERANCE_Z_DEG, "z off by up to " + worstZ + " deg");
+        // The motion is real: the circle sweeps the base and shoulder over tens of degrees.
+        int minX = received.stream().mapToInt(r -> r.command().xDeg()).min().orElseThrow();
+        int maxX = received.stream().mapToInt(r -> r.command().xDeg()).max().orElseThrow();
+        assertTrue(maxX - minX > 40, "base swept only " + (maxX - minX) + " deg");
+    }
+
+    private static void awaitSettled(ArmLink link, long commands) throws java.io.IOException {
+        long deadline = System.nanoTime() + 5_000_000_000L;
+        while (true) {
+            LinkStats s = link.stats();
+            if (s.acknowledged() + s.rejected() + s.timeouts() >= commands) {
+                return;
+            }
+            if (System.nanoTime() > deadline) {
+                throw new java.io.IOException("link did not settle: " + s);
+            }
+            Thread.onSpinWait();
+        }
+    }
+}
