@@ -17,8 +17,8 @@ public final class GloveModel {
 
     /** Writes the LED centres for {@code pose} into {@code xs} and {@code ys} (pixels). */
     public static void ledCentres(HandPose pose, double[] xs, double[] ys) {
-        double c = Math.cos(pose.rollRad());
-        double s = Math.sin(pose.rollRad());
+        double c = StrictMath.cos(pose.rollRad());
+        double s = StrictMath.sin(pose.rollRad());
         for (int i = 0; i < LEDS; i++) {
             double ox = OFFSET_X[i] * pose.spanPx();
             double oy = OFFSET_Y[i] * pose.spanPx();

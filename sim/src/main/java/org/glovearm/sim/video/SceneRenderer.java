@@ -54,13 +54,13 @@ public final class SceneRenderer {
                 }
             }
             if (spec.straySpot()) {
-                double sx = w * (0.18 + 0.04 * Math.sin(tS * 0.7));
+                double sx = w * (0.18 + 0.04 * StrictMath.sin(tS * 0.7));
                 double sy = h * 0.2;
                 addDisc(sx, sy, spec.ledRadiusOfHeight() * h * 1.35, LED_PEAK_DN / samples);
             }
         }
 
-        double flicker = 1 + spec.flickerFraction() * Math.sin(2 * Math.PI * 100 * tS + 0.3);
+        double flicker = 1 + spec.flickerFraction() * StrictMath.sin(2 * Math.PI * 100 * tS + 0.3);
         SplittableRandom noise = new SplittableRandom(spec.seed() * 1_000_003L + k);
         for (int row = 0; row < h; row++) {
             for (int col = 0; col < w; col++) {
@@ -89,7 +89,7 @@ public final class SceneRenderer {
                         double dx = col - 0.25 + 0.5 * sx - x;
                         double dy = row - 0.25 + 0.5 * sy - y;
                         double r = Math.sqrt(dx * dx + dy * dy);
-                        sum += 1 / (1 + Math.exp((r - radius) / LED_EDGE_PX));
+                        sum += 1 / (1 + StrictMath.exp((r - radius) / LED_EDGE_PX));
                     }
                 }
                 light[row * w + col] += (float) (peakDn * sum / 4);

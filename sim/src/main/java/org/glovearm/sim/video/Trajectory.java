@@ -42,7 +42,7 @@ public enum Trajectory {
             }
             case CIRCLE: {
                 double a = 2 * Math.PI * tSec / 4.0;
-                return new HandPose(cx + 0.2 * h * Math.cos(a), cy + 0.2 * h * Math.sin(a), span, 0);
+                return new HandPose(cx + 0.2 * h * StrictMath.cos(a), cy + 0.2 * h * StrictMath.sin(a), span, 0);
             }
             case SWEEP: {
                 double amplitude = 0.4 * widthPx - 1.1 * span;
@@ -51,9 +51,9 @@ public enum Trajectory {
                 return new HandPose(cx + amplitude * (2 * u - 1), cy, span, 0);
             }
             case DEPTH:
-                return new HandPose(cx, cy, span * (1 + 0.3 * Math.sin(2 * Math.PI * tSec / 3.0)), 0);
+                return new HandPose(cx, cy, span * (1 + 0.3 * StrictMath.sin(2 * Math.PI * tSec / 3.0)), 0);
             case ROTATION:
-                return new HandPose(cx, cy, span, Math.toRadians(35) * Math.sin(2 * Math.PI * tSec / 3.0));
+                return new HandPose(cx, cy, span, Math.toRadians(35) * StrictMath.sin(2 * Math.PI * tSec / 3.0));
             default:
                 throw new AssertionError(this);
         }

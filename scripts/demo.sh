@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# The main job on embedded defaults, with no hardware: a simulated arm behind a pseudo-terminal,
+# and the client replaying a bundled glove video into it. Prints the (x,y,z) stream, a summary,
+# and writes the paper's Fig. 2 and Fig. 3 for one frame into build/demo/.
+# Environment: DEMO_VIDEO (a video under test-videos/), DEMO_FRAME (frame for the figures).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+cd "$root"
+video=${DEMO_VIDEO:-test-videos/circle_640x480_ambient.avi}
+frame=${DEMO_FRAME:-30}
+out=build/demo
+mkdir -p "$out"
+run=$(mktemp -d /tmp/glovearm-demo.XXXXXX)
+pids=()
+cleanup() {
+  for pid in "${pids[@]}"; do kill "$pid" 2>/dev/null || true; done
+  wait 2>/dev/null || true
+  rm -rf "$run"
+}
+trap cleanup EXIT INT TERM
+
+# 1. A pty pair: the client opens one end as if it were the board's USB serial port.
+socat "pty,raw,echo=0,link=$run/arm" "pty,raw,echo=0,link=$run/client" 2>"$run/socat.log" &
+pids+=($!)
+for _ in $(seq 100); do [ -e "$run/arm" ] && [ -e "$run/client" ] && break; sleep 0.05; done
+[ -e "$run/client" ] || { echo "demo: socat made no pty pair" >&2; cat "$run/socat.log" >&2; exit 1; }
+
+# 2. The simulated arm on the other end, answering ok / error:N like the firmware.
+java -jar sim/target/sim-0.1.0-SNAPSHOT.jar --port "$run/arm" --quiet >"$run/arm.log" 2>&1 &
+arm_pid=$!
+pids+=($arm_pid)
+sleep 0.5
+
+# 3. The client replays the video at its own frame rate into the arm.
+java -Djava.library.path=/usr/lib/jni -jar client/target/client-0.1.0-SNAPSHOT.jar \
+  --video "$video" --serial "$run/client" \
+  --trace "$out/trace.csv" --figures "$out" --figure-frame "$frame"
+
+kill "$arm_pid" 2>/dev/null || true
+wait "$arm_pid" 2>/dev/null || true
+grep "accepted" "$run/arm.log" | sed 's/^/demo: /' || true
+echo "demo: trace in $out/trace.csv, figures in $out/fig2-binary.png and $out/fig3-annotated.png"
