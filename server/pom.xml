@@ -17,4 +17,33 @@
     <dependency><groupId>info.picocli</groupId><artifactId>picocli</artifactId></dependency>
     <dependency><groupId>org.slf4j</groupId><artifactId>slf4j-simple</artifactId><scope>runtime</scope></dependency>
   </dependencies>
+  <build>
+    <plugins>
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-enforcer-plugin</artifactId>
+        <executions>
+          <execution>
+            <id>no-sibling-in-main-scope</id>
+            <goals><goal>enforce</goal></goals>
+            <configuration>
+              <rules>
+                <!-- client, server and sim never depend on each other; tests may. -->
+                <bannedDependencies>
+                  <excludes>
+                    <exclude>org.glovearm:client:*:*:compile</exclude>
+                    <exclude>org.glovearm:client:*:*:runtime</exclude>
+                    <exclude>org.glovearm:server:*:*:compile</exclude>
+                    <exclude>org.glovearm:server:*:*:runtime</exclude>
+                    <exclude>org.glovearm:sim:*:*:compile</exclude>
+                    <exclude>org.glovearm:sim:*:*:runtime</exclude>
+                  </excludes>
+                </bannedDependencies>
+              </rules>
+            </configuration>
+          </execution>
+        </executions>
+      </plugin>
+    </plugins>
+  </build>
 </project>

@@ -22,6 +22,31 @@
   </dependencies>
   <build>
     <plugins>
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-enforcer-plugin</artifactId>
+        <executions>
+          <execution>
+            <id>no-sibling-in-main-scope</id>
+            <goals><goal>enforce</goal></goals>
+            <configuration>
+              <rules>
+                <!-- client, server and sim never depend on each other; tests may. -->
+                <bannedDependencies>
+                  <excludes>
+                    <exclude>org.glovearm:client:*:*:compile</exclude>
+                    <exclude>org.glovearm:client:*:*:runtime</exclude>
+                    <exclude>org.glovearm:server:*:*:compile</exclude>
+                    <exclude>org.glovearm:server:*:*:runtime</exclude>
+                    <exclude>org.glovearm:sim:*:*:compile</exclude>
+                    <exclude>org.glovearm:sim:*:*:runtime</exclude>
+                  </excludes>
+                </bannedDependencies>
+              </rules>
+            </configuration>
+          </execution>
+        </executions>
+      </plugin>
       <plugin><groupId>org.apache.maven.plugins</groupId><artifactId>maven-jar-plugin</artifactId></plugin>
       <plugin><groupId>org.apache.maven.plugins</groupId><artifactId>maven-dependency-plugin</artifactId></plugin>
     </plugins>

@@ -24,17 +24,22 @@ public final class OpenCv {
         if (loaded) {
             return;
         }
+        loadFrom(Core.NATIVE_LIBRARY_NAME, DEBIAN_JNI);
+        loaded = true;
+    }
+
+    /** Tries {@code name} on java.library.path, then the file {@code fallbackPath}. */
+    static void loadFrom(String name, String fallbackPath) {
         try {
-            System.loadLibrary(Core.NATIVE_LIBRARY_NAME);
+            System.loadLibrary(name);
         } catch (UnsatisfiedLinkError notOnPath) {
             try {
-                System.load(DEBIAN_JNI);
+                System.load(fallbackPath);
             } catch (UnsatisfiedLinkError missing) {
-                throw new IllegalStateException("OpenCV's native library " + Core.NATIVE_LIBRARY_NAME
-                        + " was not found on java.library.path nor at " + DEBIAN_JNI
+                throw new IllegalStateException("OpenCV's native library " + name
+                        + " was not found on java.library.path nor at " + fallbackPath
                         + ". Install it with: sudo apt-get install libopencv-java", missing);
             }
         }
-        loaded = true;
     }
 }
