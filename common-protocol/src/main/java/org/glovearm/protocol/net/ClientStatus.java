@@ -1,0 +1,9 @@
+package org.glovearm.protocol.net;
+
+/**
+ * One row of the status table. {@code follow} is {@code -} for clients that follow nobody.
+ * Latencies are the server's own: from reading a source's line to writing it to this client.
+ */
+public record ClientStatus(String name, Role role, String follow, long messagesIn, long messagesOut,
+        long drops, long latencyP50Us, long latencyP99Us, long latencyMaxUs) {
+}

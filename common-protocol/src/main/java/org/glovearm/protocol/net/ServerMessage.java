@@ -1,0 +1,101 @@
+package org.glovearm.protocol.net;
+
+import org.glovearm.protocol.ArmCommand;
+import org.glovearm.protocol.ArmCommandCodec;
+
+/**
+ * A line the server sends. {@link NetCodec#parseServer} reads one; {@link #line()} writes one
+ * (without its LF). Lists come as a block: {@code begin KIND N}, N entries, {@code end KIND}.
+ */
+public sealed interface ServerMessage {
+    /** The wire text without terminator. */
+    String line();
+
+    /** The answer to a good hello: {@code welcome v=1 name=N role=R}. */
+    record Welcome(int version, String name, Role role) implements ServerMessage {
+        @Override
+        public String line() {
+            return "welcome v=" + version + " name=" + name + " role=" + role.wireName();
+        }
+    }
+
+    /** A command routed to an arm or observer: {@code cmd FROM (x,y,z)}; FROM is a source or controller. */
+    record Deliver(String from, ArmCommand command) implements ServerMessage {
+        @Override
+        public String line() {
+            return "cmd " + from + " " + ArmCommandCodec.format(command);
+        }
+    }
+
+    /** The answer to {@code ping}. */
+    record Pong() implements ServerMessage {
+        @Override
+        public String line() {
+            return "pong";
+        }
+    }
+
+    /** A request succeeded: {@code ok VERB [DETAIL]}. */
+    record Ok(String verb, String detail) implements ServerMessage {
+        @Override
+        public String line() {
+            return "ok " + verb + (detail == null || detail.isEmpty() ? "" : " " + detail);
+        }
+    }
+
+    /**
+     * A line was refused: {@code error:N DETAIL}. The code is kept as a number so that a client
+     * reads codes newer than itself; {@link #error()} resolves known ones.
+     */
+    record Error(int code, String detail) implements ServerMessage {
+        public Error(NetError error, String detail) {
+            this(error.code(), detail);
+        }
+
+        /** The known code, or {@code null} for a code this side does not know. */
+        public NetError error() {
+            return NetError.ofCode(code);
+        }
+
+        @Override
+        public String line() {
+            return "error:" + code + (detail == null || detail.isEmpty() ? "" : " " + detail);
+        }
+    }
+
+    /** Opens a list of {@code count} entries: {@code begin status 3}. */
+    record Begin(String kind, int count) implements ServerMessage {
+        @Override
+        public String line() {
+            return "begin " + kind + " " + count;
+        }
+    }
+
+    /** Closes a list: {@code end status}. */
+    record End(String kind) implements ServerMessage {
+        @Override
+        public String line() {
+            return "end " + kind;
+        }
+    }
+
+    /** A row of the status list. */
+    record ClientEntry(ClientStatus status) implements ServerMessage {
+        @Override
+        public String line() {
+            ClientStatus s = status;
+            return "client name=" + s.name() + " role=" + s.role().wireName() + " follow=" + s.follow()
+                    + " in=" + s.messagesIn() + " out=" + s.messagesOut() + " drops=" + s.drops()
+                    + " p50_us=" + s.latencyP50Us() + " p99_us=" + s.latencyP99Us()
+                    + " max_us=" + s.latencyMaxUs();
+        }
+    }
+
+    /** A row of the recordings list. */
+    record RecordingEntry(String name, long lines, long durationMs) implements ServerMessage {
+        @Override
+        public String line() {
+            return "recording name=" + name + " lines=" + lines + " duration_ms=" + durationMs;
+        }
+    }
+}
