@@ -16,5 +16,9 @@
     <dependency><groupId>org.slf4j</groupId><artifactId>slf4j-api</artifactId></dependency>
     <dependency><groupId>info.picocli</groupId><artifactId>picocli</artifactId></dependency>
     <dependency><groupId>org.slf4j</groupId><artifactId>slf4j-simple</artifactId><scope>runtime</scope></dependency>
+    <!-- HdrHistogram: exact-enough percentiles at fixed memory per client for the status
+         command's latency columns, and the benchmark's latency against intended send time;
+         a hand-written histogram would be coarser and no smaller. No dependencies of its own. -->
+    <dependency><groupId>org.hdrhistogram</groupId><artifactId>HdrHistogram</artifactId><version>2.2.2</version></dependency>
   </dependencies>
 </project>

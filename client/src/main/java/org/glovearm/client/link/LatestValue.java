@@ -8,13 +8,13 @@ import java.util.concurrent.locks.ReentrantLock;
  * A one-slot mailbox where the newest value replaces an unread one: the capture loop never waits
  * for a slow link, and the link always sends the freshest command.
  */
-final class LatestValue<T> {
+public final class LatestValue<T> {
     private final ReentrantLock lock = new ReentrantLock();
     private final Condition filled = lock.newCondition();
     private T value;
 
     /** Stores {@code v}; returns true when it replaced a value nobody had taken. */
-    boolean put(T v) {
+    public boolean put(T v) {
         lock.lock();
         try {
             boolean replaced = value != null;
@@ -27,7 +27,7 @@ final class LatestValue<T> {
     }
 
     /** Takes the value, waiting at most {@code timeoutMs}; null when none came. */
-    T take(long timeoutMs) throws InterruptedException {
+    public T take(long timeoutMs) throws InterruptedException {
         lock.lock();
         try {
             long remainingNs = TimeUnit.MILLISECONDS.toNanos(timeoutMs);

@@ -88,10 +88,10 @@ public final class NetCodec {
         String[] f = fields(line);
         switch (f[0]) {
             case "welcome": {
-                arity(f, 4, 4);
-                Map<String, String> kv = keyValues(f, 1, Set.of("v", "name", "role"));
+                arity(f, 5, 5);
+                Map<String, String> kv = keyValues(f, 1, Set.of("v", "name", "role", "idle_ms"));
                 return new ServerMessage.Welcome(integer(required(kv, "v")), name(required(kv, "name")),
-                        role(required(kv, "role")));
+                        role(required(kv, "role")), number(required(kv, "idle_ms")));
             }
             case "cmd":
                 arity(f, 3, 3);

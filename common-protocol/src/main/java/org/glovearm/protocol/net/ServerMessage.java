@@ -11,11 +11,15 @@ public sealed interface ServerMessage {
     /** The wire text without terminator. */
     String line();
 
-    /** The answer to a good hello: {@code welcome v=1 name=N role=R}. */
-    record Welcome(int version, String name, Role role) implements ServerMessage {
+    /**
+     * The answer to a good hello: {@code welcome v=1 name=N role=R idle_ms=T}. The role is the one
+     * granted (an observer admitted without a token reads {@code observer}); a client that sends
+     * nothing for {@code idleMs} is disconnected, so it pings well within that.
+     */
+    record Welcome(int version, String name, Role role, long idleMs) implements ServerMessage {
         @Override
         public String line() {
-            return "welcome v=" + version + " name=" + name + " role=" + role.wireName();
+            return "welcome v=" + version + " name=" + name + " role=" + role.wireName() + " idle_ms=" + idleMs;
         }
     }
 

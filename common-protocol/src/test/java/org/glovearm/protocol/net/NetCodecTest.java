@@ -69,7 +69,7 @@ class NetCodecTest {
     @Test
     void everyServerMessageRoundTrips() throws Exception {
         List<ServerMessage> all = List.of(
-                new ServerMessage.Welcome(1, "glove-1", Role.SOURCE),
+                new ServerMessage.Welcome(1, "glove-1", Role.SOURCE, 60000),
                 new ServerMessage.Deliver("glove-1", CMD),
                 new ServerMessage.Pong(),
                 new ServerMessage.Ok("follow", "glove-2"),

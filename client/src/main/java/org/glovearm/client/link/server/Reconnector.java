@@ -1,0 +1,109 @@
+package org.glovearm.client.link.server;
+
+import java.io.IOException;
+import java.net.SocketTimeoutException;
+import java.util.concurrent.atomic.AtomicLong;
+import org.glovearm.protocol.net.NetProtocolException;
+import org.glovearm.protocol.net.Role;
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
+
+/**
+ * The connect-serve-back-off loop shared by {@link ServerLink} and {@link ServerFeed}: opens a
+ * greeted connection, hands it to the session body until it ends, then waits a back-off that
+ * doubles from {@code minBackoffMs} to {@code maxBackoffMs} and resets after a good session.
+ */
+final class Reconnector {
+    /** Serves one greeted connection until it ends; returns normally or by an I/O error. */
+    interface Body {
+        void serve(ServerConnection connection) throws IOException;
+    }
+
+    private static final Logger LOG = LoggerFactory.getLogger(Reconnector.class);
+
+    private final ServerEndpoint endpoint;
+    private final Role role;
+    private final ClientTiming timing;
+    private final AtomicLong sessions = new AtomicLong();
+    private final AtomicLong timeouts = new AtomicLong();
+    private volatile ServerConnection current;
+    private volatile boolean closed;
+    private volatile String follow;
+
+    Reconnector(ServerEndpoint endpoint, Role role, String follow, ClientTiming timing) {
+        this.endpoint = endpoint;
+        this.role = role;
+        this.follow = follow;
+        this.timing = timing;
+    }
+
+    /** Runs until {@link #close}; called on the client's own named thread. */
+    void run(Body body) {
+        long backoffMs = timing.minBackoffMs();
+        while (!closed) {
+            try (ServerConnection c = ServerConnection.open(endpoint, role, follow, timing.connectTimeoutMs())) {
+                current = c;
+                sessions.incrementAndGet();
+                backoffMs = timing.minBackoffMs();
+                body.serve(c);
+            } catch (SocketTimeoutException e) {
+                timeouts.incrementAndGet();
+                LOG.debug("{}: {}", endpoint, e.toString());
+            } catch (IOException e) {
+                LOG.debug("{}: {}", endpoint, e.toString());
+            } catch (NetProtocolException e) {
+                LOG.warn("{}: {}", endpoint, e.getMessage());
+            } finally {
+                current = null;
+            }
+            if (closed || !sleep(backoffMs)) {
+                return;
+            }
+            backoffMs = Math.min(timing.maxBackoffMs(), backoffMs * 2);
+        }
+    }
+
+    /** The source to follow on the next (re)connection. */
+    void follow(String source) {
+        this.follow = source;
+    }
+
+    boolean isConnected() {
+        return current != null;
+    }
+
+    ServerConnection current() {
+        return current;
+    }
+
+    boolean closed() {
+        return closed;
+    }
+
+    /** Sessions after the first one. */
+    long reconnects() {
+        return Math.max(0, sessions.get() - 1);
+    }
+
+    long timeouts() {
+        return timeouts.get();
+    }
+
+    void close() {
+        closed = true;
+        ServerConnection c = current;
+        if (c != null) {
+            c.close();
+        }
+    }
+
+    private static boolean sleep(long ms) {
+        try {
+            Thread.sleep(ms);
+            return true;
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            return false;
+        }
+    }
+}

@@ -1,0 +1,132 @@
+package org.glovearm.client.link.server;
+
+import java.io.IOException;
+import java.net.SocketTimeoutException;
+import java.util.concurrent.atomic.AtomicLong;
+import org.glovearm.client.link.ArmLink;
+import org.glovearm.protocol.ArmCommand;
+import org.glovearm.protocol.net.ClientMessage;
+import org.glovearm.protocol.net.Role;
+import org.glovearm.protocol.net.ServerMessage;
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
+
+/**
+ * Receives routed commands from the server: as an {@code arm} that follows one source and hands
+ * every command to its {@link ArmLink} (the Pi beside the arm), or as an {@code observer} that
+ * sees every source. One thread, {@code server-feed-NAME}, reads; it pings when the server has
+ * been quiet for a ping period, treats two silent periods as a lost server, and reconnects with
+ * back-off. The listener runs on that thread and must not block: an {@link ArmLink#submit}
+ * returns at once by contract.
+ */
+public final class ServerFeed implements AutoCloseable {
+    /** Called for every routed command: who sent it (source, controller or recording) and what. */
+    public interface Listener {
+        void onCommand(String from, ArmCommand command);
+    }
+
+    private static final Logger LOG = LoggerFactory.getLogger(ServerFeed.class);
+
+    private final Reconnector reconnector;
+    private final Listener listener;
+    private final Thread thread;
+    private final AtomicLong received = new AtomicLong();
+    private final AtomicLong errors = new AtomicLong();
+
+    private ServerFeed(ServerEndpoint endpoint, Role role, String follow, Listener listener, ClientTiming timing) {
+        this.reconnector = new Reconnector(endpoint, role, follow, timing);
+        this.listener = listener;
+        this.thread = new Thread(() -> reconnector.run(this::serve), "server-feed-" + endpoint.name());
+        thread.setDaemon(true);
+        thread.start();
+    }
+
+    /** Connects as arm {@code endpoint.name()} following {@code source}; commands go to {@code arm}. */
+    public static ServerFeed arm(ServerEndpoint endpoint, String source, ArmLink arm, ClientTiming timing) {
+        return new ServerFeed(endpoint, Role.ARM, source, (from, command) -> arm.submit(command), timing);
+    }
+
+    /** Connects as an observer; every source's commands go to {@code listener}. */
+    public static ServerFeed observer(ServerEndpoint endpoint, Listener listener, ClientTiming timing) {
+        return new ServerFeed(endpoint, Role.OBSERVER, null, listener, timing);
+    }
+
+    /** An arm switches to another source now (if connected) and after every reconnect. */
+    public void follow(String source) throws IOException {
+        reconnector.follow(source);
+        ServerConnection c = reconnector.current();
+        if (c != null) {
+            c.send(new ClientMessage.Follow(source).line());
+        }
+    }
+
+    public boolean isConnected() {
+        return reconnector.isConnected();
+    }
+
+    /** Commands handed to the listener since the feed was created. */
+    public long received() {
+        return received.get();
+    }
+
+    /** {@code error:N} lines the server sent. */
+    public long errors() {
+        return errors.get();
+    }
+
+    public long reconnects() {
+        return reconnector.reconnects();
+    }
+
+    @Override
+    public void close() {
+        reconnector.close();
+        thread.interrupt();
+        try {
+            thread.join(2_000);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+    }
+
+    private void serve(ServerConnection c) throws IOException {
+        int periodMs = (int) Math.min(Integer.MAX_VALUE, c.keepAliveMs());
+        c.setReadTimeoutMs(periodMs);
+        long lastPingNanos = System.nanoTime();
+        int silentPeriods = 0;
+        while (!reconnector.closed()) {
+            ServerMessage m = null;
+            try {
+                m = c.read();
+                if (m == null) {
+                    return;
+                }
+                silentPeriods = 0;
+            } catch (SocketTimeoutException quiet) {
+                if (++silentPeriods > 2) {
+                    LOG.warn("server silent for {} ms, reconnecting", 3L * periodMs);
+                    return;
+                }
+            }
+            // The server counts only our lines as signs of life, so ping even while commands flow.
+            if (System.nanoTime() - lastPingNanos > periodMs * 1_000_000L) {
+                c.send("ping");
+                lastPingNanos = System.nanoTime();
+            }
+            if (m != null) {
+                dispatch(m);
+            }
+        }
+    }
+
+    private void dispatch(ServerMessage m) {
+        if (m instanceof ServerMessage.Deliver) {
+            ServerMessage.Deliver d = (ServerMessage.Deliver) m;
+            received.incrementAndGet();
+            listener.onCommand(d.from(), d.command());
+        } else if (m instanceof ServerMessage.Error) {
+            errors.incrementAndGet();
+            LOG.warn("server: {}", m.line());
+        }
+    }
+}

@@ -1,0 +1,392 @@
+package org.glovearm.server;
+
+import java.io.IOException;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+import java.util.concurrent.ConcurrentHashMap;
+import java.util.concurrent.CopyOnWriteArrayList;
+import java.util.function.LongSupplier;
+import org.glovearm.protocol.ArmCommand;
+import org.glovearm.protocol.ArmCommandCodec;
+import org.glovearm.protocol.net.ClientMessage;
+import org.glovearm.protocol.net.ClientStatus;
+import org.glovearm.protocol.net.NetCodec;
+import org.glovearm.protocol.net.NetError;
+import org.glovearm.protocol.net.NetProtocolException;
+import org.glovearm.protocol.net.Role;
+import org.glovearm.protocol.net.ServerMessage;
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
+
+/**
+ * The server's logic, independent of the transport: admission (version, token, name), who may
+ * do what, and routing of each source's commands to the arms that follow it and to every
+ * observer. Transports (TCP today, WebSocket next) call {@link #admit}, {@link #handle} and
+ * {@link #leave} from their reader threads; the hub never blocks on a client, it only queues into
+ * outboxes.
+ */
+final class Hub {
+    /** Something that wants every source's stream too (the MQTT bridge). */
+    interface StreamTap {
+        void onCommand(String source, ArmCommand command);
+    }
+
+    private static final Logger LOG = LoggerFactory.getLogger(Hub.class);
+
+    private final ServerConfig config;
+    private final Tokens tokens;
+    private final LongSupplier nanoClock;
+    private final RecordingStore recordings;
+    private Replayer replayer;
+    private final Map<String, Session> byName = new ConcurrentHashMap<>();
+    private final Map<String, Set<Session>> followers = new ConcurrentHashMap<>();
+    private final Set<Session> observers = ConcurrentHashMap.newKeySet();
+    /** Each connected source's last routed line, so that an arm or observer joining late is current at once. */
+    private final Map<String, String> latestBySource = new ConcurrentHashMap<>();
+    private final Map<String, RecordingStore.Recorder> recorders = new ConcurrentHashMap<>();
+    private final List<StreamTap> taps = new CopyOnWriteArrayList<>();
+
+    Hub(ServerConfig config, Tokens tokens, RecordingStore recordings) {
+        this.config = config;
+        this.tokens = tokens;
+        this.nanoClock = config.nanoClock;
+        this.recordings = recordings;
+    }
+
+    void replayer(Replayer replayer) {
+        this.replayer = replayer;
+    }
+
+    void addTap(StreamTap tap) {
+        taps.add(tap);
+    }
+
+    /**
+     * Admits a client: checks version and token, grants a role, takes the name (a new connection
+     * with the same name and role replaces a stale one), queues the welcome and only then makes
+     * the session visible to routing, so the welcome is always the first line a client reads.
+     */
+    Session admit(ClientMessage.Hello hello, Outbox outbox, Peer peer) throws NetProtocolException {
+        if (hello.version() != NetCodec.VERSION) {
+            throw new NetProtocolException(NetError.UNSUPPORTED_VERSION,
+                    "client speaks v=" + hello.version() + ", server speaks v=" + NetCodec.VERSION);
+        }
+        Role granted = grant(hello.role(), hello.token());
+        Session session = new Session(hello.name(), granted, granted == Role.ARM ? hello.follow() : null,
+                outbox, peer, new StrikeBucket(config.strikeBurst, config.strikesLeakPerSecond));
+        Session replaced;
+        synchronized (byName) {
+            Session existing = byName.get(hello.name());
+            if (existing != null && existing.role != granted) {
+                throw new NetProtocolException(NetError.NAME_IN_USE,
+                        "'" + hello.name() + "' is connected as " + existing.role.wireName());
+            }
+            session.reply(new ServerMessage.Welcome(NetCodec.VERSION, session.name, granted, config.idleTimeoutMs));
+            replaced = byName.put(session.name, session);
+            if (replaced != null) {
+                unindex(replaced);
+            }
+            index(session);
+        }
+        if (replaced != null) {
+            replaced.kick(NetError.NAME_IN_USE, "replaced by a new connection named " + session.name);
+        }
+        LOG.info("{} joined as {} from {}", session.name, granted.wireName(), peer.remoteAddress());
+        return session;
+    }
+
+    /** Handles one decoded line of an admitted client. */
+    void handle(Session s, ClientMessage message) {
+        s.countIn();
+        if (message instanceof ClientMessage.Publish) {
+            publish(s, ((ClientMessage.Publish) message).command());
+        } else if (message instanceof ClientMessage.Ping) {
+            s.reply(new ServerMessage.Pong());
+        } else if (message instanceof ClientMessage.Status) {
+            s.replyText(statusBlock());
+        } else if (message instanceof ClientMessage.Bye) {
+            s.peer.closeAfter(new ServerMessage.Ok("bye", "").line() + "\n");
+        } else if (message instanceof ClientMessage.Follow) {
+            follow(s, ((ClientMessage.Follow) message).source());
+        } else if (message instanceof ClientMessage.Send) {
+            send(s, (ClientMessage.Send) message);
+        } else if (message instanceof ClientMessage.RecordStart) {
+            recordStart(s, (ClientMessage.RecordStart) message);
+        } else if (message instanceof ClientMessage.RecordStop) {
+            recordStop(s, ((ClientMessage.RecordStop) message).source());
+        } else if (message instanceof ClientMessage.Replay) {
+            replay(s, (ClientMessage.Replay) message);
+        } else if (message instanceof ClientMessage.Recordings) {
+            listRecordings(s);
+        } else {
+            refuse(s, NetError.HANDSHAKE_REQUIRED, "already greeted");
+        }
+    }
+
+    /** Answers a bad line with its error; a client that keeps sending them is disconnected. */
+    void badLine(Session s, NetError error, String detail) {
+        if (s.strikes.strike(nanoClock.getAsLong())) {
+            s.kick(NetError.TOO_MANY_ERRORS, "too many bad lines; last: " + detail);
+        } else {
+            s.reply(new ServerMessage.Error(error, detail));
+        }
+    }
+
+    /** Forgets a session whose transport ended; a newer session of the same name stays. */
+    void leave(Session s) {
+        boolean removed;
+        synchronized (byName) {
+            removed = byName.remove(s.name, s);
+            unindex(s);
+        }
+        if (removed) {
+            if (s.role == Role.SOURCE) {
+                latestBySource.remove(s.name);
+            }
+            LOG.info("{} left", s.name);
+        }
+    }
+
+    /** Routes a command to one arm as if from {@code from}; false when no such arm is connected. */
+    boolean deliverToArm(String arm, String from, ArmCommand command) {
+        Session target = byName.get(arm);
+        if (target == null || target.role != Role.ARM) {
+            return false;
+        }
+        target.outbox.offerStream(from, deliverLine(from, command), nanoClock.getAsLong());
+        return true;
+    }
+
+    List<ClientStatus> status() {
+        List<ClientStatus> rows = new ArrayList<>();
+        for (Session s : byName.values()) {
+            rows.add(s.status());
+        }
+        rows.sort((a, b) -> a.name().compareTo(b.name()));
+        return rows;
+    }
+
+    /** Tells every client the server is going away and closes them after their last line. */
+    void shutdown() {
+        String last = new ServerMessage.Error(NetError.SHUTTING_DOWN, "server shutting down").line() + "\n";
+        for (Session s : byName.values()) {
+            s.peer.closeAfter(last);
+        }
+        for (String source : new ArrayList<>(recorders.keySet())) {
+            stopRecordingQuietly(source);
+        }
+    }
+
+    private Role grant(Role wanted, String token) throws NetProtocolException {
+        if (tokens.accepts(wanted, token)) {
+            return wanted;
+        }
+        if (config.allowAnonymousObservers) {
+            return Role.OBSERVER;
+        }
+        throw new NetProtocolException(NetError.AUTH_FAILED,
+                (token == null ? "no token" : "wrong token") + " for role " + wanted.wireName());
+    }
+
+    private void index(Session s) {
+        long now = nanoClock.getAsLong();
+        if (s.role == Role.OBSERVER) {
+            observers.add(s);
+            latestBySource.forEach((source, line) -> s.outbox.offerStream(source, line, now));
+        } else if (s.role == Role.ARM && s.follow() != null) {
+            followers.computeIfAbsent(s.follow(), k -> ConcurrentHashMap.newKeySet()).add(s);
+            String line = latestBySource.get(s.follow());
+            if (line != null) {
+                s.outbox.offerStream(s.follow(), line, now);
+            }
+        }
+    }
+
+    private void unindex(Session s) {
+        observers.remove(s);
+        String f = s.follow();
+        if (f != null) {
+            Set<Session> set = followers.get(f);
+            if (set != null) {
+                set.remove(s);
+            }
+        }
+    }
+
+    private void publish(Session s, ArmCommand command) {
+        if (s.role != Role.SOURCE) {
+            refuse(s, NetError.NOT_PERMITTED, "only a source publishes; a controller uses 'send ARM (x,y,z)'");
+            return;
+        }
+        long now = nanoClock.getAsLong();
+        String line = deliverLine(s.name, command);
+        latestBySource.put(s.name, line);
+        Set<Session> arms = followers.get(s.name);
+        if (arms != null) {
+            for (Session arm : arms) {
+                arm.outbox.offerStream(s.name, line, now);
+            }
+        }
+        for (Session o : observers) {
+            o.outbox.offerStream(s.name, line, now);
+        }
+        record(s.name, now, command);
+        for (StreamTap tap : taps) {
+            tap.onCommand(s.name, command);
+        }
+    }
+
+    private void record(String source, long now, ArmCommand command) {
+        RecordingStore.Recorder r = recorders.get(source);
+        if (r == null) {
+            return;
+        }
+        try {
+            r.append(now, command);
+        } catch (IOException e) {
+            LOG.warn("recording {} of {} stopped: {}", r.name, source, e.toString());
+            stopRecordingQuietly(source);
+        }
+    }
+
+    private void follow(Session s, String source) {
+        if (s.role != Role.ARM) {
+            refuse(s, NetError.NOT_PERMITTED, "only an arm follows a source");
+            return;
+        }
+        s.reply(new ServerMessage.Ok("follow", source));
+        synchronized (byName) {
+            unindex(s);
+            s.follow(source);
+            if (byName.get(s.name) == s) {
+                index(s);
+            }
+        }
+    }
+
+    private void send(Session s, ClientMessage.Send m) {
+        if (s.role != Role.CONTROLLER) {
+            refuse(s, NetError.NOT_PERMITTED, "only a controller commands an arm directly");
+        } else if (!deliverToArm(m.arm(), s.name, m.command())) {
+            refuse(s, NetError.UNKNOWN_TARGET, "no arm named " + m.arm() + " is connected");
+        }
+    }
+
+    private void recordStart(Session s, ClientMessage.RecordStart m) {
+        if (s.role != Role.CONTROLLER) {
+            refuse(s, NetError.NOT_PERMITTED, "only a controller records");
+            return;
+        }
+        String name = m.recording() != null ? m.recording()
+                : RecordingStore.defaultName(m.source(), config.wallClock.instant());
+        synchronized (recorders) {
+            if (recorders.containsKey(m.source())) {
+                refuse(s, NetError.RECORDING_FAILED, m.source() + " is already being recorded");
+                return;
+            }
+            try {
+                recorders.put(m.source(), recordings.create(name, m.source()));
+            } catch (IOException e) {
+                refuse(s, NetError.RECORDING_FAILED, "cannot create " + name + ": " + e.getClass().getSimpleName());
+                return;
+            }
+        }
+        s.reply(new ServerMessage.Ok("record", name));
+    }
+
+    private void recordStop(Session s, String source) {
+        if (s.role != Role.CONTROLLER) {
+            refuse(s, NetError.NOT_PERMITTED, "only a controller records");
+            return;
+        }
+        RecordingStore.Recorder r = recorders.get(source);
+        if (r == null) {
+            refuse(s, NetError.UNKNOWN_TARGET, source + " is not being recorded");
+            return;
+        }
+        long lines = r.lines();
+        stopRecordingQuietly(source);
+        s.reply(new ServerMessage.Ok("record-stop", r.name + " lines=" + lines));
+    }
+
+    private void stopRecordingQuietly(String source) {
+        RecordingStore.Recorder r = recorders.remove(source);
+        if (r != null) {
+            try {
+                r.close();
+            } catch (IOException e) {
+                LOG.warn("closing recording {}: {}", r.name, e.toString());
+            }
+        }
+    }
+
+    private void replay(Session s, ClientMessage.Replay m) {
+        if (s.role != Role.CONTROLLER) {
+            refuse(s, NetError.NOT_PERMITTED, "only a controller replays");
+            return;
+        }
+        Session arm = byName.get(m.arm());
+        if (arm == null || arm.role != Role.ARM) {
+            refuse(s, NetError.UNKNOWN_TARGET, "no arm named " + m.arm() + " is connected");
+            return;
+        }
+        RecordingStore.Recording rec;
+        try {
+            rec = recordings.read(m.recording());
+        } catch (IOException e) {
+            refuse(s, NetError.UNKNOWN_TARGET, e.getMessage());
+            return;
+        }
+        replayer.start(rec, m.arm());
+        s.reply(new ServerMessage.Ok("replay", rec.name() + " " + m.arm() + " lines=" + rec.steps().size()
+                + " duration_ms=" + rec.durationMs()));
+    }
+
+    private void listRecordings(Session s) {
+        if (s.role == Role.SOURCE || s.role == Role.ARM) {
+            refuse(s, NetError.NOT_PERMITTED, "recordings are listed to observers and controllers");
+            return;
+        }
+        StringBuilder block = new StringBuilder();
+        int count = 0;
+        try {
+            for (String name : recordings.names()) {
+                try {
+                    RecordingStore.Recording r = recordings.read(name);
+                    block.append(new ServerMessage.RecordingEntry(name, r.steps().size(), r.durationMs()).line()).append('\n');
+                    count++;
+                } catch (IOException unreadable) {
+                    LOG.warn("skipping unreadable recording: {}", unreadable.getMessage());
+                }
+            }
+        } catch (IOException e) {
+            refuse(s, NetError.RECORDING_FAILED, "cannot list recordings: " + e.getClass().getSimpleName());
+            return;
+        }
+        s.replyText(block(new ServerMessage.Begin("recordings", count), block, new ServerMessage.End("recordings")));
+    }
+
+    private String statusBlock() {
+        List<ClientStatus> rows = status();
+        StringBuilder body = new StringBuilder();
+        for (ClientStatus row : rows) {
+            body.append(new ServerMessage.ClientEntry(row).line()).append('\n');
+        }
+        return block(new ServerMessage.Begin("status", rows.size()), body, new ServerMessage.End("status"));
+    }
+
+    /** A list is queued as one reply so that no stream line lands inside it. */
+    private static String block(ServerMessage.Begin begin, StringBuilder body, ServerMessage.End end) {
+        return begin.line() + "\n" + body + end.line();
+    }
+
+    private static void refuse(Session s, NetError error, String detail) {
+        s.reply(new ServerMessage.Error(error, detail));
+    }
+
+    private static String deliverLine(String from, ArmCommand command) {
+        return "cmd " + from + " " + ArmCommandCodec.format(command) + "\n";
+    }
+}

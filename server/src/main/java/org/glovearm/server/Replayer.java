@@ -1,0 +1,100 @@
+package org.glovearm.server;
+
+import java.util.Map;
+import java.util.concurrent.ConcurrentHashMap;
+import java.util.concurrent.Future;
+import java.util.concurrent.RejectedExecutionException;
+import java.util.concurrent.ScheduledExecutorService;
+import java.util.concurrent.TimeUnit;
+import java.util.function.LongSupplier;
+import org.glovearm.protocol.ArmCommand;
+
+/**
+ * Plays recordings to arms at their original timing. Each step is scheduled against the replay's
+ * start time, not the previous step, so scheduling delays do not add up over a long recording.
+ * One replay per arm: a new one cancels the running one.
+ */
+final class Replayer {
+    /** Where a replayed command goes; false when the arm is not connected (the step is skipped). */
+    interface Target {
+        boolean deliver(String arm, String from, ArmCommand command);
+    }
+
+    /** One replay in progress; steps run on the scheduler's thread only. */
+    private final class Run {
+        final RecordingStore.Recording recording;
+        final String arm;
+        final long startNanos;
+        volatile boolean cancelled;
+        volatile Future<?> next;
+
+        Run(RecordingStore.Recording recording, String arm, long startNanos) {
+            this.recording = recording;
+            this.arm = arm;
+            this.startNanos = startNanos;
+        }
+
+        void schedule(int index) {
+            long dueNanos = startNanos + TimeUnit.MILLISECONDS.toNanos(recording.steps().get(index).offsetMs());
+            long delayNanos = Math.max(0, dueNanos - nanoClock.getAsLong());
+            try {
+                next = scheduler.schedule(() -> step(index), delayNanos, TimeUnit.NANOSECONDS);
+            } catch (RejectedExecutionException shuttingDown) {
+                running.remove(arm, this);
+            }
+        }
+
+        void step(int index) {
+            if (cancelled) {
+                return;
+            }
+            target.deliver(arm, recording.name(), recording.steps().get(index).command());
+            if (index + 1 < recording.steps().size()) {
+                schedule(index + 1);
+            } else {
+                running.remove(arm, this);
+            }
+        }
+
+        void cancel() {
+            cancelled = true;
+            Future<?> f = next;
+            if (f != null) {
+                f.cancel(false);
+            }
+        }
+    }
+
+    private final ScheduledExecutorService scheduler;
+    private final LongSupplier nanoClock;
+    private final Target target;
+    private final Map<String, Run> running = new ConcurrentHashMap<>();
+
+    Replayer(ScheduledExecutorService scheduler, LongSupplier nanoClock, Target target) {
+        this.scheduler = scheduler;
+        this.nanoClock = nanoClock;
+        this.target = target;
+    }
+
+    /** Starts playing {@code recording} to {@code arm}; an empty recording plays nothing. */
+    void start(RecordingStore.Recording recording, String arm) {
+        if (recording.steps().isEmpty()) {
+            return;
+        }
+        Run run = new Run(recording, arm, nanoClock.getAsLong());
+        Run previous = running.put(arm, run);
+        if (previous != null) {
+            previous.cancel();
+        }
+        run.schedule(0);
+    }
+
+    boolean isReplaying(String arm) {
+        return running.containsKey(arm);
+    }
+
+    void cancelAll() {
+        running.values().forEach(Run::cancel);
+        running.clear();
+    }
+}

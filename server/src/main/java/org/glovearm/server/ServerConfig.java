@@ -1,0 +1,177 @@
+package org.glovearm.server;
+
+import java.io.PrintStream;
+import java.net.InetAddress;
+import java.nio.file.Path;
+import java.time.Clock;
+import java.util.Objects;
+import java.util.function.LongSupplier;
+
+/**
+ * Everything {@link GloveServer#start} needs. Built with {@link #builder}; every value has a
+ * default fit for a LAN with a few gloves and arms and a thousand observers. The clocks are
+ * injected so that tests and replays need not read the wall clock.
+ */
+public final class ServerConfig {
+    /** The port {@link ServerMain} binds when none is given. */
+    public static final int DEFAULT_PORT = 7077;
+
+    final InetAddress bindAddress;
+    final int port;
+    final Path dataDir;
+    final Tokens tokens;
+    final boolean allowAnonymousObservers;
+    final int maxConnections;
+    final long idleTimeoutMs;
+    final long handshakeTimeoutMs;
+    final int replyQueueCapacity;
+    final int strikeBurst;
+    final double strikesLeakPerSecond;
+    final long closeGraceMs;
+    final TlsConfig tls;
+    final LongSupplier nanoClock;
+    final Clock wallClock;
+    final PrintStream announce;
+
+    private ServerConfig(Builder b) {
+        bindAddress = b.bindAddress;
+        port = b.port;
+        dataDir = b.dataDir;
+        tokens = b.tokens;
+        allowAnonymousObservers = b.allowAnonymousObservers;
+        maxConnections = b.maxConnections;
+        idleTimeoutMs = b.idleTimeoutMs;
+        handshakeTimeoutMs = b.handshakeTimeoutMs;
+        replyQueueCapacity = b.replyQueueCapacity;
+        strikeBurst = b.strikeBurst;
+        strikesLeakPerSecond = b.strikesLeakPerSecond;
+        closeGraceMs = b.closeGraceMs;
+        tls = b.tls;
+        nanoClock = b.nanoClock;
+        wallClock = b.wallClock;
+        announce = b.announce;
+    }
+
+    /** A builder bound to 127.0.0.1 on an ephemeral port, keeping tokens and recordings in {@code dataDir}. */
+    public static Builder builder(Path dataDir) {
+        return new Builder(dataDir);
+    }
+
+    public Path dataDir() {
+        return dataDir;
+    }
+
+    /** Builds a {@link ServerConfig}; setters return the builder. */
+    public static final class Builder {
+        private InetAddress bindAddress = InetAddress.getLoopbackAddress();
+        private int port;
+        private final Path dataDir;
+        private Tokens tokens;
+        private boolean allowAnonymousObservers;
+        private int maxConnections = 1100;
+        private long idleTimeoutMs = 60_000;
+        private long handshakeTimeoutMs = 5_000;
+        private int replyQueueCapacity = 64;
+        private int strikeBurst = 10;
+        private double strikesLeakPerSecond = 1.0;
+        private long closeGraceMs = 2_000;
+        private TlsConfig tls;
+        private LongSupplier nanoClock = System::nanoTime;
+        private Clock wallClock = Clock.systemUTC();
+        private PrintStream announce = System.out;
+
+        private Builder(Path dataDir) {
+            this.dataDir = Objects.requireNonNull(dataDir, "dataDir");
+        }
+
+        public Builder bindAddress(InetAddress address) {
+            this.bindAddress = Objects.requireNonNull(address);
+            return this;
+        }
+
+        /** 0 picks a free port; {@link GloveServer#port()} tells which. */
+        public Builder port(int port) {
+            if (port < 0 || port > 65535) {
+                throw new IllegalArgumentException("port " + port + " outside 0..65535");
+            }
+            this.port = port;
+            return this;
+        }
+
+        /** Uses these tokens instead of the data directory's token file (tests, demo). */
+        public Builder tokens(Tokens tokens) {
+            this.tokens = tokens;
+            return this;
+        }
+
+        /** Admits a client without a valid token as a read-only observer instead of refusing it. */
+        public Builder allowAnonymousObservers(boolean allow) {
+            this.allowAnonymousObservers = allow;
+            return this;
+        }
+
+        public Builder maxConnections(int max) {
+            this.maxConnections = (int) positive(max, "maxConnections");
+            return this;
+        }
+
+        /** A client that completes no line for this long is disconnected; clients ping within it. */
+        public Builder idleTimeoutMs(long ms) {
+            this.idleTimeoutMs = positive(ms, "idleTimeoutMs");
+            return this;
+        }
+
+        /** Time a new connection has to complete its hello line. */
+        public Builder handshakeTimeoutMs(long ms) {
+            this.handshakeTimeoutMs = positive(ms, "handshakeTimeoutMs");
+            return this;
+        }
+
+        /** Replies (not stream lines) queued for a client before it counts as not reading. */
+        public Builder replyQueueCapacity(int capacity) {
+            this.replyQueueCapacity = (int) positive(capacity, "replyQueueCapacity");
+            return this;
+        }
+
+        /** Bad lines tolerated in a burst, and how many per second are forgiven. */
+        public Builder strikes(int burst, double leakPerSecond) {
+            this.strikeBurst = (int) positive(burst, "burst");
+            this.strikesLeakPerSecond = leakPerSecond;
+            return this;
+        }
+
+        /** How long a kicked client's last line may take to drain before the socket is cut. */
+        public Builder closeGraceMs(long ms) {
+            this.closeGraceMs = positive(ms, "closeGraceMs");
+            return this;
+        }
+
+        public Builder tls(TlsConfig tls) {
+            this.tls = tls;
+            return this;
+        }
+
+        public Builder clocks(LongSupplier nanoClock, Clock wallClock) {
+            this.nanoClock = Objects.requireNonNull(nanoClock);
+            this.wallClock = Objects.requireNonNull(wallClock);
+            return this;
+        }
+
+        /** Where newly generated tokens are printed, once. */
+        public Builder announce(PrintStream out) {
+            this.announce = Objects.requireNonNull(out);
+            return this;
+        }
+
+        public ServerConfig build() {
+            return new ServerConfig(this);
+        }
+
+        private static long positive(long v, String what) {
+            if (v <= 0) {
+                throw new IllegalArgumentException(what + " must be positive: " + v);
+            }
+            return v;
+        }
+    }
+}

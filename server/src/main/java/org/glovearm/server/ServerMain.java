@@ -1,0 +1,72 @@
+package org.glovearm.server;
+
+import java.net.InetAddress;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.concurrent.Callable;
+import java.util.concurrent.CountDownLatch;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+
+/** {@code java -cp ... org.glovearm.server.ServerMain --port N --data-dir D}: runs until Ctrl-C. */
+@Command(name = "glovearm-server", mixinStandardHelpOptions = true, version = "glovearm server 0.1.0",
+        description = "Routes glove sources to arms and observers over TCP (docs/protocol.md).")
+public final class ServerMain implements Callable<Integer> {
+    @Option(names = "--bind", description = "Address to listen on (default ${DEFAULT-VALUE}).", defaultValue = "0.0.0.0")
+    private String bind;
+
+    @Option(names = "--port", description = "TCP port, 0 for any free one (default ${DEFAULT-VALUE}).",
+            defaultValue = "" + ServerConfig.DEFAULT_PORT)
+    private int port;
+
+    @Option(names = "--data-dir", required = true, description = "Holds tokens.properties and recordings/.")
+    private Path dataDir;
+
+    @Option(names = "--allow-anonymous-observers",
+            description = "Admit clients without a valid token as read-only observers.")
+    private boolean anonymousObservers;
+
+    @Option(names = "--max-connections", defaultValue = "1100", description = "Connection cap (default ${DEFAULT-VALUE}).")
+    private int maxConnections;
+
+    @Option(names = "--idle-timeout-ms", defaultValue = "60000",
+            description = "Disconnect clients silent this long (default ${DEFAULT-VALUE}).")
+    private long idleTimeoutMs;
+
+    @Option(names = "--tls-keystore", description = "PKCS#12 key store: serve TLS instead of plain TCP.")
+    private Path tlsKeyStore;
+
+    @Option(names = "--tls-password-file", description = "File whose first line is the key store password.")
+    private Path tlsPasswordFile;
+
+    @Override
+    public Integer call() throws Exception {
+        ServerConfig.Builder b = ServerConfig.builder(dataDir)
+                .bindAddress(InetAddress.getByName(bind))
+                .port(port)
+                .allowAnonymousObservers(anonymousObservers)
+                .maxConnections(maxConnections)
+                .idleTimeoutMs(idleTimeoutMs);
+        if (tlsKeyStore != null) {
+            if (tlsPasswordFile == null) {
+                throw new CommandLine.ParameterException(new CommandLine(this), "--tls-keystore needs --tls-password-file");
+            }
+            String password = Files.readAllLines(tlsPasswordFile).get(0).trim();
+            b.tls(new TlsConfig(tlsKeyStore, password.toCharArray()));
+        }
+        CountDownLatch stopped = new CountDownLatch(1);
+        GloveServer server = GloveServer.start(b.build());
+        Runtime.getRuntime().addShutdownHook(new Thread(() -> {
+            server.close();
+            stopped.countDown();
+        }, "glovearm-shutdown"));
+        System.out.println("glovearm server on port " + server.port() + ", data in " + dataDir);
+        stopped.await();
+        return 0;
+    }
+
+    public static void main(String[] args) {
+        System.exit(new CommandLine(new ServerMain()).execute(args));
+    }
+}

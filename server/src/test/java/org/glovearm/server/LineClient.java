@@ -1,0 +1,80 @@
+package org.glovearm.server;
+
+import java.io.BufferedReader;
+import java.io.IOException;
+import java.io.InputStreamReader;
+import java.io.OutputStream;
+import java.net.InetAddress;
+import java.net.Socket;
+import java.net.SocketTimeoutException;
+import java.nio.charset.StandardCharsets;
+import org.glovearm.protocol.net.Role;
+
+/** A raw line client for tests: writes what it is told, reads lines with a bounded wait. */
+final class LineClient implements AutoCloseable {
+    static final int READ_TIMEOUT_MS = 5_000;
+    final Socket socket;
+    private final BufferedReader in;
+    private final OutputStream out;
+
+    LineClient(int port) throws IOException {
+        socket = new Socket(InetAddress.getLoopbackAddress(), port);
+        socket.setTcpNoDelay(true);
+        socket.setSoTimeout(READ_TIMEOUT_MS);
+        in = new BufferedReader(new InputStreamReader(socket.getInputStream(), StandardCharsets.ISO_8859_1));
+        out = socket.getOutputStream();
+    }
+
+    /** Connects and completes a hello; fails unless the server welcomes it. */
+    static LineClient hello(GloveServer server, Role role, String name, String follow) throws IOException {
+        LineClient c = new LineClient(server.port());
+        c.send("hello v=1 role=" + role.wireName() + " name=" + name + " token=" + server.tokens().of(role)
+                + (follow == null ? "" : " follow=" + follow));
+        String welcome = c.read();
+        if (welcome == null || !welcome.startsWith("welcome v=1 name=" + name + " role=" + role.wireName())) {
+            c.close();
+            throw new IOException("not welcomed: " + welcome);
+        }
+        return c;
+    }
+
+    void send(String line) throws IOException {
+        sendRaw((line + "\n").getBytes(StandardCharsets.ISO_8859_1));
+    }
+
+    void sendRaw(byte[] bytes) throws IOException {
+        out.write(bytes);
+        out.flush();
+    }
+
+    /** The next line, or null at end of stream; throws when nothing comes within the timeout. */
+    String read() throws IOException {
+        return in.readLine();
+    }
+
+    /** The next line, or null if the stream ended or nothing arrived in {@code ms}. */
+    String poll(int ms) throws IOException {
+        socket.setSoTimeout(ms);
+        try {
+            return in.readLine();
+        } catch (SocketTimeoutException e) {
+            return null;
+        } finally {
+            socket.setSoTimeout(READ_TIMEOUT_MS);
+        }
+    }
+
+    /** Reads until end of stream (bounded by the read timeout); the last line seen, or null. */
+    String readUntilClosed() throws IOException {
+        String last = null;
+        for (String line = in.readLine(); line != null; line = in.readLine()) {
+            last = line;
+        }
+        return last;
+    }
+
+    @Override
+    public void close() throws IOException {
+        socket.close();
+    }
+}
