@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The main job on embedded defaults, with no hardware: a simulated arm behind a pseudo-terminal,
-# and the client replaying a bundled glove video into it. Prints the (x,y,z) stream, a summary,
+# The main job on embedded defaults, with no hardware: the server on loopback, a simulated arm
+# behind a pseudo-terminal, and the client replaying a bundled glove video into both. Prints the (x,y,z) stream, a summary,
 # and writes the paper's Fig. 2 and Fig. 3 for one frame into build/demo/.
 # Environment: DEMO_VIDEO (a video under test-videos/), DEMO_FRAME (frame for the figures).
 set -euo pipefail
@@ -31,9 +31,23 @@ arm_pid=$!
 pids+=($arm_pid)
 sleep 0.5
 
-# 3. The client replays the video at its own frame rate into the arm.
+# 3. The server on loopback, any free port; it generates its role tokens on first start.
+java -jar server/target/server-0.1.0-SNAPSHOT.jar --bind 127.0.0.1 --port 0 --data-dir "$run/server" \
+  >"$run/server.log" 2>&1 &
+pids+=($!)
+port=""
+for _ in $(seq 200); do
+  port=$(sed -n 's/^glovearm server on port \([0-9]*\),.*/\1/p' "$run/server.log")
+  [ -n "$port" ] && break
+  sleep 0.05
+done
+[ -n "$port" ] || { echo "demo: the server did not start" >&2; cat "$run/server.log" >&2; exit 1; }
+token=$(sed -n 's/^source=//p' "$run/server/tokens.properties")
+echo "demo: server on 127.0.0.1:$port, simulated arm on $run/arm"
+
+# 4. The client replays the video at its own frame rate into the arm and the server.
 java -Djava.library.path=/usr/lib/jni -jar client/target/client-0.1.0-SNAPSHOT.jar \
-  --video "$video" --serial "$run/client" \
+  --video "$video" --serial "$run/client" --server "127.0.0.1:$port" --name glove --token "$token" \
   --trace "$out/trace.csv" --figures "$out" --figure-frame "$frame"
 
 kill "$arm_pid" 2>/dev/null || true

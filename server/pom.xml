@@ -11,6 +11,9 @@
   <artifactId>server</artifactId>
   <name>glovearm server</name>
   <description>The PC server: many clients, roles, routing, recording, the web app.</description>
+  <properties>
+    <glovearm.main.class>org.glovearm.server.ServerMain</glovearm.main.class>
+  </properties>
   <dependencies>
     <dependency><groupId>org.glovearm</groupId><artifactId>common-protocol</artifactId></dependency>
     <dependency><groupId>org.slf4j</groupId><artifactId>slf4j-api</artifactId></dependency>
@@ -48,6 +51,8 @@
           </execution>
         </executions>
       </plugin>
+      <plugin><groupId>org.apache.maven.plugins</groupId><artifactId>maven-jar-plugin</artifactId></plugin>
+      <plugin><groupId>org.apache.maven.plugins</groupId><artifactId>maven-dependency-plugin</artifactId></plugin>
     </plugins>
   </build>
 </project>

@@ -13,6 +13,7 @@ import org.glovearm.client.control.LinearArmController;
 import org.glovearm.client.link.ArmLink;
 import org.glovearm.client.link.LinkStats;
 import org.glovearm.client.link.SerialArmLink;
+import org.glovearm.client.link.server.ServerLink;
 import org.glovearm.client.vision.HandDetector;
 import org.glovearm.client.vision.OpenCv;
 import org.glovearm.client.vision.PaperDetector;
@@ -39,6 +40,15 @@ public final class ClientMain implements Callable<Integer> {
     @Option(names = "--baud", defaultValue = "9600", description = "Serial speed, bps (default: ${DEFAULT-VALUE}).")
     int baud;
 
+    @Option(names = "--server", description = "The glovearm server, HOST:PORT, to publish the commands to.")
+    String server;
+
+    @Option(names = "--name", defaultValue = "glove", description = "This client's name on the server (default: ${DEFAULT-VALUE}).")
+    String name;
+
+    @Option(names = "--token", description = "The server's source token (printed once by the server at first start).")
+    String token;
+
     @Option(names = "--trace", description = "Write one CSV row per frame to this file.")
     Path trace;
 
@@ -62,6 +72,14 @@ public final class ClientMain implements Callable<Integer> {
         OpenCv.load();
         if (serialPath != null) {
             links.put("serial " + serialPath, SerialArmLink.open(serialPath, baud));
+        }
+        if (server != null) {
+            int colon = server.lastIndexOf(':');
+            if (colon < 1) {
+                throw new CommandLine.ParameterException(new CommandLine(this), "--server wants HOST:PORT, got " + server);
+            }
+            links.put("server " + server, ServerLink.connect(server.substring(0, colon),
+                    Integer.parseInt(server.substring(colon + 1)), name, token));
         }
         RunSummary summary = new RunSummary();
         try (FrameSource source = new VideoFileSource(video);
@@ -100,7 +118,7 @@ public final class ClientMain implements Callable<Integer> {
         long deadlineNs = System.nanoTime() + 2_000_000_000L;
         for (Map.Entry<String, ArmLink> e : links.entrySet()) {
             ArmLink link = e.getValue();
-            while (System.nanoTime() < deadlineNs && !settled(link.stats())) {
+            while (System.nanoTime() < deadlineNs && !link.isIdle()) {
                 Thread.sleep(10);
             }
             link.close();
@@ -111,9 +129,5 @@ public final class ClientMain implements Callable<Integer> {
         }
     }
 
-    private static boolean settled(LinkStats s) {
-        return s.sent() + s.superseded() == s.submitted()
-                && s.acknowledged() + s.rejected() + s.timeouts() == s.sent();
-    }
 
 }

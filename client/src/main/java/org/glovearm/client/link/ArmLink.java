@@ -11,6 +11,12 @@ public interface ArmLink extends AutoCloseable {
     /** Hands over the newest command; never blocks on I/O. */
     void submit(ArmCommand command);
 
+    /**
+     * True when the link holds no command: none waits to be sent and none awaits its reply. A
+     * caller that is about to stop waits for this so the last command is not lost.
+     */
+    boolean isIdle();
+
     /** Counters since the link was created. */
     LinkStats stats();
 

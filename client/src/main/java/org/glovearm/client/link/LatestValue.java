@@ -26,6 +26,16 @@ public final class LatestValue<T> {
         }
     }
 
+    /** True when no value waits to be taken. */
+    public boolean isEmpty() {
+        lock.lock();
+        try {
+            return value == null;
+        } finally {
+            lock.unlock();
+        }
+    }
+
     /** Takes the value, waiting at most {@code timeoutMs}; null when none came. */
     public T take(long timeoutMs) throws InterruptedException {
         lock.lock();

@@ -42,6 +42,7 @@ public final class SerialArmLink implements ArmLink {
     private final Thread ioThread;
     private volatile boolean closed;
     private volatile DeviceConnection connection;
+    private volatile boolean awaitingReply;
 
     private final AtomicLong submitted = new AtomicLong();
     private final AtomicLong sent = new AtomicLong();
@@ -70,6 +71,11 @@ public final class SerialArmLink implements ArmLink {
         if (pending.put(command)) {
             superseded.incrementAndGet();
         }
+    }
+
+    @Override
+    public boolean isIdle() {
+        return pending.isEmpty() && !awaitingReply;
     }
 
     @Override
@@ -137,10 +143,15 @@ public final class SerialArmLink implements ArmLink {
             if (command == null) {
                 continue;
             }
-            c.output().write(ArmCommandCodec.encodeLine(command));
-            c.output().flush();
-            sent.incrementAndGet();
-            awaitReply(command);
+            awaitingReply = true;
+            try {
+                c.output().write(ArmCommandCodec.encodeLine(command));
+                c.output().flush();
+                sent.incrementAndGet();
+                awaitReply(command);
+            } finally {
+                awaitingReply = false;
+            }
         }
     }
 

@@ -3,6 +3,10 @@ package org.glovearm.client.app;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.io.OutputStream;
+import java.io.PrintStream;
+import java.nio.file.Path;
+import java.security.SecureRandom;
 import java.util.ArrayList;
 import java.util.List;
 import org.glovearm.client.TestVideos;
@@ -12,19 +16,30 @@ import org.glovearm.client.link.ArmLink;
 import org.glovearm.client.link.LinkStats;
 import org.glovearm.client.link.SerialArmLink;
 import org.glovearm.client.link.SimulatedArmTwin;
+import org.glovearm.client.link.server.ClientTiming;
+import org.glovearm.client.link.server.ServerEndpoint;
+import org.glovearm.client.link.server.ServerFeed;
+import org.glovearm.client.link.server.ServerLink;
 import org.glovearm.client.vision.OpenCv;
 import org.glovearm.client.vision.PaperDetector;
 import org.glovearm.protocol.ArmCommand;
+import org.glovearm.protocol.net.Role;
+import org.glovearm.server.GloveServer;
+import org.glovearm.server.ServerConfig;
+import org.glovearm.server.Tokens;
 import org.glovearm.sim.arm.SimulatedArm;
 import org.glovearm.sim.video.FrameTruth;
 import org.glovearm.sim.video.TruthCsv;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
 
 /**
  * The whole chain on a committed video: frames are decoded, the glove found, angles computed and
- * sent over the serial link's protocol to the simulated arm. The angles the arm receives must be
- * those the ground truth implies, frame by frame.
+ * sent two ways, as in the paper: over the serial protocol to the local arm, and through the real
+ * server (in-process, on loopback) to a remote arm that follows this glove and drives its own
+ * simulated board. The angles both arms receive must be those the ground truth implies, frame by
+ * frame.
  */
 class EndToEndReplayTest {
     /**
@@ -36,6 +51,9 @@ class EndToEndReplayTest {
     private static final int TOLERANCE_Z_DEG = 3;
     private static final String VIDEO = "circle_640x480_ambient";
 
+    @TempDir
+    Path dir;
+
     @BeforeAll
     static void loadOpenCv() {
         OpenCv.load();
@@ -46,11 +64,23 @@ class EndToEndReplayTest {
         List<FrameTruth> truth = TruthCsv.read(TestVideos.truth(VIDEO));
         LinearArmController controller = new LinearArmController(LinearArmController.DEFAULT_DEG_PER_NORM);
         SimulatedArmTwin device = new SimulatedArmTwin();
+        SimulatedArmTwin remoteDevice = new SimulatedArmTwin();
+        Tokens tokens = Tokens.generate(new SecureRandom());
         List<ArmCommand> expected = new ArrayList<>();
-        try (VideoFileSource source = new VideoFileSource(TestVideos.video(VIDEO));
+        SerialArmLink.Timing timing = new SerialArmLink.Timing(1_000, 10, 100);
+        ClientTiming netTiming = new ClientTiming(2_000, 20, 200);
+        try (GloveServer server = GloveServer.start(ServerConfig.builder(dir).port(0).tokens(tokens)
+                     .announce(new PrintStream(OutputStream.nullOutputStream())).build());
+             SerialArmLink remoteSerial = new SerialArmLink(remoteDevice, timing);
+             ServerFeed remoteArm = ServerFeed.arm(ServerEndpoint.plain("127.0.0.1", server.port(), "arm-2",
+                     tokens.of(Role.ARM)), "glove-1", remoteSerial, netTiming);
+             VideoFileSource source = new VideoFileSource(TestVideos.video(VIDEO));
              PaperDetector detector = new PaperDetector();
-             SerialArmLink serial = new SerialArmLink(device, new SerialArmLink.Timing(1_000, 10, 100))) {
-            List<ArmLink> links = List.of(serial);
+             SerialArmLink serial = new SerialArmLink(device, timing);
+             ServerLink toServer = new ServerLink(ServerEndpoint.plain("127.0.0.1", server.port(), "glove-1",
+                     tokens.of(Role.SOURCE)), netTiming)) {
+            awaitConnected(toServer, remoteArm);
+            List<ArmLink> links = List.of(serial, toServer);
             ClientPipeline pipeline = new ClientPipeline(detector, controller, links);
             double h = source.heightPx();
             long frames = VideoReplay.run(source, pipeline, false, (gray, r) -> {
@@ -61,10 +91,15 @@ class EndToEndReplayTest {
                 // One command per frame reaches the arm: wait for each to be answered before the
                 // next frame, so latest-value-wins never drops one and frames pair up with commands.
                 awaitSettled(serial, r.frame() + 1);
+                awaitSettled(remoteSerial, r.frame() + 1);
             });
             assertEquals(truth.size(), frames);
         }
-        SimulatedArm arm = device.arm();
+        assertMatchesTruth(expected, device.arm());
+        assertMatchesTruth(expected, remoteDevice.arm());
+    }
+
+    private static void assertMatchesTruth(List<ArmCommand> expected, SimulatedArm arm) {
         List<SimulatedArm.Received> received = arm.received();
         assertEquals(expected.size(), received.size(), "one command per frame");
         assertEquals(0, arm.errors());
@@ -82,6 +117,17 @@ class EndToEndReplayTest {
         int minX = received.stream().mapToInt(r -> r.command().xDeg()).min().orElseThrow();
         int maxX = received.stream().mapToInt(r -> r.command().xDeg()).max().orElseThrow();
         assertTrue(maxX - minX > 40, "base swept only " + (maxX - minX) + " deg");
+    }
+
+    /** Both ends are greeted by the server before the first frame, so no command goes to nobody. */
+    private static void awaitConnected(ServerLink source, ServerFeed arm) throws InterruptedException {
+        long deadline = System.nanoTime() + 10_000_000_000L;
+        while (!(source.isConnected() && arm.isConnected())) {
+            if (System.nanoTime() > deadline) {
+                throw new AssertionError("client and arm did not connect to the server");
+            }
+            Thread.sleep(5);
+        }
     }
 
     private static void awaitSettled(ArmLink link, long commands) throws java.io.IOException {

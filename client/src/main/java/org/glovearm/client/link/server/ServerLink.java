@@ -54,6 +54,12 @@ public final class ServerLink implements ArmLink {
         }
     }
 
+    /** Idle once the newest command has been written to the server (it sends no replies to them). */
+    @Override
+    public boolean isIdle() {
+        return pending.isEmpty();
+    }
+
     @Override
     public LinkStats stats() {
         return new LinkStats(submitted.get(), sent.get(), 0, rejected.get(), superseded.get(),

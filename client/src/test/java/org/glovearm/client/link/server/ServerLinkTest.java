@@ -43,6 +43,11 @@ class ServerLinkTest {
         }
 
         @Override
+        public boolean isIdle() {
+            return true; // takes each command synchronously in submit
+        }
+
+        @Override
         public LinkStats stats() {
             return new LinkStats(got.size(), got.size(), 0, 0, 0, 0, 0);
         }
