@@ -24,7 +24,7 @@ public record TlsConfig(Path keyStore, char[] password) {
             SSLContext context = SSLContext.getInstance("TLS");
             context.init(kmf.getKeyManagers(), null, null);
             return context;
-        } catch (GeneralSecurityException e) {
+        } catch (GeneralSecurityException | IOException e) {
             throw new IOException("TLS key store " + keyStore + ": " + e.getMessage(), e);
         }
     }
