@@ -42,7 +42,7 @@ public final class ClientConfig {
         d.put("serial.port", "");
         d.put("serial.baud", "9600");
         d.put("server.host", "");
-        d.put("server.port", "7878");
+        d.put("server.port", "7077");
         d.put("server.name", "glove");
         d.put("server.token", "");
         d.put("trace", "");

@@ -1,133 +1,57 @@
 package org.glovearm.client.app;
 
-import java.io.IOException;
-import java.nio.file.Path;
-import java.util.ArrayList;
-import java.util.LinkedHashMap;
-import java.util.List;
-import java.util.Map;
 import java.util.concurrent.Callable;
-import org.glovearm.client.capture.FrameSource;
-import org.glovearm.client.capture.VideoFileSource;
-import org.glovearm.client.control.LinearArmController;
-import org.glovearm.client.link.ArmLink;
-import org.glovearm.client.link.LinkStats;
-import org.glovearm.client.link.SerialArmLink;
-import org.glovearm.client.link.server.ServerLink;
-import org.glovearm.client.vision.HandDetector;
-import org.glovearm.client.vision.OpenCv;
-import org.glovearm.client.vision.PaperDetector;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
-import picocli.CommandLine.Option;
+import picocli.CommandLine.Mixin;
 
 /**
- * The glove client: frames in, {@code (x,y,z)} out to the serial arm and the server. Prints the
- * command stream as it goes and a summary at the end.
+ * The glove client's command line: {@code run} (the default: frames in, {@code (x,y,z)} out to
+ * the serial arm and the server), {@code calibrate} and {@code doctor}. Settings come from
+ * defaults, then a config file, then the options given (docs/architecture.md, "Client application").
  */
-@Command(name = "glovearm-client", mixinStandardHelpOptions = true, version = "glovearm client 0.1.0",
-        description = "Track the IR glove in a video and drive the arm with (x,y,z) commands.")
+@Command(name = "glovearm-client", mixinStandardHelpOptions = true, versionProvider = ClientMain.Version.class,
+        subcommands = {RunCommand.class, CalibrateCommand.class, DoctorCommand.class,
+            CommandLine.HelpCommand.class},
+        description = {"Track the IR glove with a camera (or in a video) and drive the arm with (x,y,z) commands.",
+            "Without a sub-command, runs `run`. Options in [brackets] name the config key they override."})
 public final class ClientMain implements Callable<Integer> {
-    @Option(names = "--video", required = true, description = "Recorded glove video to replay.")
-    Path video;
+    @Mixin
+    SourceOptions source;
 
-    @Option(names = "--fast", description = "Replay as fast as possible instead of at the video's frame rate.")
-    boolean fast;
-
-    @Option(names = "--serial", description = "Serial device of the arm's board (e.g. /dev/ttyACM0 or a pty).")
-    String serialPath;
-
-    @Option(names = "--baud", defaultValue = "9600", description = "Serial speed, bps (default: ${DEFAULT-VALUE}).")
-    int baud;
-
-    @Option(names = "--server", description = "The glovearm server, HOST:PORT, to publish the commands to.")
-    String server;
-
-    @Option(names = "--name", defaultValue = "glove", description = "This client's name on the server (default: ${DEFAULT-VALUE}).")
-    String name;
-
-    @Option(names = "--token", description = "The server's source token (printed once by the server at first start).")
-    String token;
-
-    @Option(names = "--trace", description = "Write one CSV row per frame to this file.")
-    Path trace;
-
-    @Option(names = "--figures", description = "Folder for the paper's Fig. 2 and Fig. 3 of one frame.")
-    Path figures;
-
-    @Option(names = "--figure-frame", defaultValue = "30", description = "Frame drawn in the figures (default: ${DEFAULT-VALUE}).")
-    long figureFrame;
-
-    @Option(names = "--quiet", description = "Do not print each command.")
-    boolean quiet;
-
-    private final Map<String, ArmLink> links = new LinkedHashMap<>();
+    @Mixin
+    RunOptions run;
 
     public static void main(String[] args) {
-        System.exit(new CommandLine(new ClientMain()).execute(args));
+        System.exit(commandLine().execute(args));
+    }
+
+    /** The command line with its sub-commands; errors in the settings are printed as one plain line. */
+    static CommandLine commandLine() {
+        CommandLine cl = new CommandLine(new ClientMain());
+        cl.setExecutionExceptionHandler((e, line, parsed) -> {
+            if (e instanceof IllegalArgumentException || e instanceof java.io.IOException
+                    || e instanceof IllegalStateException) {
+                line.getErr().println("glovearm-client: " + e.getMessage());
+                return 2;
+            }
+            throw e;
+        });
+        return cl;
     }
 
     @Override
-    public Integer call() throws IOException, InterruptedException {
-        OpenCv.load();
-        if (serialPath != null) {
-            links.put("serial " + serialPath, SerialArmLink.open(serialPath, baud));
-        }
-        if (server != null) {
-            int colon = server.lastIndexOf(':');
-            if (colon < 1) {
-                throw new CommandLine.ParameterException(new CommandLine(this), "--server wants HOST:PORT, got " + server);
-            }
-            links.put("server " + server, ServerLink.connect(server.substring(0, colon),
-                    Integer.parseInt(server.substring(colon + 1)), name, token));
-        }
-        RunSummary summary = new RunSummary();
-        try (FrameSource source = new VideoFileSource(video);
-             HandDetector detector = new PaperDetector();
-             FigureWriter figureWriter = new FigureWriter();
-             TraceWriter traceWriter = trace == null ? null : new TraceWriter(trace)) {
-            ClientPipeline pipeline = new ClientPipeline(detector,
-                    new LinearArmController(LinearArmController.DEFAULT_DEG_PER_NORM), new ArrayList<>(links.values()));
-            System.out.printf("client: %s, %dx%d at %.1f fps, %d frames%n", video, source.widthPx(),
-                    source.heightPx(), source.fps(), source.frameCount());
-            VideoReplay.run(source, pipeline, !fast, (gray, r) -> {
-                summary.add(r);
-                figureWriter.track(r);
-                if (traceWriter != null) {
-                    traceWriter.write(r);
-                }
-                if (figures != null && r.frame() == figureFrame) {
-                    for (Path p : figureWriter.write(figures, gray, pipeline.lastBinary(), r)) {
-                        System.out.println("client: wrote " + p);
-                    }
-                }
-                if (!quiet) {
-                    System.out.printf("frame %4d %-7s %s%n", r.frame(), r.detection().status().word(),
-                            r.command() == null ? "hold" : r.command());
-                }
-            });
-        } finally {
-            drainAndClose();
-        }
-        System.out.println("client: " + summary);
-        return 0;
+    public Integer call() throws Exception {
+        return new ClientRun(run.apply(source.resolve()), run, System.out, System.err).execute();
     }
 
-    /** Gives each link a moment to deliver its last command, then prints its counters. */
-    private void drainAndClose() throws InterruptedException {
-        long deadlineNs = System.nanoTime() + 2_000_000_000L;
-        for (Map.Entry<String, ArmLink> e : links.entrySet()) {
-            ArmLink link = e.getValue();
-            while (System.nanoTime() < deadlineNs && !link.isIdle()) {
-                Thread.sleep(10);
-            }
-            link.close();
-            LinkStats s = link.stats();
-            System.out.printf("client: %s: submitted %d, sent %d, acknowledged %d, rejected %d, superseded %d,"
-                    + " timeouts %d, reconnects %d%n", e.getKey(), s.submitted(), s.sent(), s.acknowledged(),
-                    s.rejected(), s.superseded(), s.timeouts(), s.reconnects());
+    /** The version of the jar (its manifest), Java and OpenCV's Java API. */
+    static final class Version implements CommandLine.IVersionProvider {
+        @Override
+        public String[] getVersion() {
+            String v = ClientMain.class.getPackage().getImplementationVersion();
+            return new String[] {"glovearm client " + (v == null ? "0.1.0-SNAPSHOT" : v),
+                "Java " + System.getProperty("java.version") + " on " + System.getProperty("os.arch")};
         }
     }
-
-
 }

@@ -147,12 +147,12 @@ public final class ClientStateMachine {
         }
         detection = pipeline.detect(gray);
         if (detection.status() != TrackingStatus.OK) {
-            emit(null, FrameTiming.NOT_SUBMITTED);
+            emit(null, FrameTiming.held(readyNs));
             moveTo(ClientState.TAKE_REFERENCE, "reference needs all five LEDs, saw " + detection.leds().size());
             return;
         }
         pipeline.measure(detection, gray.rows(), tMs);
-        emit(null, FrameTiming.NOT_SUBMITTED);
+        emit(null, FrameTiming.held(readyNs));
         moveTo(ClientState.CAPTURE, String.format("reference taken at (%.1f, %.1f) px", detection.cxPx(),
                 detection.cyPx()));
     }
@@ -172,7 +172,7 @@ public final class ClientStateMachine {
     private void fuzzy() throws IOException {
         Optional<ArmCommand> next = pipeline.control(sample);
         if (next.isEmpty()) {
-            emit(null, FrameTiming.NOT_SUBMITTED);
+            emit(null, FrameTiming.held(readyNs));
             moveTo(ClientState.CAPTURE, "hold");
             return;
         }
@@ -181,8 +181,9 @@ public final class ClientStateMachine {
     }
 
     private void send() throws IOException {
+        long commandNs = clock.nowNs();
         pipeline.send(command);
-        emit(command, clock.nowNs());
+        emit(command, new FrameTiming(readyNs, commandNs, clock.nowNs()));
         moveTo(ClientState.CAPTURE, "sent");
     }
 
@@ -223,8 +224,8 @@ public final class ClientStateMachine {
         return true;
     }
 
-    private void emit(ArmCommand sent, long submittedNs) throws IOException {
-        frames.onFrame(gray, pipeline.result(tMs, detection, sent), new FrameTiming(readyNs, submittedNs));
+    private void emit(ArmCommand sent, FrameTiming timing) throws IOException {
+        frames.onFrame(gray, pipeline.result(tMs, detection, sent), timing);
     }
 
     private void fail(String why) {

@@ -1,11 +1,17 @@
 package org.glovearm.client.app;
 
 /**
- * When a frame was ready (read whole from its source) and when its command had been handed to
- * every link, on the injected clock; {@code submittedNs} is -1 when the arm was left holding.
+ * Times of one frame on the injected clock: ready (read whole from its source), its command
+ * ready (vision and controller done) and the command handed to every link. The last two are -1
+ * when the arm was left holding.
  */
-public record FrameTiming(long readyNs, long submittedNs) {
+public record FrameTiming(long readyNs, long commandNs, long submittedNs) {
     public static final long NOT_SUBMITTED = -1;
+
+    /** A frame that sent nothing. */
+    public static FrameTiming held(long readyNs) {
+        return new FrameTiming(readyNs, NOT_SUBMITTED, NOT_SUBMITTED);
+    }
 
     public boolean submitted() {
         return submittedNs != NOT_SUBMITTED;

@@ -6,6 +6,7 @@ import java.io.IOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.Locale;
 import org.glovearm.client.vision.HandDetection;
 import org.glovearm.protocol.ArmCommand;
@@ -19,14 +20,30 @@ public final class TraceWriter implements Closeable {
     public static final String HEADER = "frame,t_ms,leds,cx_px,cy_px,z,x_deg,y_deg,z_deg,status";
 
     private final BufferedWriter out;
+    private final int extraColumns;
 
     public TraceWriter(Path path) throws IOException {
+        this(path, List.of());
+    }
+
+    /** A trace with {@code extraColumns} after the standard ones (e.g. latencies, docs/benchmarks.md). */
+    public TraceWriter(Path path, List<String> extraColumns) throws IOException {
+        this.extraColumns = extraColumns.size();
         out = Files.newBufferedWriter(path, StandardCharsets.US_ASCII);
         out.write(HEADER);
+        for (String column : extraColumns) {
+            out.write(',');
+            out.write(column);
+        }
         out.write('\n');
     }
 
     public void write(FrameResult r) throws IOException {
+        write(r, List.of());
+    }
+
+    /** One row; {@code extras} fill the extra columns in order, missing ones are left empty. */
+    public void write(FrameResult r, List<String> extras) throws IOException {
         HandDetection d = r.detection();
         ArmCommand c = r.command();
         StringBuilder b = new StringBuilder(96);
@@ -37,7 +54,11 @@ public final class TraceWriter implements Closeable {
         } else {
             b.append(",,");
         }
-        b.append(',').append(d.status().word()).append('\n');
+        b.append(',').append(d.status().word());
+        for (int i = 0; i < extraColumns; i++) {
+            b.append(',').append(i < extras.size() ? extras.get(i) : "");
+        }
+        b.append('\n');
         out.write(b.toString());
     }
 

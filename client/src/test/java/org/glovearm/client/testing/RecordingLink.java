@@ -24,6 +24,12 @@ public final class RecordingLink implements ArmLink {
         return closed;
     }
 
+    /** Everything given is taken at once. */
+    @Override
+    public boolean isIdle() {
+        return true;
+    }
+
     @Override
     public synchronized LinkStats stats() {
         return new LinkStats(submitted.size(), submitted.size(), submitted.size(), 0, 0, 0, 0);

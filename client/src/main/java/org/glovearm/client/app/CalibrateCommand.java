@@ -1,0 +1,60 @@
+package org.glovearm.client.app;
+
+import java.nio.file.Path;
+import java.util.Optional;
+import java.util.concurrent.Callable;
+import org.glovearm.client.capture.Clock;
+import org.glovearm.client.capture.FrameSourceFactory;
+import org.glovearm.client.capture.VideoFileSource;
+import org.glovearm.client.capture.WebcamSource;
+import org.glovearm.client.vision.OpenCv;
+import org.glovearm.client.vision.PaperDetector;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+
+/** {@code calibrate}: a live report of what the detector sees, with advice, until five LEDs are steady. */
+@Command(name = "calibrate", mixinStandardHelpOptions = true,
+        description = {"Show what the detector sees and what to change, until five LEDs are found steadily.",
+            "Reports LEDs, bright spots, LED size and brightness and the stretch range; --save writes the result",
+            "into the config file."})
+final class CalibrateCommand implements Callable<Integer> {
+    @Mixin
+    SourceOptions source;
+
+    @Option(names = "--save", description = "Write the result into the config file (--config, or /etc/glovearm/client.properties).")
+    boolean save;
+
+    @Option(names = "--seconds", defaultValue = "120", description = "Give up after this long (default: ${DEFAULT-VALUE}).")
+    long seconds;
+
+    @Option(names = "--steady-frames", defaultValue = "30", description = "Frames in a row with five clean LEDs that count as steady (default: ${DEFAULT-VALUE}).")
+    int steadyFrames;
+
+    @Override
+    public Integer call() throws Exception {
+        ClientConfig config = source.resolve();
+        Path file = source.configFile();
+        if (save && file == null) {
+            throw new IllegalArgumentException("--save needs a config file: give --config FILE");
+        }
+        OpenCv.load();
+        Path video = config.path("video");
+        FrameSourceFactory frames = video != null ? VideoFileSource.factory(video, !config.flag("video.fast"), Clock.SYSTEM)
+                : WebcamSource.factory(config.camera(), Clock.SYSTEM);
+        Optional<Calibration.Observation> result;
+        try (PaperDetector detector = new PaperDetector()) {
+            result = new Calibrator(detector, Clock.SYSTEM, System.out, steadyFrames, 1_000).run(frames,
+                    seconds * 1_000);
+        }
+        if (result.isEmpty()) {
+            return 1;
+        }
+        if (save) {
+            Calibrator.store(result.get(), config);
+            config.save(file);
+            System.out.println("calibrate: saved to " + file);
+        }
+        return 0;
+    }
+}

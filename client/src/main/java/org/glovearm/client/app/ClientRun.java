@@ -1,0 +1,173 @@
+package org.glovearm.client.app;
+
+import java.io.IOException;
+import java.io.PrintStream;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.TimeUnit;
+import org.glovearm.client.capture.Clock;
+import org.glovearm.client.capture.FrameSourceFactory;
+import org.glovearm.client.capture.VideoFileSource;
+import org.glovearm.client.capture.WebcamSource;
+import org.glovearm.client.control.LinearArmController;
+import org.glovearm.client.link.ArmLink;
+import org.glovearm.client.link.LinkStats;
+import org.glovearm.client.link.SerialArmLink;
+import org.glovearm.client.link.SerialPortOpener;
+import org.glovearm.client.link.server.ClientTiming;
+import org.glovearm.client.link.server.ServerEndpoint;
+import org.glovearm.client.link.server.ServerLink;
+import org.glovearm.client.vision.HandDetector;
+import org.glovearm.client.vision.OpenCv;
+import org.glovearm.client.vision.PaperDetector;
+
+/**
+ * The {@code run} command: builds the links, the frame source and the pipeline from the config,
+ * drives the {@link ClientStateMachine} until the recording ends or the process is stopped
+ * (SIGTERM from systemd included: the last command is then drained to the links), and prints the
+ * command stream, the latencies and a summary.
+ */
+final class ClientRun {
+    /** Frames a trace row waits for its links to write (a link writes on its own thread). */
+    private static final int LATENCY_LAG_FRAMES = 3;
+    private static final long DRAIN_MS = 2_000;
+
+    private final ClientConfig config;
+    private final RunOptions options;
+    private final PrintStream out;
+    private final PrintStream err;
+    private final Clock clock = Clock.SYSTEM;
+    private final Map<String, ArmLink> links = new LinkedHashMap<>();
+    private final LatencyRecorder latency = new LatencyRecorder(clock);
+
+    ClientRun(ClientConfig config, RunOptions options, PrintStream out, PrintStream err) {
+        this.config = config;
+        this.options = options;
+        this.out = out;
+        this.err = err;
+    }
+
+    int execute() throws IOException, InterruptedException {
+        OpenCv.load();
+        openLinks();
+        Path video = config.path("video");
+        FrameSourceFactory sources = video != null
+                ? VideoFileSource.factory(video, !config.flag("video.fast"), clock)
+                : WebcamSource.factory(config.camera(), clock);
+        RunSummary summary = new RunSummary();
+        double videoFps = 0;
+        long videoFrames = 0;
+        if (video != null) {
+            try (VideoFileSource s = new VideoFileSource(video)) {
+                videoFps = s.fps();
+                videoFrames = s.frameCount();
+            }
+        }
+        boolean ok;
+        Path tracePath = config.path("trace");
+        List<String> linkNames = new ArrayList<>(links.keySet());
+        try (HandDetector detector = new PaperDetector();
+             FigureWriter figureWriter = new FigureWriter();
+             TraceWriter trace = tracePath == null ? null
+                     : new TraceWriter(tracePath, LatencyLog.columns(linkNames));
+             Preview preview = new Preview(config.flag("preview"), config.path("preview.record"),
+                     video != null ? videoFps : config.camera().fps(), figureWriter)) {
+            ClientPipeline pipeline = new ClientPipeline(detector,
+                    new LinearArmController(LinearArmController.DEFAULT_DEG_PER_NORM), new ArrayList<>(links.values()));
+            LatencyLog latencyLog = new LatencyLog(latency, linkNames, trace, LATENCY_LAG_FRAMES);
+            ProgressBar progress = video != null && options.quiet ? new ProgressBar(err, videoFrames, 200) : null;
+            ClientStateMachine machine = new ClientStateMachine(sources, pipeline, clock, new Backoff(200, 5_000),
+                    (from, to, why) -> { }, (gray, r, t) -> {
+                        summary.add(r);
+                        figureWriter.track(r);
+                        latencyLog.add(r, t);
+                        if (options.figures != null && r.frame() == options.figureFrame) {
+                            for (Path p : figureWriter.write(options.figures, gray, pipeline.lastBinary(), r)) {
+                                out.println("client: wrote " + p);
+                            }
+                        }
+                        preview.show(gray, pipeline.lastBinary(), r);
+                        if (progress != null) {
+                            progress.frameDone(clock.nowNs());
+                        }
+                        if (!options.quiet) {
+                            out.printf("frame %4d %-7s %s%n", r.frame(), r.detection().status().word(),
+                                    r.command() == null ? "hold" : r.command());
+                        }
+                    });
+            CountDownLatch finished = new CountDownLatch(1);
+            Thread stopper = new Thread(() -> {
+                machine.requestStop();
+                awaitQuietly(finished);
+            }, "client-shutdown");
+            Runtime.getRuntime().addShutdownHook(stopper);
+            try {
+                ok = machine.run();
+                if (progress != null) {
+                    progress.finish(clock.nowNs());
+                }
+                drainAndClose();
+                latencyLog.finish();
+            } finally {
+                finished.countDown();
+                removeHook(stopper);
+            }
+            if (!ok) {
+                err.println("client: " + machine.failure());
+            }
+            latencyLog.summary().forEach(l -> out.println("client: " + l));
+        }
+        out.println("client: " + summary);
+        return ok ? 0 : 1;
+    }
+
+    private void openLinks() {
+        if (config.isSet("serial.port")) {
+            String port = config.string("serial.port");
+            links.put("serial", new SerialArmLink(latency.wrap("serial",
+                    new SerialPortOpener(port, config.integer("serial.baud"))), SerialArmLink.Timing.DEFAULT));
+        }
+        if (config.isSet("server.host")) {
+            String token = config.isSet("server.token") ? config.string("server.token") : null;
+            ServerEndpoint endpoint = new ServerEndpoint(config.string("server.host"), config.integer("server.port"),
+                    config.string("server.name"), token, latency.plainSockets("server"));
+            links.put("server", new ServerLink(endpoint, ClientTiming.DEFAULT));
+        }
+    }
+
+    /** Gives each link a moment to deliver its last command, then prints its counters. */
+    private void drainAndClose() throws InterruptedException {
+        long deadlineNs = System.nanoTime() + TimeUnit.MILLISECONDS.toNanos(DRAIN_MS);
+        for (Map.Entry<String, ArmLink> e : links.entrySet()) {
+            ArmLink link = e.getValue();
+            while (System.nanoTime() < deadlineNs && !link.isIdle()) {
+                Thread.sleep(10);
+            }
+            link.close();
+            LinkStats s = link.stats();
+            out.printf("client: %s: submitted %d, sent %d, acknowledged %d, rejected %d, superseded %d,"
+                    + " timeouts %d, reconnects %d%n", e.getKey(), s.submitted(), s.sent(), s.acknowledged(),
+                    s.rejected(), s.superseded(), s.timeouts(), s.reconnects());
+        }
+    }
+
+    private static void awaitQuietly(CountDownLatch finished) {
+        try {
+            finished.await(DRAIN_MS + 1_000, TimeUnit.MILLISECONDS);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+    }
+
+    private static void removeHook(Thread hook) {
+        try {
+            Runtime.getRuntime().removeShutdownHook(hook);
+        } catch (IllegalStateException shuttingDown) {
+            // The JVM is already stopping: the hook is running and waits for us.
+        }
+    }
+}

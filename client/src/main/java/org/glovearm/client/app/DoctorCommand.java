@@ -1,0 +1,28 @@
+package org.glovearm.client.app;
+
+import java.util.List;
+import java.util.concurrent.Callable;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+
+/** {@code doctor}: checks the set-up and says what is wrong in plain words; exit status 1 if anything failed. */
+@Command(name = "doctor", mixinStandardHelpOptions = true,
+        description = {"Check the set-up and say what is wrong, one plain line per check.",
+            "Checks OpenCV's native library, the camera, the serial port and its permissions, the firmware's",
+            "banner, the server and its token."})
+final class DoctorCommand implements Callable<Integer> {
+    @Mixin
+    SourceOptions source;
+
+    @Mixin
+    RunOptions run;
+
+    @Override
+    public Integer call() throws Exception {
+        List<Doctor.Finding> report = new Doctor(Doctor.Timeouts.DEFAULT).examine(run.apply(source.resolve()));
+        report.forEach(f -> System.out.println(f.line()));
+        boolean healthy = Doctor.healthy(report);
+        System.out.println(healthy ? "doctor: nothing failed" : "doctor: fix the FAIL lines above, then run doctor again");
+        return healthy ? 0 : 1;
+    }
+}

@@ -1,0 +1,64 @@
+package org.glovearm.client.app;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import picocli.CommandLine.Option;
+
+/**
+ * Options every sub-command shares: the config file and where frames come from. Each option left
+ * out keeps the config file's value (or the default); {@link #resolve()} merges them.
+ */
+public final class SourceOptions {
+    @Option(names = {"-c", "--config"}, paramLabel = "FILE",
+            description = "Settings file (Java properties). Default: " + "/etc/glovearm/client.properties if it exists.")
+    Path config;
+
+    @Option(names = {"-v", "--verbose"}, description = "Log every state transition (debug level).")
+    boolean verbose;
+
+    @Option(names = "--camera", paramLabel = "DEVICE", description = "V4L2 camera: index (0) or path (/dev/video0). [camera.device, default 0]")
+    String camera;
+
+    @Option(names = "--width", description = "Camera frame width, px. [camera.width, default 640]")
+    Integer widthPx;
+
+    @Option(names = "--height", description = "Camera frame height, px. [camera.height, default 480]")
+    Integer heightPx;
+
+    @Option(names = "--fps", description = "Camera frame rate, locked: tremor aliases at low or varying rates. [camera.fps, default 30]")
+    Double fps;
+
+    @Option(names = "--fourcc", description = "Camera pixel format, e.g. MJPG or YUYV; empty keeps the camera's. [camera.fourcc, default MJPG]")
+    String fourcc;
+
+    @Option(names = "--exposure", description = "Manual exposure in the driver's units; unset keeps auto exposure. [camera.exposure]")
+    Double exposure;
+
+    @Option(names = "--video", paramLabel = "FILE", description = "Replay a recorded glove video instead of the camera. [video]")
+    Path video;
+
+    @Option(names = "--fast", negatable = true, description = "Replay as fast as possible, not at the video's frame rate. [video.fast, default false]")
+    Boolean fast;
+
+    /** The config file this run reads (and {@code calibrate --save} writes), or null for none. */
+    Path configFile() {
+        if (config != null) {
+            return config;
+        }
+        return Files.exists(ClientConfig.SYSTEM_FILE) ? ClientConfig.SYSTEM_FILE : null;
+    }
+
+    /** Defaults, then the config file, then these options. */
+    ClientConfig resolve() throws IOException {
+        if (verbose) {
+            // Read by slf4j-simple when the first logger is made, which is after parsing.
+            System.setProperty("org.slf4j.simpleLogger.defaultLogLevel", "debug");
+        }
+        Path file = configFile();
+        ClientConfig c = file == null ? ClientConfig.defaults() : ClientConfig.load(file);
+        return c.override("camera.device", camera).override("camera.width", widthPx).override("camera.height", heightPx)
+                .override("camera.fps", fps).override("camera.fourcc", fourcc).override("camera.exposure", exposure)
+                .override("video", video).override("video.fast", fast);
+    }
+}
