@@ -1,0 +1,130 @@
+package org.glovearm.client.app;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.ByteArrayOutputStream;
+import java.io.FileInputStream;
+import java.io.FileOutputStream;
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.OutputStream;
+import java.io.PrintStream;
+import java.io.PrintWriter;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import org.glovearm.client.link.PtyPair;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/** The command line end to end, in-process: real videos, a real pty, real files. */
+class ClientMainTest {
+    private static final Path ROOT = Path.of(System.getProperty("glovearm.repo.root", ".."));
+
+    @TempDir
+    Path dir;
+
+    private record Outcome(int status, String out, String err) {
+    }
+
+    private static Outcome run(String... args) {
+        PrintStream oldOut = System.out;
+        PrintStream oldErr = System.err;
+        ByteArrayOutputStream out = new ByteArrayOutputStream();
+        ByteArrayOutputStream err = new ByteArrayOutputStream();
+        try {
+            System.setOut(new PrintStream(out, true, StandardCharsets.UTF_8));
+            System.setErr(new PrintStream(err, true, StandardCharsets.UTF_8));
+            var cl = ClientMain.commandLine();
+            cl.setOut(new PrintWriter(System.out, true));
+            cl.setErr(new PrintWriter(System.err, true));
+            int status = cl.execute(args);
+            return new Outcome(status, out.toString(StandardCharsets.UTF_8), err.toString(StandardCharsets.UTF_8));
+        } finally {
+            System.setOut(oldOut);
+            System.setErr(oldErr);
+        }
+    }
+
+    @Test
+    void versionAndHelpNameTheProgramAndItsSubCommands() {
+        Outcome v = run("--version");
+        assertEquals(0, v.status());
+        assertTrue(v.out().startsWith("glovearm client "), v.out());
+        Outcome h = run("--help");
+        assertTrue(h.out().contains("calibrate") && h.out().contains("doctor") && h.out().contains("[camera.fps"),
+                h.out());
+    }
+
+    /** The board's end of the pty: answers every line with ok, like the firmware. */
+    private static void answerOk(Path end) {
+        try (InputStream in = new FileInputStream(end.toFile()); OutputStream out = new FileOutputStream(end.toFile())) {
+            int b;
+            while ((b = in.read()) >= 0) {
+                if (b == '\n') {
+                    out.write("ok\n".getBytes(StandardCharsets.US_ASCII));
+                    out.flush();
+                }
+            }
+        } catch (IOException e) {
+            // The pty closed at the end of the test.
+        }
+    }
+
+    @Test
+    void aReplayFromAConfigFileDrivesASerialPtyAndTracesLatencies() throws Exception {
+        try (PtyPair pty = new PtyPair(dir)) {
+            Thread board = new Thread(() -> answerOk(pty.b), "test-board-twin");
+            board.setDaemon(true);
+            board.start();
+            Path config = dir.resolve("client.properties");
+            Path trace = dir.resolve("trace.csv");
+            Files.writeString(config, "video=" + ROOT.resolve("test-videos/circle_640x480_ambient.avi") + "\n"
+                    + "video.fast=true\nserial.port=" + pty.a + "\ntrace=/nonexistent/overridden.csv\n");
+
+            Outcome o = run("run", "--config", config.toString(), "--trace", trace.toString(), "--quiet");
+
+            assertEquals(0, o.status(), o.err());
+            assertTrue(o.out().contains("client: serial: submitted 59, sent"), o.out());
+            assertTrue(o.out().contains("command ready to bytes written on serial: p50"), o.out());
+            assertTrue(o.err().contains("100%  60/60 frames"), "progress bar on stderr: " + o.err());
+            List<String> rows = Files.readAllLines(trace);
+            assertEquals(61, rows.size());
+            assertTrue(rows.get(0).endsWith(",process_us,submit_us,serial_write_us"), rows.get(0));
+            long written = rows.stream().skip(1).filter(r -> !r.endsWith(",")).count();
+            assertTrue(written > 30, "most frames' bytes were written and timed: " + written);
+        }
+    }
+
+    @Test
+    void aTypoInTheConfigFileIsOnePlainLine() throws IOException {
+        Path config = dir.resolve("bad.properties");
+        Files.writeString(config, "camera.fsp=30\n");
+        Outcome o = run("doctor", "-c", config.toString());
+        assertEquals(2, o.status());
+        assertTrue(o.err().startsWith("glovearm-client: config file " + config + ": unknown key 'camera.fsp'"), o.err());
+    }
+
+    @Test
+    void calibrateSavesItsResultIntoTheConfigFile() throws IOException {
+        Path config = dir.resolve("client.properties");
+        Files.writeString(config, "serial.port=/dev/ttyACM0\n");
+        Outcome o = run("calibrate", "-c", config.toString(), "--video",
+                ROOT.resolve("test-videos/rest_640x480.avi").toString(), "--fast", "--steady-frames", "10", "--save");
+        assertEquals(0, o.status(), o.out() + o.err());
+        assertTrue(o.out().contains("all five LEDs found steadily"), o.out());
+        ClientConfig saved = ClientConfig.load(config);
+        assertEquals(5, saved.integer("calibration.leds"));
+        assertEquals("/dev/ttyACM0", saved.string("serial.port"), "other settings are kept");
+    }
+
+    @Test
+    void doctorOnThisMachineReportsTheMissingCameraAndFails() {
+        Outcome o = run("doctor", "--camera", "/dev/video0");
+        assertEquals(1, o.status());
+        assertTrue(o.out().contains("ok    OpenCV native library found"), o.out());
+        assertTrue(o.out().contains("FAIL  camera /dev/video0 does not exist"), o.out());
+    }
+}
