@@ -19,6 +19,7 @@
     <module>sim</module>
     <module>server</module>
     <module>client</module>
+    <module>packaging</module>
   </modules>
 
   <properties>
