@@ -25,10 +25,15 @@ import org.slf4j.LoggerFactory;
  * machine started.
  *
  * <p>After a camera failure the reference is kept: the arm holds where it was and moves on from
- * there when frames come back, instead of re-centring on wherever the hand happens to be.
+ * there when frames come back, instead of re-centring on wherever the hand happens to be. While
+ * the camera is away the last command is sent again every {@link #HOLD_PERIOD_MS}, so the
+ * firmware, which takes a second of silence for a lost link and goes to its safe pose, keeps the
+ * arm where it is.
  */
 public final class ClientStateMachine {
     private static final Logger log = LoggerFactory.getLogger(ClientStateMachine.class);
+    /** Half the firmware's default command timeout (1000 ms, firmware/defaults.h). */
+    static final long HOLD_PERIOD_MS = 250;
 
     /** Sees every transition, including a state's transition to itself. */
     @FunctionalInterface
@@ -60,6 +65,7 @@ public final class ClientStateMachine {
     private HandDetection detection;
     private HandSample sample;
     private ArmCommand command;
+    private ArmCommand lastSent;
     private String lastError;
     private String failure;
     private long errors;
@@ -183,6 +189,7 @@ public final class ClientStateMachine {
     private void send() throws IOException {
         long commandNs = clock.nowNs();
         pipeline.send(command);
+        lastSent = command;
         emit(command, new FrameTiming(readyNs, commandNs, clock.nowNs()));
         moveTo(ClientState.CAPTURE, "sent");
     }
@@ -196,8 +203,18 @@ public final class ClientStateMachine {
         }
         long delayMs = backoff.nextDelayMs();
         log.warn("{}; the arm holds, retrying in {} ms", lastError, delayMs);
-        clock.sleepNs(delayMs * 1_000_000L);
+        holdFor(delayMs);
         moveTo(ClientState.CONNECT, "retry after " + delayMs + " ms");
+    }
+
+    /** Waits {@code delayMs}, re-sending the last command every {@link #HOLD_PERIOD_MS} meanwhile. */
+    private void holdFor(long delayMs) throws InterruptedException {
+        for (long leftMs = delayMs; leftMs > 0; leftMs -= HOLD_PERIOD_MS) {
+            if (lastSent != null) {
+                pipeline.send(lastSent);
+            }
+            clock.sleepNs(Math.min(leftMs, HOLD_PERIOD_MS) * 1_000_000L);
+        }
     }
 
     /** Reads one frame into {@link #gray}; on failure moves to ERROR or STOPPED and returns false. */

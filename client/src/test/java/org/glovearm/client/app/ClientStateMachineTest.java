@@ -131,10 +131,12 @@ class ClientStateMachineTest {
         assertTrue(all.contains(path(CAPTURE, ERROR, CONNECT, ERROR, CONNECT, ERROR, CONNECT, ERROR, CONNECT,
                 CAPTURE, PROCESS)), all);
         assertEquals(1, all.split(TAKE_REFERENCE + ">").length - 1, "the reference survives a camera failure");
-        // Back-off doubles up to its 400 ms cap and starts again after frames came back.
-        assertEquals(List.of(100L, 200L, 400L, 400L), clock.sleepsMs());
-        // Frame 1 and the frame after recovery were sent; none while the camera was away.
-        assertEquals(List.of(new ArmCommand(135, 90, 90), new ArmCommand(180, 90, 90)), link.submitted());
+        // Back-off doubles (100, 200, 400) up to its 400 ms cap, waited in steps of the hold period.
+        assertEquals(List.of(100L, 200L, 250L, 150L, 250L, 150L), clock.sleepsMs());
+        // Frame 1 was sent, then held (re-sent at each step) while the camera was away, then the
+        // frame after recovery moved on; no new command came from the outage itself.
+        ArmCommand held = new ArmCommand(135, 90, 90);
+        assertEquals(List.of(held, held, held, held, held, held, held, new ArmCommand(180, 90, 90)), link.submitted());
         assertTrue(frames.get(2).tMs() >= frames.get(1).tMs() + 1100, "camera frames carry clock time");
         assertTrue(first.closed() && second.closed());
         assertEquals(5, m.errors());
