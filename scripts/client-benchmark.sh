@@ -1,0 +1,70 @@
+#!/usr/bin/env bash
+# Client latency and footprint benchmark (docs/benchmarks.md, "Client application"): the client
+# replays a 640x480 glove video at its own 30 fps with -Xmx64m into a simulated arm behind a pty
+# and into the server on loopback, writes its trace (with per-frame latencies) and prints p50/p99
+# and its resident memory, sampled every second from /proc.
+# Needs `mvn -B -q -DskipTests package` first. Environment: FRAMES (default 1800 = 60 s),
+# JAVA_OPTS (default -Xmx64m; the systemd unit's lean set is in packaging/client/glovearm-client.service).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+cd "$root"
+frames=${FRAMES:-1800}
+java_opts=${JAVA_OPTS:--Xmx64m}
+out=build/client-bench
+mkdir -p "$out"
+run=$(mktemp -d /tmp/glovearm-bench.XXXXXX)
+pids=()
+cleanup() {
+  for pid in "${pids[@]}"; do kill "$pid" 2>/dev/null || true; done
+  wait 2>/dev/null || true
+  rm -rf "$run"
+}
+trap cleanup EXIT INT TERM
+
+video="$out/circle_640x480_ambient.avi"
+if [ ! -f "$video" ] || [ "$(cat "$out/frames" 2>/dev/null)" != "$frames" ]; then
+  java -cp "sim/target/sim-0.1.0-SNAPSHOT.jar:sim/target/lib/*" org.glovearm.sim.video.GenerateVideos \
+    --out "$out" --only circle_640x480_ambient --frames "$frames" >/dev/null
+  echo "$frames" >"$out/frames"
+fi
+
+socat "pty,raw,echo=0,link=$run/arm" "pty,raw,echo=0,link=$run/client" 2>"$run/socat.log" &
+pids+=($!)
+for _ in $(seq 100); do [ -e "$run/arm" ] && [ -e "$run/client" ] && break; sleep 0.05; done
+java -jar sim/target/sim-0.1.0-SNAPSHOT.jar --port "$run/arm" --quiet >"$run/arm.log" 2>&1 &
+pids+=($!)
+java -jar server/target/server-0.1.0-SNAPSHOT.jar --bind 127.0.0.1 --port 0 --data-dir "$run/server" \
+  >"$run/server.log" 2>&1 &
+pids+=($!)
+port=""
+for _ in $(seq 200); do
+  port=$(sed -n 's/^glovearm server on port \([0-9]*\),.*/\1/p' "$run/server.log")
+  [ -n "$port" ] && break
+  sleep 0.05
+done
+[ -n "$port" ] || { echo "benchmark: the server did not start" >&2; cat "$run/server.log" >&2; exit 1; }
+token=$(sed -n 's/^source=//p' "$run/server/tokens.properties")
+
+# shellcheck disable=SC2086 # JAVA_OPTS is a list of options
+java $java_opts -Djava.library.path=/usr/lib/jni -jar client/target/client-0.1.0-SNAPSHOT.jar \
+  --video "$video" --serial "$run/client" --server "127.0.0.1:$port" --token "$token" \
+  --trace "$out/trace.csv" --quiet >"$out/client.out" 2>"$out/client.err" &
+client=$!
+pids+=($client)
+peak_kb=0
+samples=()
+while kill -0 "$client" 2>/dev/null; do
+  rss_kb=$(awk '/^VmRSS:/ {print $2}' "/proc/$client/status" 2>/dev/null || true)
+  if [ -n "$rss_kb" ]; then
+    samples+=("$rss_kb")
+    [ "$rss_kb" -gt "$peak_kb" ] && peak_kb=$rss_kb
+  fi
+  sleep 1
+done
+wait "$client"
+grep '^client: ' "$out/client.out"
+n=${#samples[@]}
+echo "benchmark: JVM options: $java_opts"
+echo "benchmark: resident memory (VmRSS, sampled each second, $n samples): after 5 s $(( ${samples[4]:-0} / 1024 )) MB," \
+  "at the end $(( ${samples[$((n - 1))]:-0} / 1024 )) MB, peak $(( peak_kb / 1024 )) MB"
+echo "benchmark: trace in $out/trace.csv"
