@@ -16,6 +16,12 @@ public final class RangeStretch {
     private RangeStretch() {
     }
 
+    /** The darkest and brightest value of {@code src} (8-bit grey), without writing a stretched image. */
+    public static Range rangeOf(Mat src) {
+        Core.MinMaxLocResult mm = Core.minMaxLoc(src);
+        return new Range(mm.minVal, mm.maxVal);
+    }
+
     /** Stretches {@code src} (8-bit grey) into {@code dst}; returns the range it found. */
     public static Range apply(Mat src, Mat dst) {
         Core.MinMaxLocResult mm = Core.minMaxLoc(src);

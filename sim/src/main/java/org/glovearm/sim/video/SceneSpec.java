@@ -62,6 +62,16 @@ public record SceneSpec(String name, Trajectory trajectory, int widthPx, int hei
                 gradientDn, flickerFraction, exposureFraction, straySpot, occludedLed, ledRadiusOfHeight, jpegQuality);
     }
 
+    public SceneSpec withLedRadius(double radiusOfHeight) {
+        return new SceneSpec(name, trajectory, widthPx, heightPx, fps, frames, seed, noiseSigmaDn, ambientDn,
+                gradientDn, flickerFraction, exposureFraction, straySpot, occludedLed, radiusOfHeight, jpegQuality);
+    }
+
+    public SceneSpec withJpegQuality(float quality) {
+        return new SceneSpec(name, trajectory, widthPx, heightPx, fps, frames, seed, noiseSigmaDn, ambientDn,
+                gradientDn, flickerFraction, exposureFraction, straySpot, occludedLed, ledRadiusOfHeight, quality);
+    }
+
     /** True when LED {@code led} is hidden in frame {@code frame}. */
     public boolean hidden(int led, int frame) {
         return led == occludedLed && frame >= frames / 3 && frame < 2 * frames / 3;

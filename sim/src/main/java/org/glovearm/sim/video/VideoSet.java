@@ -26,6 +26,29 @@ public final class VideoSet {
                 SceneSpec.of("circle_640x480_occluded", Trajectory.CIRCLE, 640, 480, FRAMES, 8).withOccludedLed(3));
     }
 
+    /**
+     * Videos never committed, generated on demand (the accuracy command and its test write them to
+     * a temporary folder): the faults of the committed set combined, at other LED sizes, noise
+     * levels, JPEG qualities and resolutions, so the detector is checked on scenes it was not tuned on.
+     */
+    public static List<SceneSpec> extended() {
+        return List.of(
+                SceneSpec.of("x_steps_320x240_stray", Trajectory.STEPS, 320, 240, FRAMES, 101).withStraySpot()
+                        .withNoise(4),
+                SceneSpec.of("x_circle_640x480_small_leds", Trajectory.CIRCLE, 640, 480, FRAMES, 102)
+                        .withLedRadius(0.005).withNoise(3),
+                SceneSpec.of("x_rotation_640x480_big_leds", Trajectory.ROTATION, 640, 480, FRAMES, 103)
+                        .withLedRadius(0.016).withAmbient(40, 60, 0.1),
+                SceneSpec.of("x_depth_800x600_noisy_jpeg", Trajectory.DEPTH, 800, 600, FRAMES, 104).withNoise(6)
+                        .withJpegQuality(0.45f),
+                SceneSpec.of("x_sweep_320x240_blur_stray", Trajectory.SWEEP, 320, 240, FRAMES, 105).withBlur(0.6)
+                        .withStraySpot(),
+                SceneSpec.of("x_circle_1280x720_all_faults", Trajectory.CIRCLE, 1280, 720, 40, 106)
+                        .withAmbient(45, 80, 0.15).withNoise(3.5).withBlur(0.4).withStraySpot().withOccludedLed(1),
+                SceneSpec.of("x_rotation_640x480_occluded_thumb", Trajectory.ROTATION, 640, 480, FRAMES, 107)
+                        .withOccludedLed(0));
+    }
+
     /** The committed spec of that name. */
     public static SceneSpec named(String name) {
         return committed().stream().filter(s -> s.name().equals(name)).findFirst()

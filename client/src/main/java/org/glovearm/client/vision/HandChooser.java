@@ -1,0 +1,345 @@
+package org.glovearm.client.vision;
+
+import java.util.ArrayList;
+import java.util.List;
+import org.glovearm.client.control.TrackingStatus;
+
+/**
+ * The default detector's version of the paper's "five circles of most similar diameter": picks
+ * the glove's LEDs among the candidate spots of a frame, and applies the missing-LED policy.
+ * Pure logic; it keeps one piece of state, the LED layout of the last frame that showed all five
+ * (the template, in a fixed LED order).
+ *
+ * <p>In order of preference (docs/vision.md):
+ * <ol>
+ *   <li>five spots that the template maps onto by a similarity (move, turn, scale within the
+ *       bounds a hand can reach between frames) with a small residual: {@code OK};</li>
+ *   <li>four such spots: {@code PARTIAL}, the fifth LED estimated where the same transform puts
+ *       it, so the hand centre stays where the hand is;</li>
+ *   <li>no template fit (first frame, or the hand changed shape): the five spots of most similar
+ *       size that lie closest together, which becomes the new template: {@code OK};</li>
+ *   <li>otherwise {@code LOST}: no hand is built from three spots or from four without a template.</li>
+ * </ol>
+ */
+public final class HandChooser {
+    public static final int LEDS = 5;
+    /** Spots of one glove differ in size by less than this (same LED type, similar distance). */
+    static final double MAX_RADIUS_RATIO = 1.5;
+    /** Template fit residual allowed: this many pixels plus {@link #RESIDUAL_OF_EXTENT} of the hand's extent. */
+    static final double RESIDUAL_BASE_PX = 1.0;
+    /** Fingers flex a little between frames; a wrong spot lies a finger's length away. */
+    static final double RESIDUAL_OF_EXTENT = 0.04;
+    /** Bounds of the scale change from the template: the hand's distance changes by less. */
+    static final double MAX_SCALE_CHANGE = 1.6;
+    /** Bound of the roll change from the template. */
+    static final double MAX_ROLL_CHANGE_RAD = Math.toRadians(60);
+
+    private static final int[][] PERMUTATIONS_5 = permutations(5);
+    private static final int[][] PERMUTATIONS_4 = permutations(4);
+
+    private final double[] templateX = new double[LEDS];
+    private final double[] templateY = new double[LEDS];
+    private boolean hasTemplate;
+
+    /**
+     * What the chooser made of a frame.
+     *
+     * @param status        OK, PARTIAL or LOST
+     * @param seen          the spots taken for LEDs (OK, PARTIAL), or every candidate (LOST)
+     * @param ledsX         the five LED centres in template order, the estimated one included; null when LOST
+     * @param ledsY         as {@code ledsX}
+     * @param estimatedLed  template index of the estimated LED, or -1
+     */
+    public record Choice(TrackingStatus status, List<LedSpot> seen, double[] ledsX, double[] ledsY, int estimatedLed) {
+        static Choice lost(List<LedSpot> candidates) {
+            return new Choice(TrackingStatus.LOST, List.copyOf(candidates), null, null, -1);
+        }
+    }
+
+    public boolean hasTemplate() {
+        return hasTemplate;
+    }
+
+    /** Forgets the template: the next hand is taken by size and compactness alone. */
+    public void forget() {
+        hasTemplate = false;
+    }
+
+    /**
+     * The full policy over {@code candidates} (at most a dozen: the search bounds them).
+     */
+    public Choice choose(List<LedSpot> candidates) {
+        Choice c = chooseByTemplate(candidates);
+        if (c != null) {
+            return c;
+        }
+        if (hasTemplate) {
+            c = chooseFourByTemplate(candidates);
+            if (c != null) {
+                return c;
+            }
+        }
+        c = chooseBySizeAndCompactness(candidates);
+        return c != null ? c : Choice.lost(candidates);
+    }
+
+    /** Five spots the template fits, or null; used alone on a search window, where only this is trusted. */
+    public Choice chooseByTemplate(List<LedSpot> candidates) {
+        if (!hasTemplate || candidates.size() < LEDS) {
+            return null;
+        }
+        double[] qx = xs(candidates);
+        double[] qy = ys(candidates);
+        int[] best = null;
+        double bestRms = Double.POSITIVE_INFINITY;
+        int[] qIndex = new int[LEDS];
+        for (int[] subset : subsets(candidates.size(), LEDS)) {
+            if (!similarSizes(candidates, subset)) {
+                continue;
+            }
+            for (int[] perm : PERMUTATIONS_5) {
+                for (int k = 0; k < LEDS; k++) {
+                    qIndex[perm[k]] = subset[k];
+                }
+                Similarity.Fit fit = Similarity.fit(templateX, templateY, IDENTITY_5, qx, qy, qIndex, LEDS);
+                if (fit.rmsPx() < bestRms && plausible(fit)) {
+                    bestRms = fit.rmsPx();
+                    best = qIndex.clone();
+                }
+            }
+        }
+        if (best == null || bestRms > tolerancePx()) {
+            return null;
+        }
+        List<LedSpot> seen = new ArrayList<>(LEDS);
+        double[] lx = new double[LEDS];
+        double[] ly = new double[LEDS];
+        for (int led = 0; led < LEDS; led++) {
+            seen.add(candidates.get(best[led]));
+            lx[led] = qx[best[led]];
+            ly[led] = qy[best[led]];
+        }
+        setTemplate(lx, ly);
+        return new Choice(TrackingStatus.OK, List.copyOf(seen), lx, ly, -1);
+    }
+
+    /** Four spots the template fits, the fifth LED estimated through the fit; or null. */
+    private Choice chooseFourByTemplate(List<LedSpot> candidates) {
+        if (candidates.size() < LEDS - 1) {
+            return null;
+        }
+        double[] qx = xs(candidates);
+        double[] qy = ys(candidates);
+        int[] pIndex = new int[LEDS - 1];
+        int[] qIndex = new int[LEDS - 1];
+        int[] bestP = null;
+        int[] bestQ = null;
+        Similarity.Fit bestFit = null;
+        for (int[] subset : subsets(candidates.size(), LEDS - 1)) {
+            if (!similarSizes(candidates, subset)) {
+                continue;
+            }
+            for (int missing = 0; missing < LEDS; missing++) {
+                for (int k = 0, led = 0; led < LEDS; led++) {
+                    if (led != missing) {
+                        pIndex[k++] = led;
+                    }
+                }
+                for (int[] perm : PERMUTATIONS_4) {
+                    for (int k = 0; k < LEDS - 1; k++) {
+                        qIndex[k] = subset[perm[k]];
+                    }
+                    Similarity.Fit fit = Similarity.fit(templateX, templateY, pIndex, qx, qy, qIndex, LEDS - 1);
+                    if ((bestFit == null || fit.rmsPx() < bestFit.rmsPx()) && plausible(fit)) {
+                        bestFit = fit;
+                        bestP = pIndex.clone();
+                        bestQ = qIndex.clone();
+                    }
+                }
+            }
+        }
+        if (bestFit == null || bestFit.rmsPx() > tolerancePx()) {
+            return null;
+        }
+        double[] lx = new double[LEDS];
+        double[] ly = new double[LEDS];
+        Similarity t = bestFit.transform();
+        List<LedSpot> seen = new ArrayList<>(LEDS - 1);
+        int estimated = -1;
+        for (int led = 0; led < LEDS; led++) {
+            lx[led] = t.applyX(templateX[led], templateY[led]);
+            ly[led] = t.applyY(templateX[led], templateY[led]);
+        }
+        boolean[] isSeen = new boolean[LEDS];
+        for (int k = 0; k < LEDS - 1; k++) {
+            // Seen LEDs keep their measured centres; only the missing one comes from the fit.
+            lx[bestP[k]] = qx[bestQ[k]];
+            ly[bestP[k]] = qy[bestQ[k]];
+            isSeen[bestP[k]] = true;
+            seen.add(candidates.get(bestQ[k]));
+        }
+        for (int led = 0; led < LEDS; led++) {
+            if (!isSeen[led]) {
+                estimated = led;
+            }
+        }
+        return new Choice(TrackingStatus.PARTIAL, List.copyOf(seen), lx, ly, estimated);
+    }
+
+    /** The first-sight rule: similar sizes, then the tightest group; becomes the template. */
+    private Choice chooseBySizeAndCompactness(List<LedSpot> candidates) {
+        if (candidates.size() < LEDS) {
+            return null;
+        }
+        int[] best = null;
+        double bestScore = Double.POSITIVE_INFINITY;
+        for (int[] subset : subsets(candidates.size(), LEDS)) {
+            double ratio = radiusRatio(candidates, subset);
+            if (ratio > MAX_RADIUS_RATIO) {
+                continue;
+            }
+            double extentPx = extentPx(candidates, subset);
+            // Five spots nearly touching are the fragments of one flare, not five fingertips.
+            if (extentPx < 6 * maxRadius(candidates, subset)) {
+                continue;
+            }
+            double score = extentPx * ratio * ratio;
+            if (score < bestScore) {
+                bestScore = score;
+                best = subset;
+            }
+        }
+        if (best == null) {
+            return null;
+        }
+        List<LedSpot> seen = new ArrayList<>(LEDS);
+        double[] lx = new double[LEDS];
+        double[] ly = new double[LEDS];
+        for (int led = 0; led < LEDS; led++) {
+            LedSpot s = candidates.get(best[led]);
+            seen.add(s);
+            lx[led] = s.xPx();
+            ly[led] = s.yPx();
+        }
+        setTemplate(lx, ly);
+        return new Choice(TrackingStatus.OK, List.copyOf(seen), lx, ly, -1);
+    }
+
+    private void setTemplate(double[] lx, double[] ly) {
+        System.arraycopy(lx, 0, templateX, 0, LEDS);
+        System.arraycopy(ly, 0, templateY, 0, LEDS);
+        hasTemplate = true;
+    }
+
+    private double tolerancePx() {
+        int[] all = IDENTITY_5;
+        double extent = 0;
+        for (int i : all) {
+            for (int j : all) {
+                extent = Math.max(extent, Math.hypot(templateX[i] - templateX[j], templateY[i] - templateY[j]));
+            }
+        }
+        return RESIDUAL_BASE_PX + RESIDUAL_OF_EXTENT * extent;
+    }
+
+    private static boolean plausible(Similarity.Fit fit) {
+        double s = fit.transform().scale();
+        return s <= MAX_SCALE_CHANGE && s >= 1 / MAX_SCALE_CHANGE
+                && Math.abs(fit.transform().angleRad()) <= MAX_ROLL_CHANGE_RAD;
+    }
+
+    private static boolean similarSizes(List<LedSpot> c, int[] subset) {
+        return radiusRatio(c, subset) <= MAX_RADIUS_RATIO;
+    }
+
+    private static double radiusRatio(List<LedSpot> c, int[] subset) {
+        double min = Double.POSITIVE_INFINITY;
+        double max = 0;
+        for (int i : subset) {
+            min = Math.min(min, c.get(i).radiusPx());
+            max = Math.max(max, c.get(i).radiusPx());
+        }
+        return min > 0 ? max / min : Double.POSITIVE_INFINITY;
+    }
+
+    private static double maxRadius(List<LedSpot> c, int[] subset) {
+        double max = 0;
+        for (int i : subset) {
+            max = Math.max(max, c.get(i).radiusPx());
+        }
+        return max;
+    }
+
+    private static double extentPx(List<LedSpot> c, int[] subset) {
+        double extent = 0;
+        for (int i : subset) {
+            for (int j : subset) {
+                extent = Math.max(extent, Math.hypot(c.get(i).xPx() - c.get(j).xPx(), c.get(i).yPx() - c.get(j).yPx()));
+            }
+        }
+        return extent;
+    }
+
+    private static double[] xs(List<LedSpot> spots) {
+        double[] v = new double[spots.size()];
+        for (int i = 0; i < v.length; i++) {
+            v[i] = spots.get(i).xPx();
+        }
+        return v;
+    }
+
+    private static double[] ys(List<LedSpot> spots) {
+        double[] v = new double[spots.size()];
+        for (int i = 0; i < v.length; i++) {
+            v[i] = spots.get(i).yPx();
+        }
+        return v;
+    }
+
+    private static final int[] IDENTITY_5 = {0, 1, 2, 3, 4};
+
+    /** All k-element subsets of 0..n-1, each ascending. */
+    static List<int[]> subsets(int n, int k) {
+        List<int[]> out = new ArrayList<>();
+        int[] idx = new int[k];
+        for (int i = 0; i < k; i++) {
+            idx[i] = i;
+        }
+        while (k <= n) {
+            out.add(idx.clone());
+            int i = k - 1;
+            while (i >= 0 && idx[i] == n - k + i) {
+                i--;
+            }
+            if (i < 0) {
+                break;
+            }
+            idx[i]++;
+            for (int j = i + 1; j < k; j++) {
+                idx[j] = idx[j - 1] + 1;
+            }
+        }
+        return out;
+    }
+
+    static int[][] permutations(int n) {
+        List<int[]> out = new ArrayList<>();
+        permute(new int[n], new boolean[n], 0, out);
+        return out.toArray(new int[0][]);
+    }
+
+    private static void permute(int[] current, boolean[] used, int depth, List<int[]> out) {
+        if (depth == current.length) {
+            out.add(current.clone());
+            return;
+        }
+        for (int v = 0; v < current.length; v++) {
+            if (!used[v]) {
+                used[v] = true;
+                current[depth] = v;
+                permute(current, used, depth + 1, out);
+                used[v] = false;
+            }
+        }
+    }
+}
