@@ -13,9 +13,9 @@ import org.glovearm.client.control.LinearArmController;
 import org.glovearm.client.link.ArmLink;
 import org.glovearm.client.link.LinkStats;
 import org.glovearm.client.link.SerialArmLink;
+import org.glovearm.client.vision.Detectors;
 import org.glovearm.client.vision.HandDetector;
 import org.glovearm.client.vision.OpenCv;
-import org.glovearm.client.vision.PaperDetector;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -48,6 +48,10 @@ public final class ClientMain implements Callable<Integer> {
     @Option(names = "--figure-frame", defaultValue = "30", description = "Frame drawn in the figures (default: ${DEFAULT-VALUE}).")
     long figureFrame;
 
+    @Option(names = "--detector", defaultValue = Detectors.DEFAULT,
+            description = "Vision pipeline: robust or paper (the paper's literal stages) (default: ${DEFAULT-VALUE}).")
+    String detectorName;
+
     @Option(names = "--quiet", description = "Do not print each command.")
     boolean quiet;
 
@@ -65,7 +69,7 @@ public final class ClientMain implements Callable<Integer> {
         }
         RunSummary summary = new RunSummary();
         try (FrameSource source = new VideoFileSource(video);
-             HandDetector detector = new PaperDetector();
+             HandDetector detector = Detectors.create(detectorName);
              FigureWriter figureWriter = new FigureWriter();
              TraceWriter traceWriter = trace == null ? null : new TraceWriter(trace)) {
             ClientPipeline pipeline = new ClientPipeline(detector,
