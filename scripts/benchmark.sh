@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Runs the JMH benchmarks of the client's test tree (client/src/test/java/org/glovearm/client/bench).
+# Usage: scripts/benchmark.sh [JMH arguments...]   e.g. scripts/benchmark.sh VisionBenchmark
+# Without arguments runs VisionBenchmark. Compiles the modules it needs first (no install).
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+cd "$here"
+source scripts/test-classpath.sh
+args=("$@")
+if [ ${#args[@]} -eq 0 ]; then args=(VisionBenchmark); fi
+exec java -Djava.library.path=/usr/lib/jni -cp "$cp" org.openjdk.jmh.Main "${args[@]}"
