@@ -40,8 +40,10 @@ public final class BrightPass {
     }
 
     /**
-     * The smallest raw value (integer DN) whose stretched value, rounded as {@code convertTo}
-     * rounds, is at least {@code lowDn}; above 255 when no pixel can pass (a flat frame).
+     * The smallest raw value (integer DN) whose stretched value, computed as {@code convertTo}
+     * computes it (single-precision {@code v * scale + shift}, rounded half to even), is at least
+     * {@code lowDn}; above 255 when no pixel can pass (a flat frame). Found by walking the 256
+     * possible values: exact, and far cheaper than a pass over the frame.
      */
     public static double rawThreshold(RangeStretch.Range range, int lowDn) {
         double spanDn = range.maxDn() - range.minDn();
@@ -49,7 +51,13 @@ public final class BrightPass {
             return HIGH_DN + 1;
         }
         double scale = 255.0 / spanDn;
-        // round((v - min) * scale) >= lowDn  <=>  (v - min) * scale >= lowDn - 0.5
-        return Math.ceil(range.minDn() + (lowDn - 0.5) / scale - 1e-9);
+        float a = (float) scale;
+        float b = (float) (-range.minDn() * scale);
+        for (int v = (int) range.minDn(); v <= HIGH_DN; v++) {
+            if (Math.rint(v * a + b) >= lowDn) {
+                return v;
+            }
+        }
+        return HIGH_DN + 1;
     }
 }

@@ -16,6 +16,7 @@ public final class PaperDetector implements HandDetector {
 
     @Override
     public HandDetection detect(Mat gray) {
+        HandDetector.requireGray(gray);
         RangeStretch.apply(gray, stretched);
         BrightPass.apply(stretched, binary);
         // LED radii scale with the image: about 1% of the height at arm's length.

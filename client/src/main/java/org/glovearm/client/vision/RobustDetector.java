@@ -14,7 +14,8 @@ import org.opencv.core.Scalar;
  *   <li>{@link BrightPass}: the pixels that the stretch puts at or above {@link #LOW_DN}, computed
  *       on the raw frame in one sweep (the stretched image is never written);</li>
  *   <li>circle search by {@link BlobSearch} (connected components, round shapes only), each
- *       centre refined to sub-pixel by {@link SubPixelCentre};</li>
+ *       centre refined to sub-pixel by {@link SubPixelCentre}, which also drops spots that do
+ *       not stand out of their surroundings as a light source does;</li>
  *   <li>the five LEDs by {@link HandChooser} (size, compactness, consistency with the last pose,
  *       the missing-LED policy);</li>
  *   <li>the hand centre and z of Fig. 4 by {@link HandGeometry}.</li>
@@ -53,6 +54,7 @@ public final class RobustDetector implements HandDetector {
 
     @Override
     public HandDetection detect(Mat gray) {
+        HandDetector.requireGray(gray);
         frameWidthPx = gray.cols();
         frameHeightPx = gray.rows();
         HandChooser.Choice choice = null;
@@ -76,7 +78,10 @@ public final class RobustDetector implements HandDetector {
             List<Blob> found = blobs.find(binary, area.x, area.y, MAX_CANDIDATES);
             List<LedSpot> spots = new ArrayList<>(found.size());
             for (Blob b : found) {
-                spots.add(centres.refine(gray, b));
+                LedSpot s = centres.refine(gray, b);
+                if (s != null) {
+                    spots.add(s);
+                }
             }
             return spots;
         } finally {

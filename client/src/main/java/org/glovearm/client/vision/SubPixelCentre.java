@@ -9,9 +9,9 @@ import org.opencv.core.Mat;
  * pixel of the soft edge, which the binary image throws away, and is 5-10x more precise than a
  * Hough centre (which lies on a half-pixel grid).
  *
- * <p>The background is the median of the window's border ring, so an ambient gradient or flicker
- * cancels; pixels count with weight {@code value - (background + 3 sigma)}, sigma from the ring's
- * median absolute deviation, so camera noise around the spot adds no pull of its own. Pure Java
+ * <p>The background is a plane fitted to the window's border ring, so an ambient gradient or
+ * flicker cancels; pixels count with weight {@code value - (background + 3 sigma)}, sigma from the
+ * ring's median absolute deviation, so camera noise around the spot adds no pull of its own. Pure Java
  * over pixels copied from the frame; one instance per detector (it reuses its buffers).
  */
 public final class SubPixelCentre {
@@ -21,14 +21,29 @@ public final class SubPixelCentre {
     private static final double NOISE_SIGMAS = 3;
     /** Minimum step above the background, DN: JPEG blocks wobble by about this much. */
     private static final double MIN_STEP_DN = 1;
+    /** A LED stands out of its surroundings by at least this much, DN... */
+    static final double MIN_CONTRAST_DN = 24;
+    /** ...and by this many noise sigmas: a bright speck of noise on noise is no light source. */
+    static final double MIN_CONTRAST_SIGMAS = 6;
 
     private byte[] pixels = new byte[0];
     private byte[] rowPixels = new byte[0];
     private int[] ring = new int[0];
+    private int[] ringCol = new int[0];
+    private int[] ringRow = new int[0];
+    private double[] residuals = new double[0];
+    private double planeA;
+    private double planeB;
+    private double planeC;
+    private double marginDn;
 
     /**
      * Refines {@code blob} of {@code gray} (the raw 8-bit frame) into a LED spot with a sub-pixel
      * centre and the blob's equivalent radius.
+     *
+     * @return the spot, or null when the blob does not stand out of its surroundings as a light
+     *         source does (at least {@link #MIN_CONTRAST_DN} and {@link #MIN_CONTRAST_SIGMAS} noise
+     *         sigmas above the background)
      */
     public LedSpot refine(Mat gray, Blob blob) {
         int marginPx = 2 + (int) Math.ceil(0.3 * Math.max(blob.widthPx(), blob.heightPx()));
@@ -39,14 +54,18 @@ public final class SubPixelCentre {
         int w = x1 - x0;
         int h = y1 - y0;
         read(gray, x0, y0, w, h);
-        double thresholdDn = weightThreshold(w, h);
+        fitBackground(w, h, x0 == 0 && blob.x0Px() - marginPx < 0, x1 == gray.cols() && x1 < blob.x0Px() + blob.widthPx() + marginPx,
+                y0 == 0 && blob.y0Px() - marginPx < 0, y1 == gray.rows() && y1 < blob.y0Px() + blob.heightPx() + marginPx);
         double sum = 0;
+        double peakAboveDn = 0;
         double sumX = 0;
         double sumY = 0;
         for (int row = 0; row < h; row++) {
             int base = row * w;
+            double rowThresholdDn = planeA + planeC * row + marginDn;
             for (int col = 0; col < w; col++) {
-                double weight = (pixels[base + col] & 0xff) - thresholdDn;
+                double weight = (pixels[base + col] & 0xff) - (rowThresholdDn + planeB * col);
+                peakAboveDn = Math.max(peakAboveDn, weight);
                 if (weight > 0) {
                     sum += weight;
                     sumX += weight * col;
@@ -54,13 +73,13 @@ public final class SubPixelCentre {
                 }
             }
         }
-        double radiusPx = blob.equivalentRadiusPx();
-        if (sum <= 0) {
-            // Nothing above the ring: a blob on a bright plateau. Its box centre is all we know.
-            return new LedSpot(blob.x0Px() + (blob.widthPx() - 1) / 2.0, blob.y0Px() + (blob.heightPx() - 1) / 2.0,
-                    radiusPx);
+        // peakAboveDn is measured from background + margin; the contrast is from the background.
+        double contrastDn = peakAboveDn + marginDn;
+        double sigmaDn = marginDn / NOISE_SIGMAS;
+        if (sum <= 0 || contrastDn < Math.max(MIN_CONTRAST_DN, MIN_CONTRAST_SIGMAS * sigmaDn)) {
+            return null;
         }
-        return new LedSpot(x0 + sumX / sum, y0 + sumY / sum, radiusPx);
+        return new LedSpot(x0 + sumX / sum, y0 + sumY / sum, blob.equivalentRadiusPx());
     }
 
     /** Copies the window's pixels, row by row, into {@link #pixels}. */
@@ -81,31 +100,88 @@ public final class SubPixelCentre {
         }
     }
 
-    /** Background plus noise margin, from the window's one-pixel border ring. */
-    private double weightThreshold(int w, int h) {
+    /**
+     * Fits the background plane {@code a + b*col + c*row} to the window's one-pixel border ring
+     * (an ambient gradient is a plane at this scale) and sets the noise margin from the ring's
+     * residuals: {@link #NOISE_SIGMAS} times their MAD-estimated sigma, at least {@link #MIN_STEP_DN}.
+     * Sides cut short by the frame edge may run through the spot itself and are left out, unless
+     * that would leave no side at all.
+     */
+    private void fitBackground(int w, int h, boolean cutLeft, boolean cutRight, boolean cutTop, boolean cutBottom) {
+        boolean all = cutLeft && cutRight && cutTop && cutBottom;
         int n = 0;
         int ringSize = 2 * (w + h);
         if (ring.length < ringSize) {
             ring = new int[ringSize];
+            ringCol = new int[ringSize];
+            ringRow = new int[ringSize];
         }
         for (int col = 0; col < w; col++) {
-            ring[n++] = pixels[col] & 0xff;
-            ring[n++] = pixels[(h - 1) * w + col] & 0xff;
+            if (!cutTop || all) {
+                n = addRing(n, col, 0, w);
+            }
+            if (!cutBottom || all) {
+                n = addRing(n, col, h - 1, w);
+            }
         }
         for (int row = 1; row < h - 1; row++) {
-            ring[n++] = pixels[row * w] & 0xff;
-            ring[n++] = pixels[row * w + w - 1] & 0xff;
+            if (!cutLeft || all) {
+                n = addRing(n, 0, row, w);
+            }
+            if (!cutRight || all) {
+                n = addRing(n, w - 1, row, w);
+            }
         }
-        double median = median(ring, n);
+        solvePlane(n);
+        double[] residual = residuals.length >= n ? residuals : (residuals = new double[ringSize]);
         for (int i = 0; i < n; i++) {
-            ring[i] = Math.abs(ring[i] - (int) Math.round(median));
+            residual[i] = Math.abs(ring[i] - (planeA + planeB * ringCol[i] + planeC * ringRow[i]));
         }
-        double sigmaDn = MAD_TO_SIGMA * median(ring, n);
-        return median + Math.max(MIN_STEP_DN, NOISE_SIGMAS * sigmaDn);
+        java.util.Arrays.sort(residual, 0, n);
+        double mad = n % 2 == 1 ? residual[n / 2] : (residual[n / 2 - 1] + residual[n / 2]) / 2;
+        marginDn = Math.max(MIN_STEP_DN, NOISE_SIGMAS * MAD_TO_SIGMA * mad);
     }
 
-    private static double median(int[] values, int n) {
-        java.util.Arrays.sort(values, 0, n);
-        return n % 2 == 1 ? values[n / 2] : (values[n / 2 - 1] + values[n / 2]) / 2.0;
+    private int addRing(int n, int col, int row, int w) {
+        ring[n] = pixels[row * w + col] & 0xff;
+        ringCol[n] = col;
+        ringRow[n] = row;
+        return n + 1;
+    }
+
+    /** Least-squares plane through the ring values (3x3 normal equations, Cramer's rule). */
+    private void solvePlane(int n) {
+        double s1 = n;
+        double sx = 0;
+        double sy = 0;
+        double sxx = 0;
+        double sxy = 0;
+        double syy = 0;
+        double sv = 0;
+        double sxv = 0;
+        double syv = 0;
+        for (int i = 0; i < n; i++) {
+            double x = ringCol[i];
+            double y = ringRow[i];
+            double v = ring[i];
+            sx += x;
+            sy += y;
+            sxx += x * x;
+            sxy += x * y;
+            syy += y * y;
+            sv += v;
+            sxv += x * v;
+            syv += y * v;
+        }
+        double det = s1 * (sxx * syy - sxy * sxy) - sx * (sx * syy - sxy * sy) + sy * (sx * sxy - sxx * sy);
+        if (Math.abs(det) < 1e-9) {
+            planeA = sv / n;
+            planeB = 0;
+            planeC = 0;
+            return;
+        }
+        planeA = (sv * (sxx * syy - sxy * sxy) - sx * (sxv * syy - sxy * syv) + sy * (sxv * sxy - sxx * syv)) / det;
+        planeB = (s1 * (sxv * syy - sxy * syv) - sv * (sx * syy - sxy * sy) + sy * (sx * syv - sxv * sy)) / det;
+        planeC = (s1 * (sxx * syv - sxv * sxy) - sx * (sx * syv - sxv * sy) + sv * (sx * sxy - sxx * sy)) / det;
     }
 }
