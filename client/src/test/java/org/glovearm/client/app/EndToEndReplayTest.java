@@ -21,7 +21,8 @@ import org.glovearm.client.link.server.ServerEndpoint;
 import org.glovearm.client.link.server.ServerFeed;
 import org.glovearm.client.link.server.ServerLink;
 import org.glovearm.client.vision.OpenCv;
-import org.glovearm.client.vision.PaperDetector;
+import org.glovearm.client.vision.Detectors;
+import org.glovearm.client.vision.HandDetector;
 import org.glovearm.protocol.ArmCommand;
 import org.glovearm.protocol.net.Role;
 import org.glovearm.server.GloveServer;
@@ -43,13 +44,13 @@ import org.junit.jupiter.api.io.TempDir;
  */
 class EndToEndReplayTest {
     /**
-     * Allowed difference, degrees. The paper detector's hand centre is within about 1 px of the
-     * truth on this video; at 180 degrees per frame height (480 px) that is 0.4 degrees, plus 0.5
-     * of rounding on each side; z, a mean of five differences, moves more with LED jitter.
+     * Allowed difference, degrees. The default detector's hand centre is within 1 px of the truth
+     * (docs/vision.md); at 180 degrees per frame height (480 px) that is 0.4 degree, and rounding
+     * to whole degrees adds up to 1 between the two sides.
      */
-    private static final int TOLERANCE_XY_DEG = 2;
-    private static final int TOLERANCE_Z_DEG = 3;
-    private static final String VIDEO = "circle_640x480_ambient";
+    private static final int TOLERANCE_XY_DEG = 1;
+    private static final int TOLERANCE_Z_DEG = 1;
+    private static final String VIDEO = "circle_640x480_stray";
 
     @TempDir
     Path dir;
@@ -75,7 +76,7 @@ class EndToEndReplayTest {
              ServerFeed remoteArm = ServerFeed.arm(ServerEndpoint.plain("127.0.0.1", server.port(), "arm-2",
                      tokens.of(Role.ARM)), "glove-1", remoteSerial, netTiming);
              VideoFileSource source = new VideoFileSource(TestVideos.video(VIDEO));
-             PaperDetector detector = new PaperDetector();
+             HandDetector detector = Detectors.create(Detectors.DEFAULT);
              SerialArmLink serial = new SerialArmLink(device, timing);
              ServerLink toServer = new ServerLink(ServerEndpoint.plain("127.0.0.1", server.port(), "glove-1",
                      tokens.of(Role.SOURCE)), netTiming)) {
@@ -113,7 +114,8 @@ class EndToEndReplayTest {
         }
         assertTrue(worstXy <= TOLERANCE_XY_DEG, "x/y off by up to " + worstXy + " deg");
         assertTrue(worstZ <= TOLERANCE_Z_DEG, "z off by up to " + worstZ + " deg");
-        // The motion is real: the circle sweeps the base and shoulder over tens of degrees.
+        // The motion is real: the circle sweeps the base and shoulder over tens of degrees, and
+        // the stray reflection in this video never pulled a command off the hand.
         int minX = received.stream().mapToInt(r -> r.command().xDeg()).min().orElseThrow();
         int maxX = received.stream().mapToInt(r -> r.command().xDeg()).max().orElseThrow();
         assertTrue(maxX - minX > 40, "base swept only " + (maxX - minX) + " deg");
