@@ -8,7 +8,8 @@ import org.glovearm.client.capture.FrameSourceFactory;
 import org.glovearm.client.capture.VideoFileSource;
 import org.glovearm.client.capture.WebcamSource;
 import org.glovearm.client.vision.OpenCv;
-import org.glovearm.client.vision.PaperDetector;
+import org.glovearm.client.vision.Detectors;
+import org.glovearm.client.vision.HandDetector;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
@@ -43,7 +44,7 @@ final class CalibrateCommand implements Callable<Integer> {
         FrameSourceFactory frames = video != null ? VideoFileSource.factory(video, !config.flag("video.fast"), Clock.SYSTEM)
                 : WebcamSource.factory(config.camera(), Clock.SYSTEM);
         Optional<Calibration.Observation> result;
-        try (PaperDetector detector = new PaperDetector()) {
+        try (HandDetector detector = Detectors.create(config.string("vision.detector"))) {
             result = new Calibrator(detector, Clock.SYSTEM, System.out, steadyFrames, 1_000).run(frames,
                     seconds * 1_000);
         }

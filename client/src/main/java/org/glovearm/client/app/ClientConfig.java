@@ -12,6 +12,7 @@ import java.util.Map;
 import java.util.Properties;
 import java.util.TreeMap;
 import org.glovearm.client.capture.CameraSettings;
+import org.glovearm.client.vision.Detectors;
 
 /**
  * The client's settings: built-in defaults, overridden by a properties file, overridden by the
@@ -39,6 +40,7 @@ public final class ClientConfig {
         d.put("camera.exposure", "");
         d.put("video", "");
         d.put("video.fast", "false");
+        d.put("vision.detector", Detectors.DEFAULT);
         d.put("serial.port", "");
         d.put("serial.baud", "9600");
         d.put("server.host", "");

@@ -23,7 +23,7 @@ import org.glovearm.client.link.server.ServerEndpoint;
 import org.glovearm.client.link.server.ServerLink;
 import org.glovearm.client.vision.HandDetector;
 import org.glovearm.client.vision.OpenCv;
-import org.glovearm.client.vision.PaperDetector;
+import org.glovearm.client.vision.Detectors;
 
 /**
  * The {@code run} command: builds the links, the frame source and the pipeline from the config,
@@ -70,7 +70,7 @@ final class ClientRun {
         boolean ok;
         Path tracePath = config.path("trace");
         List<String> linkNames = new ArrayList<>(links.keySet());
-        try (HandDetector detector = new PaperDetector();
+        try (HandDetector detector = Detectors.create(config.string("vision.detector"));
              FigureWriter figureWriter = new FigureWriter();
              TraceWriter trace = tracePath == null ? null
                      : new TraceWriter(tracePath, LatencyLog.columns(linkNames));

@@ -38,6 +38,9 @@ public final class SourceOptions {
     @Option(names = "--video", paramLabel = "FILE", description = "Replay a recorded glove video instead of the camera. [video]")
     Path video;
 
+    @Option(names = "--detector", description = "Vision pipeline: robust, or paper (the paper's literal stages). [vision.detector, default robust]")
+    String detector;
+
     @Option(names = "--fast", negatable = true, description = "Replay as fast as possible, not at the video's frame rate. [video.fast, default false]")
     Boolean fast;
 
@@ -59,6 +62,6 @@ public final class SourceOptions {
         ClientConfig c = file == null ? ClientConfig.defaults() : ClientConfig.load(file);
         return c.override("camera.device", camera).override("camera.width", widthPx).override("camera.height", heightPx)
                 .override("camera.fps", fps).override("camera.fourcc", fourcc).override("camera.exposure", exposure)
-                .override("video", video).override("video.fast", fast);
+                .override("video", video).override("video.fast", fast).override("vision.detector", detector);
     }
 }
