@@ -93,8 +93,12 @@ class ClientMainTest {
             List<String> rows = Files.readAllLines(trace);
             assertEquals(61, rows.size());
             assertTrue(rows.get(0).endsWith(",process_us,submit_us,serial_write_us"), rows.get(0));
+            // How many commands the link had time to send depends on the machine's speed (latest
+            // value wins); every one that was sent is timed, in the trace and in the summary alike.
             long written = rows.stream().skip(1).filter(r -> !r.endsWith(",")).count();
-            assertTrue(written > 30, "most frames' bytes were written and timed: " + written);
+            assertTrue(written > 0, "bytes written and timed");
+            assertTrue(o.out().matches("(?s).*command ready to bytes written on serial: p50 [0-9.]+ us, p99 [0-9.]+ us"
+                    + " over " + written + " frames.*"), o.out());
         }
     }
 

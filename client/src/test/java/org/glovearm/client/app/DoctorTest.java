@@ -26,8 +26,9 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
 class DoctorTest {
-    private static final Doctor.Timeouts SHORT = new Doctor.Timeouts(1_000, 400);
-    private final Doctor doctor = new Doctor(SHORT);
+    /** Generous where a peer must answer (a loaded machine delays threads), short where none will. */
+    private final Doctor doctor = new Doctor(new Doctor.Timeouts(5_000, 2_000));
+    private final Doctor impatient = new Doctor(new Doctor.Timeouts(5_000, 300));
 
     @TempDir
     Path dir;
@@ -95,9 +96,9 @@ class DoctorTest {
     @Test
     void aSilentBoardIsReportedWithWhatToCheck() throws Exception {
         try (PtyPair pty = new PtyPair(dir)) {
-            List<Finding> f = doctor.serial(pty.a.toString(), 9600);
+            List<Finding> f = impatient.serial(pty.a.toString(), 9600);
             assertEquals(Verdict.FAIL, f.get(1).verdict(), f.toString());
-            assertTrue(f.get(1).words().contains("did not answer with the glovearm banner within 800 ms"),
+            assertTrue(f.get(1).words().contains("did not answer with the glovearm banner within 600 ms"),
                     f.get(1).words());
         }
     }
