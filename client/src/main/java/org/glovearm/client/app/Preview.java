@@ -1,5 +1,6 @@
 package org.glovearm.client.app;
 
+import java.awt.GraphicsEnvironment;
 import java.io.IOException;
 import java.nio.file.Path;
 import java.util.List;
@@ -54,13 +55,21 @@ public final class Preview implements AutoCloseable {
         Core.hconcat(List.of(binaryBgr, annotated), both);
         if (window) {
             if (shown == null) {
-                shown = new PreviewWindow("glovearm: Fig. 2 (binary) and Fig. 3 (annotated)", both.cols(), both.rows());
+                shown = openWindow(both.cols(), both.rows());
             }
             shown.show(both);
         }
         if (recordTo != null) {
             record(both);
         }
+    }
+
+    private static PreviewWindow openWindow(int widthPx, int heightPx) {
+        if (GraphicsEnvironment.isHeadless()) {
+            throw new IllegalStateException("--preview needs a display (DISPLAY is not set, or the JRE is headless:"
+                    + " install openjdk-17-jre); --record-preview FILE records the pictures without one");
+        }
+        return new PreviewWindow("glovearm: Fig. 2 (binary) and Fig. 3 (annotated)", widthPx, heightPx);
     }
 
     /** The window, once the first frame opened it; null when headless. */

@@ -11,17 +11,23 @@ import java.io.IOException;
 import java.io.InputStream;
 import java.io.InputStreamReader;
 import java.io.OutputStream;
+import java.io.PrintStream;
 import java.net.InetAddress;
 import java.net.ServerSocket;
 import java.net.Socket;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
+import java.security.SecureRandom;
 import java.util.List;
 import java.util.concurrent.atomic.AtomicReference;
 import org.glovearm.client.app.Doctor.Finding;
 import org.glovearm.client.app.Doctor.Verdict;
 import org.glovearm.client.capture.CameraSettings;
 import org.glovearm.client.link.PtyPair;
+import org.glovearm.protocol.net.Role;
+import org.glovearm.server.GloveServer;
+import org.glovearm.server.ServerConfig;
+import org.glovearm.server.Tokens;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -155,6 +161,21 @@ class DoctorTest {
         }
         f = doctor.server("127.0.0.1", freePort, "glove", "");
         assertTrue(f.words().contains("nothing listens on 127.0.0.1:" + freePort), f.words());
+    }
+
+    @Test
+    void theRealServerAcceptsItsSourceTokenAndRefusesAnother() throws Exception {
+        Tokens tokens = Tokens.generate(new SecureRandom());
+        try (GloveServer server = GloveServer.start(ServerConfig.builder(dir.resolve("server")).port(0).tokens(tokens)
+                .announce(new PrintStream(OutputStream.nullOutputStream())).build())) {
+            Finding ok = doctor.server("127.0.0.1", server.port(), "glove", tokens.of(Role.SOURCE));
+            assertEquals(Verdict.OK, ok.verdict(), ok.line());
+            assertTrue(ok.words().contains("accepted glove as a source (welcome "), ok.words());
+
+            Finding refused = doctor.server("127.0.0.1", server.port(), "glove", tokens.of(Role.ARM));
+            assertEquals(Verdict.FAIL, refused.verdict(), refused.line());
+            assertTrue(refused.words().contains("refused the token"), refused.words());
+        }
     }
 
     @Test

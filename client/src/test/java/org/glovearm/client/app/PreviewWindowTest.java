@@ -151,6 +151,22 @@ class PreviewWindowTest {
         }
     }
 
+    @Test
+    void aWindowWithoutADisplayIsRefusedWithWhatToDoInstead() throws IOException {
+        // The test JVM has no DISPLAY (the window test gives its child one); where it has, there is nothing to refuse.
+        org.junit.jupiter.api.Assumptions.assumeTrue(java.awt.GraphicsEnvironment.isHeadless());
+        OpenCv.load();
+        Mat gray = Mat.zeros(48, 64, org.opencv.core.CvType.CV_8UC1);
+        try (FigureWriter figures = new FigureWriter(); Preview preview = new Preview(true, null, 30, figures)) {
+            FrameResult r = new FrameResult(0, 0, org.glovearm.client.vision.HandDetection.lost(), null);
+            IllegalStateException e = org.junit.jupiter.api.Assertions.assertThrows(IllegalStateException.class,
+                    () -> preview.show(gray, new Mat(), r));
+            assertTrue(e.getMessage().contains("--record-preview FILE records the pictures without one"), e.getMessage());
+        } finally {
+            gray.release();
+        }
+    }
+
     /** An Xvfb server on a free display number, stopped on close. */
     private static final class Xvfb implements AutoCloseable {
         final String display;
