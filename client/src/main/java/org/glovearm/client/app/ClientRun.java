@@ -43,6 +43,9 @@ final class ClientRun {
     private final Clock clock = Clock.SYSTEM;
     private final Map<String, ArmLink> links = new LinkedHashMap<>();
     private final LatencyRecorder latency = new LatencyRecorder(clock);
+    /** Set by the shutdown hook (SIGTERM): the machine is asked to stop as soon as it exists. */
+    private volatile boolean stopping;
+    private volatile ClientStateMachine running;
 
     ClientRun(ClientConfig config, RunOptions options, PrintStream out, PrintStream err) {
         this.config = config;
@@ -53,33 +56,46 @@ final class ClientRun {
 
     int execute() throws IOException, InterruptedException {
         OpenCv.load();
-        openLinks();
+        CountDownLatch finished = new CountDownLatch(1);
+        Thread stopper = new Thread(() -> {
+            stopping = true;
+            ClientStateMachine m = running;
+            if (m != null) {
+                m.requestStop();
+            }
+            awaitQuietly(finished);
+        }, "client-shutdown");
+        Runtime.getRuntime().addShutdownHook(stopper);
+        try {
+            openLinks();
+            return runAndReport();
+        } finally {
+            // Only now may a stopping JVM halt: the hook waits for this, so the trace is complete.
+            finished.countDown();
+            removeHook(stopper);
+        }
+    }
+
+    private int runAndReport() throws IOException, InterruptedException {
         Path video = config.path("video");
         FrameSourceFactory sources = video != null
                 ? VideoFileSource.factory(video, !config.flag("video.fast"), clock)
                 : WebcamSource.factory(config.camera(), clock);
+        double[] info = video != null ? videoInfo(video) : new double[] {config.camera().fps(), -1};
+        double fps = info[0];
+        long totalFrames = (long) info[1];
         RunSummary summary = new RunSummary();
-        double videoFps = 0;
-        long videoFrames = 0;
-        if (video != null) {
-            try (VideoFileSource s = new VideoFileSource(video)) {
-                videoFps = s.fps();
-                videoFrames = s.frameCount();
-            }
-        }
-        boolean ok;
         Path tracePath = config.path("trace");
         List<String> linkNames = new ArrayList<>(links.keySet());
+        boolean ok;
         try (HandDetector detector = Detectors.create(config.string("vision.detector"));
              FigureWriter figureWriter = new FigureWriter();
-             TraceWriter trace = tracePath == null ? null
-                     : new TraceWriter(tracePath, LatencyLog.columns(linkNames));
-             Preview preview = new Preview(config.flag("preview"), config.path("preview.record"),
-                     video != null ? videoFps : config.camera().fps(), figureWriter)) {
+             TraceWriter trace = tracePath == null ? null : new TraceWriter(tracePath, LatencyLog.columns(linkNames));
+             Preview preview = new Preview(config.flag("preview"), config.path("preview.record"), fps, figureWriter)) {
             ClientPipeline pipeline = new ClientPipeline(detector,
                     new LinearArmController(LinearArmController.DEFAULT_DEG_PER_NORM), new ArrayList<>(links.values()));
             LatencyLog latencyLog = new LatencyLog(latency, linkNames, trace, LATENCY_LAG_FRAMES);
-            ProgressBar progress = video != null && options.quiet ? new ProgressBar(err, videoFrames, 200) : null;
+            ProgressBar progress = video != null && options.quiet ? new ProgressBar(err, totalFrames, 200) : null;
             ClientStateMachine machine = new ClientStateMachine(sources, pipeline, clock, new Backoff(200, 5_000),
                     (from, to, why) -> { }, (gray, r, t) -> {
                         summary.add(r);
@@ -99,23 +115,19 @@ final class ClientRun {
                                     r.command() == null ? "hold" : r.command());
                         }
                     });
-            CountDownLatch finished = new CountDownLatch(1);
-            Thread stopper = new Thread(() -> {
+            running = machine;
+            if (stopping) {
                 machine.requestStop();
-                awaitQuietly(finished);
-            }, "client-shutdown");
-            Runtime.getRuntime().addShutdownHook(stopper);
+            }
             try {
                 ok = machine.run();
                 if (progress != null) {
                     progress.finish(clock.nowNs());
                 }
-                drainAndClose();
-                latencyLog.finish();
             } finally {
-                finished.countDown();
-                removeHook(stopper);
+                drainAndClose();
             }
+            latencyLog.finish();
             if (!ok) {
                 err.println("client: " + machine.failure());
             }
@@ -123,6 +135,13 @@ final class ClientRun {
         }
         out.println("client: " + summary);
         return ok ? 0 : 1;
+    }
+
+    /** {fps, frames} of a recording. */
+    private static double[] videoInfo(Path video) throws IOException {
+        try (VideoFileSource s = new VideoFileSource(video)) {
+            return new double[] {s.fps(), s.frameCount()};
+        }
     }
 
     private void openLinks() {
