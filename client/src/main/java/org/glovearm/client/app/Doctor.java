@@ -139,7 +139,8 @@ public final class Doctor {
                     + " plugged in? Boards appear as /dev/ttyACM0 (Uno) or /dev/ttyUSB0 (FTDI/CH340)"));
         }
         if (!Files.isReadable(port) || !Files.isWritable(port)) {
-            return List.of(new Finding(Verdict.FAIL, permissionAdvice(portPath, System.getProperty("user.name"))));
+            return List.of(new Finding(Verdict.FAIL, permissionAdvice(portPath, System.getProperty("user.name"),
+                    PortAccess.of(port))));
         }
         List<Finding> found = new ArrayList<>();
         found.add(new Finding(Verdict.OK, "serial port " + portPath + " is present and writable"));
@@ -147,10 +148,68 @@ public final class Doctor {
         return found;
     }
 
+    /**
+     * Who may use a device: its group, whether this process holds that group now, and whether the
+     * user is listed in it (/etc/group), which differ until the user logs in again.
+     */
+    record PortAccess(String group, boolean processHasGroup, boolean userListedInGroup) {
+        static PortAccess of(Path port) {
+            try {
+                int gid = (Integer) Files.getAttribute(port, "unix:gid");
+                String group = groupName(gid);
+                String user = System.getProperty("user.name");
+                return new PortAccess(group, processGroups().contains(gid), groupMembers(group).contains(user));
+            } catch (IOException | UnsupportedOperationException | IllegalArgumentException e) {
+                return new PortAccess("dialout", false, false);
+            }
+        }
+
+        private static String groupName(int gid) throws IOException {
+            for (String line : Files.readAllLines(Path.of("/etc/group"))) {
+                String[] f = line.split(":", -1);
+                if (f.length >= 3 && f[2].equals(Integer.toString(gid))) {
+                    return f[0];
+                }
+            }
+            return Integer.toString(gid);
+        }
+
+        private static List<String> groupMembers(String group) throws IOException {
+            for (String line : Files.readAllLines(Path.of("/etc/group"))) {
+                String[] f = line.split(":", -1);
+                if (f.length >= 4 && f[0].equals(group)) {
+                    return List.of(f[3].split(","));
+                }
+            }
+            return List.of();
+        }
+
+        /** The groups this process runs with (Linux: the Groups line of /proc/self/status). */
+        private static List<Integer> processGroups() throws IOException {
+            for (String line : Files.readAllLines(Path.of("/proc/self/status"))) {
+                if (line.startsWith("Groups:")) {
+                    String ids = line.substring("Groups:".length()).trim();
+                    return ids.isEmpty() ? List.of()
+                            : java.util.Arrays.stream(ids.split("\\s+")).map(Integer::valueOf).toList();
+                }
+            }
+            return List.of();
+        }
+    }
+
     /** What to do when the port exists but this user may not use it. */
-    static String permissionAdvice(String portPath, String user) {
-        return "serial port " + portPath + " is not readable and writable by user " + user + ": add the user to"
-                + " the dialout group (sudo usermod -aG dialout " + user + ") and log in again";
+    static String permissionAdvice(String portPath, String user, PortAccess access) {
+        String start = "serial port " + portPath + " is not readable and writable by user " + user + ": ";
+        if (access.processHasGroup()) {
+            return start + "its permissions keep group " + access.group() + " out (ls -l " + portPath
+                    + "); a udev rule or board driver may have changed them";
+        }
+        if (access.userListedInGroup()) {
+            return start + user + " was added to group " + access.group() + " but this session started before"
+                    + " that: log out and in again (or reboot)";
+        }
+        return start + "add the user to group " + access.group() + " (sudo usermod -aG " + access.group() + " "
+                + user + ") and log in again";
     }
 
     /** Listens for the firmware's banner; asks for it with a soft reset when the board stays quiet. */

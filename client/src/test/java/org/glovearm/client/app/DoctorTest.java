@@ -63,9 +63,24 @@ class DoctorTest {
     }
 
     @Test
-    void thePermissionAdviceNamesTheDialoutGroup() {
-        String advice = Doctor.permissionAdvice("/dev/ttyACM0", "pi");
-        assertTrue(advice.contains("sudo usermod -aG dialout pi"), advice);
+    void thePermissionAdviceSaysWhichOfThreeThingsIsWrong() {
+        String notInGroup = Doctor.permissionAdvice("/dev/ttyACM0", "pi", new Doctor.PortAccess("dialout", false, false));
+        assertTrue(notInGroup.contains("add the user to group dialout (sudo usermod -aG dialout pi)"), notInGroup);
+        String notYet = Doctor.permissionAdvice("/dev/ttyACM0", "pi", new Doctor.PortAccess("dialout", false, true));
+        assertTrue(notYet.contains("log out and in again"), notYet);
+        String modes = Doctor.permissionAdvice("/dev/ttyUSB0", "pi", new Doctor.PortAccess("uucp", true, true));
+        assertTrue(modes.contains("its permissions keep group uucp out (ls -l /dev/ttyUSB0)"), modes);
+    }
+
+    @Test
+    void aPortsGroupIsReadFromTheSystem() throws Exception {
+        try (PtyPair pty = new PtyPair(dir)) {
+            Path device = pty.a.toRealPath();
+            Process stat = new ProcessBuilder("stat", "-c", "%G", device.toString()).start();
+            String group = new String(stat.getInputStream().readAllBytes(), StandardCharsets.US_ASCII).trim();
+            assertEquals(0, stat.waitFor());
+            assertEquals(group, Doctor.PortAccess.of(device).group(), "the group stat(1) names");
+        }
     }
 
     /** The far end of a pty answers like the firmware: its banner after a soft reset only. */
