@@ -24,7 +24,7 @@ public final class ClientConfig {
     /** Where the Debian package installs the config; used when no --config is given and it exists. */
     public static final Path SYSTEM_FILE = Path.of("/etc/glovearm/client.properties");
 
-    /** Every key and its default, in the order {@code --help} and the saved file list them. */
+    /** Every key and its default; calibration.* record what calibrate last saw (nothing reads them back yet). */
     public static final Map<String, String> DEFAULTS = defaultTable();
 
     private final Map<String, String> values = new TreeMap<>();

@@ -11,7 +11,7 @@ import picocli.CommandLine.Option;
  */
 public final class SourceOptions {
     @Option(names = {"-c", "--config"}, paramLabel = "FILE",
-            description = "Settings file (Java properties). Default: " + "/etc/glovearm/client.properties if it exists.")
+            description = "Settings file (Java properties). Default: /etc/glovearm/client.properties if it exists.")
     Path config;
 
     @Option(names = {"-v", "--verbose"}, description = "Log every state transition (debug level).")
