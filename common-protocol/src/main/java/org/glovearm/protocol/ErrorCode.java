@@ -17,7 +17,11 @@ public enum ErrorCode {
     /** A well-formed line names a command or setting that does not exist. */
     UNKNOWN_COMMAND(4, "unknown command or setting"),
     /** A setting's value is outside what the setting allows; nothing was stored. */
-    BAD_SETTING_VALUE(5, "setting value rejected");
+    BAD_SETTING_VALUE(5, "setting value rejected"),
+    /** A motion line arrived after the real-time stop byte {@code !}; {@code ~} resumes. */
+    STOPPED(6, "motion refused while stopped"),
+    /** The device's receive buffer overflowed (the host sent too far ahead); the line was lost. */
+    RX_OVERFLOW(7, "receive buffer overflowed");
 
     private final int code;
     private final String description;

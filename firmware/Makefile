@@ -1,0 +1,73 @@
+# glovearm firmware for the ATmega328p (Arduino Uno, 16 MHz).
+#   make            both ELFs, their sizes checked against the budget, host tests and fuzzer
+#   make elf        build/glovearm.elf (the board) and build/glovearm-simavr.elf (the emulator)
+#   make flash      avrdude to an Uno's bootloader on PORT (default /dev/ttyACM0)
+#   make BAUD_RATE=115200   the faster link
+BUILD := build
+BAUD_RATE ?= 9600
+FUZZ_SEED ?= 20261213
+FUZZ_SECONDS ?= 3
+PORT ?= /dev/ttyACM0
+
+# Budget from the issue: the firmware must leave room on an ATmega328p for growth.
+FLASH_BUDGET_BYTES := 8192
+RAM_BUDGET_BYTES := 1024
+
+MCU := atmega328p
+F_CPU := 16000000UL
+AVR_CC := avr-gcc
+AVR_CFLAGS := -mmcu=$(MCU) -DF_CPU=$(F_CPU) -DBAUD_RATE=$(BAUD_RATE)UL -Os -std=gnu11 \
+  -Wall -Wextra -Werror -ffunction-sections -fdata-sections -flto
+AVR_LDFLAGS := -Wl,--gc-sections -flto
+SIMAVR_FLAGS := -DSIMAVR -I/usr/include/simavr/avr -Wl,--undefined=_mmcu,--section-start=.mmcu=0x910000
+
+# The logic that also runs on the host; the rest touches registers.
+LOGIC_SRC := parser.c settings.c motion.c
+AVR_SRC := $(LOGIC_SRC) main.c protocol.c report.c serial.c servo.c system.c nvm.c
+HEADERS := $(wildcard *.h)
+
+HOST_CC ?= gcc
+HOST_CFLAGS := -std=gnu11 -O1 -g -Wall -Wextra -Werror -I. -fsanitize=address,undefined \
+  -fno-sanitize-recover=all
+
+.PHONY: all elf size test host-test fuzz flash clean
+
+all: size test
+
+elf: $(BUILD)/glovearm.elf $(BUILD)/glovearm-simavr.elf
+
+$(BUILD)/glovearm.elf: $(AVR_SRC) $(HEADERS) | $(BUILD)
+	$(AVR_CC) $(AVR_CFLAGS) $(AVR_LDFLAGS) -o $@ $(AVR_SRC)
+
+$(BUILD)/glovearm-simavr.elf: $(AVR_SRC) $(HEADERS) | $(BUILD)
+	$(AVR_CC) $(AVR_CFLAGS) $(SIMAVR_FLAGS) $(AVR_LDFLAGS) -o $@ $(AVR_SRC)
+
+$(BUILD)/glovearm.hex: $(BUILD)/glovearm.elf
+	avr-objcopy -O ihex -R .eeprom $< $@
+
+size: elf
+	avr-size --mcu=$(MCU) -C $(BUILD)/glovearm.elf
+	./check-size.sh $(BUILD)/glovearm.elf $(FLASH_BUDGET_BYTES) $(RAM_BUDGET_BYTES)
+
+test: host-test fuzz
+
+$(BUILD)/unit-tests: test/unit_tests.c test/nvm_fake.c $(LOGIC_SRC) $(HEADERS) | $(BUILD)
+	$(HOST_CC) $(HOST_CFLAGS) -o $@ test/unit_tests.c test/nvm_fake.c $(LOGIC_SRC)
+
+$(BUILD)/fuzz: test/fuzz.c test/nvm_fake.c $(LOGIC_SRC) $(HEADERS) | $(BUILD)
+	$(HOST_CC) $(HOST_CFLAGS) -o $@ test/fuzz.c test/nvm_fake.c $(LOGIC_SRC)
+
+host-test: $(BUILD)/unit-tests
+	$(BUILD)/unit-tests
+
+fuzz: $(BUILD)/fuzz
+	$(BUILD)/fuzz $(FUZZ_SEED) $(FUZZ_SECONDS)
+
+flash: $(BUILD)/glovearm.hex
+	avrdude -p $(MCU) -c arduino -P $(PORT) -b 115200 -U flash:w:$<:i
+
+$(BUILD):
+	mkdir -p $@
+
+clean:
+	rm -rf $(BUILD)

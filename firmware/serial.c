@@ -1,0 +1,153 @@
+/* serial.c - see serial.h. The rings are single-producer single-consumer with 8-bit indices,
+ * so neither side needs to disable interrupts. */
+#include "serial.h"
+
+#include <avr/interrupt.h>
+#include <avr/wdt.h>
+#include <util/delay.h>
+#include <util/atomic.h>
+
+#include "config.h"
+#include "cpu_map.h"
+#include "protocol.h"
+
+static uint8_t rx_buffer[RX_BUFFER_BYTES];
+static volatile uint8_t rx_head;
+static uint8_t rx_tail;
+/* After an overflow the receiver drops bytes up to the next LF that fits, and marks that LF's
+ * slot: the line it ends lost bytes. */
+static volatile uint8_t rx_discarding;
+static volatile uint8_t rx_lost_mark[RX_BUFFER_BYTES / 8];
+static volatile uint8_t rt_requests;
+
+static uint8_t tx_buffer[TX_BUFFER_BYTES];
+static uint8_t tx_head;
+static volatile uint8_t tx_tail;
+
+void serial_init(void)
+{
+    UBRR0H = (uint8_t)(UART_UBRR_VALUE >> 8);
+    UBRR0L = (uint8_t)UART_UBRR_VALUE;
+    UCSR0A = (1 << U2X0);
+    UCSR0C = (1 << UCSZ01) | (1 << UCSZ00); /* 8N1 */
+    UCSR0B = (1 << RXEN0) | (1 << TXEN0) | (1 << RXCIE0);
+}
+
+static uint8_t realtime_bit(uint8_t byte)
+{
+    switch (byte) {
+    case RT_STATUS_QUERY: return SERIAL_RT_STATUS;
+    case RT_STOP: return SERIAL_RT_STOP;
+    case RT_RESUME: return SERIAL_RT_RESUME;
+    case RT_SOFT_RESET: return SERIAL_RT_RESET;
+    default: return 0;
+    }
+}
+
+ISR(USART_RX_vect)
+{
+    uint8_t byte = UDR0;
+    uint8_t rt = realtime_bit(byte);
+    if (rt) {
+        rt_requests |= rt;
+        return;
+    }
+    uint8_t next = (uint8_t)((rx_head + 1) % RX_BUFFER_BYTES);
+    if (next == rx_tail) {
+        rx_discarding = 1;
+        return;
+    }
+    if (rx_discarding) {
+        if (byte != '\n') {
+            return;
+        }
+        rx_discarding = 0;
+        rx_lost_mark[rx_head / 8] |= (uint8_t)(1 << (rx_head % 8));
+    }
+    rx_buffer[rx_head] = byte;
+    rx_head = next;
+}
+
+ISR(USART_UDRE_vect)
+{
+    UDR0 = tx_buffer[tx_tail];
+    tx_tail = (uint8_t)((tx_tail + 1) % TX_BUFFER_BYTES);
+    if (tx_tail == tx_head) {
+        UCSR0B &= ~(1 << UDRIE0);
+    }
+}
+
+uint16_t serial_read(void)
+{
+    if (rx_tail == rx_head) {
+        return SERIAL_NO_DATA;
+    }
+    uint16_t value = rx_buffer[rx_tail];
+    uint8_t bit = (uint8_t)(1 << (rx_tail % 8));
+    if (rx_lost_mark[rx_tail / 8] & bit) {
+        ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
+            rx_lost_mark[rx_tail / 8] &= (uint8_t)~bit;
+        }
+        value |= SERIAL_LOST_BEFORE;
+    }
+    rx_tail = (uint8_t)((rx_tail + 1) % RX_BUFFER_BYTES);
+    return value;
+}
+
+uint8_t serial_take_realtime(void)
+{
+    uint8_t requests;
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
+        requests = rt_requests;
+        rt_requests = 0;
+    }
+    return requests;
+}
+
+uint8_t serial_has_work(void)
+{
+    return rx_tail != rx_head || rt_requests != 0;
+}
+
+void serial_write(uint8_t byte)
+{
+    uint8_t next = (uint8_t)((tx_head + 1) % TX_BUFFER_BYTES);
+    while (next == tx_tail) {
+        wdt_reset(); /* a long listing drains at line speed; that is not a hang */
+    }
+    tx_buffer[tx_head] = byte;
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
+        /* Atomic: the empty-ring interrupt clears UDRIE0 in the same register. */
+        tx_head = next;
+        UCSR0B |= (1 << UDRIE0);
+    }
+}
+
+void serial_write_text(const char *text)
+{
+    while (*text != '\0') {
+        serial_write((uint8_t)*text++);
+    }
+}
+
+void serial_write_uint(uint16_t value)
+{
+    char digits[5];
+    uint8_t n = 0;
+    do {
+        digits[n++] = (char)('0' + value % 10);
+        value /= 10;
+    } while (value != 0);
+    while (n > 0) {
+        serial_write((uint8_t)digits[--n]);
+    }
+}
+
+void serial_flush(void)
+{
+    while (tx_tail != tx_head || !(UCSR0A & (1 << UDRE0))) {
+        wdt_reset();
+    }
+    /* The last byte is still in the shift register: give it two byte times to leave. */
+    _delay_us(2 * 10 * 1000000.0 / BAUD_RATE);
+}

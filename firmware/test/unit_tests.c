@@ -1,0 +1,262 @@
+/*
+ * unit_tests.c - host tests of the firmware's pure logic (parser, settings, motion), built with
+ * gcc and the address/undefined sanitizers by `make test`. Exit status 0 only when all pass.
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "motion.h"
+#include "nvm_fake.h"
+#include "parser.h"
+#include "protocol.h"
+#include "settings.h"
+
+static int failures;
+static int checks;
+
+#define CHECK_EQ(actual, expected)                                                                 \
+    do {                                                                                           \
+        long a_ = (long)(actual), e_ = (long)(expected);                                           \
+        checks++;                                                                                  \
+        if (a_ != e_) {                                                                            \
+            failures++;                                                                            \
+            fprintf(stderr, "%s:%d: %s = %ld, expected %ld\n", __FILE__, __LINE__, #actual, a_, e_); \
+        }                                                                                          \
+    } while (0)
+
+static uint8_t parse(const char *text, command_t *cmd)
+{
+    return parser_parse_line(text, (uint8_t)strlen(text), cmd);
+}
+
+static void test_parser_accepts_moves(void)
+{
+    command_t cmd;
+    CHECK_EQ(parse("(90,45,180)", &cmd), STATUS_OK);
+    CHECK_EQ(cmd.type, CMD_MOVE);
+    CHECK_EQ(cmd.a, 90);
+    CHECK_EQ(cmd.b, 45);
+    CHECK_EQ(cmd.c, 180);
+    CHECK_EQ(parse("(0,0,0)\r", &cmd), STATUS_OK);
+    CHECK_EQ(parse("(180,180,180)", &cmd), STATUS_OK);
+    CHECK_EQ(parse("(180,180,180)\r", &cmd), STATUS_OK);
+    CHECK_EQ(parse("(007,010,000)", &cmd), STATUS_OK);
+    CHECK_EQ(cmd.a, 7);
+}
+
+static void test_parser_rejects_like_the_host_codec(void)
+{
+    command_t cmd;
+    CHECK_EQ(parse("", &cmd), ERROR_BAD_SYNTAX);
+    CHECK_EQ(parse("\r", &cmd), ERROR_BAD_SYNTAX);
+    CHECK_EQ(parse("\r\r", &cmd), ERROR_BAD_SYNTAX);
+    CHECK_EQ(parse("(1,2)", &cmd), ERROR_BAD_SYNTAX);
+    CHECK_EQ(parse("(1,2,3", &cmd), ERROR_BAD_SYNTAX);
+    CHECK_EQ(parse("(1,2,3))", &cmd), ERROR_BAD_SYNTAX);
+    CHECK_EQ(parse("( 1,2,3)", &cmd), ERROR_BAD_SYNTAX);
+    CHECK_EQ(parse("(-1,2,3)", &cmd), ERROR_BAD_SYNTAX);
+    CHECK_EQ(parse("(+1,2,3)", &cmd), ERROR_BAD_SYNTAX);
+    CHECK_EQ(parse("(1234,2,3)", &cmd), ERROR_BAD_SYNTAX);
+    CHECK_EQ(parse("(1,2,3)\r\r", &cmd), ERROR_BAD_SYNTAX);
+    CHECK_EQ(parse("(181,2,3)", &cmd), ERROR_ANGLE_OUT_OF_RANGE);
+    CHECK_EQ(parse("(1,999,3)", &cmd), ERROR_ANGLE_OUT_OF_RANGE);
+    CHECK_EQ(parse("(1,999,x)", &cmd), ERROR_ANGLE_OUT_OF_RANGE); /* left to right */
+    CHECK_EQ(parse("(1,x,999)", &cmd), ERROR_BAD_SYNTAX);
+    CHECK_EQ(parse("(180,180,180)x", &cmd), ERROR_LINE_TOO_LONG);
+    CHECK_EQ(parse("(1,2,3)       ", &cmd), ERROR_LINE_TOO_LONG);
+    CHECK_EQ(parse("(1,2,3)      ", &cmd), ERROR_BAD_SYNTAX);
+    const char nul_line[] = { '(', '1', ',', 0, ',', '3', ')' };
+    CHECK_EQ(parser_parse_line(nul_line, sizeof(nul_line), &cmd), ERROR_BAD_SYNTAX);
+}
+
+static void test_parser_system_commands(void)
+{
+    command_t cmd;
+    CHECK_EQ(parse("$", &cmd), STATUS_OK);
+    CHECK_EQ(cmd.type, CMD_HELP);
+    CHECK_EQ(parse("$$", &cmd), STATUS_OK);
+    CHECK_EQ(cmd.type, CMD_LIST_SETTINGS);
+    CHECK_EQ(parse("$C", &cmd), STATUS_OK);
+    CHECK_EQ(cmd.type, CMD_TOGGLE_CHECK);
+    CHECK_EQ(parse("$RST\r", &cmd), STATUS_OK);
+    CHECK_EQ(cmd.type, CMD_RESTORE);
+    CHECK_EQ(parse("$21=2400", &cmd), STATUS_OK);
+    CHECK_EQ(cmd.type, CMD_SET_SETTING);
+    CHECK_EQ(cmd.a, 21);
+    CHECK_EQ(cmd.b, 2400);
+    CHECK_EQ(parse("$0=65535", &cmd), STATUS_OK);
+    CHECK_EQ(parse("$0=65536", &cmd), ERROR_BAD_SETTING_VALUE);
+    CHECK_EQ(parse("$0=123456", &cmd), ERROR_BAD_SYNTAX);
+    CHECK_EQ(parse("$123=1", &cmd), ERROR_BAD_SYNTAX);
+    CHECK_EQ(parse("$1=", &cmd), ERROR_BAD_SYNTAX);
+    CHECK_EQ(parse("$1", &cmd), ERROR_BAD_SYNTAX);
+    CHECK_EQ(parse("$P4=30", &cmd), STATUS_OK);
+    CHECK_EQ(cmd.type, CMD_SET_CHANNEL);
+    CHECK_EQ(cmd.a, 4);
+    CHECK_EQ(cmd.b, 30);
+    CHECK_EQ(parse("$P5=30", &cmd), ERROR_UNKNOWN_COMMAND);
+    CHECK_EQ(parse("$P4=181", &cmd), ERROR_ANGLE_OUT_OF_RANGE);
+    CHECK_EQ(parse("$X", &cmd), ERROR_UNKNOWN_COMMAND);
+    CHECK_EQ(parse("$CC", &cmd), ERROR_UNKNOWN_COMMAND);
+    CHECK_EQ(parse("$RS", &cmd), ERROR_UNKNOWN_COMMAND);
+}
+
+static void fresh_settings(settings_t *s)
+{
+    nvm_fake_erase();
+    CHECK_EQ(settings_load(s), SETTINGS_RESTORED);
+}
+
+static void test_settings_defaults_and_persistence(void)
+{
+    settings_t s;
+    fresh_settings(&s);
+    CHECK_EQ(settings_valid(&s), 1);
+    CHECK_EQ(s.pulse_min_us[0], 544);
+    CHECK_EQ(s.pulse_max_us[4], 2400);
+    CHECK_EQ(s.timeout_ms, 1000);
+    CHECK_EQ(settings_set(&s, 21, 2300), STATUS_OK);
+    CHECK_EQ(settings_set(&s, 0, 250), STATUS_OK);
+    settings_t reloaded;
+    CHECK_EQ(settings_load(&reloaded), SETTINGS_LOADED);
+    CHECK_EQ(reloaded.pulse_max_us[1], 2300);
+    CHECK_EQ(reloaded.timeout_ms, 250);
+    unsigned long writes = nvm_fake_writes;
+    CHECK_EQ(settings_set(&s, 0, 250), STATUS_OK);
+    CHECK_EQ(nvm_fake_writes, writes); /* unchanged value: no EEPROM wear */
+}
+
+static void test_settings_reject_and_keep(void)
+{
+    settings_t s;
+    fresh_settings(&s);
+    settings_t before = s;
+    CHECK_EQ(settings_set(&s, 99, 1), ERROR_UNKNOWN_COMMAND);
+    CHECK_EQ(settings_set(&s, 15, 1000), ERROR_UNKNOWN_COMMAND);
+    CHECK_EQ(settings_set(&s, 3, 1), ERROR_UNKNOWN_COMMAND);
+    CHECK_EQ(settings_set(&s, 10, 399), ERROR_BAD_SETTING_VALUE);
+    CHECK_EQ(settings_set(&s, 20, 2601), ERROR_BAD_SETTING_VALUE);
+    CHECK_EQ(settings_set(&s, 10, 2350), ERROR_BAD_SETTING_VALUE); /* span under 100 us */
+    CHECK_EQ(settings_set(&s, 0, 99), ERROR_BAD_SETTING_VALUE);
+    CHECK_EQ(settings_set(&s, 0, 60001), ERROR_BAD_SETTING_VALUE);
+    CHECK_EQ(settings_set(&s, 1, 2), ERROR_BAD_SETTING_VALUE);
+    CHECK_EQ(settings_set(&s, 2, 0), ERROR_BAD_SETTING_VALUE);
+    CHECK_EQ(settings_set(&s, 40, 181), ERROR_BAD_SETTING_VALUE);
+    CHECK_EQ(settings_set(&s, 40, 89), ERROR_BAD_SETTING_VALUE); /* below the safe angle 90 */
+    CHECK_EQ(settings_set(&s, 30, 300), ERROR_BAD_SETTING_VALUE);
+    CHECK_EQ(settings_set(&s, 50, 181), ERROR_BAD_SETTING_VALUE);
+    CHECK_EQ(memcmp(&s, &before, sizeof(s)), 0);
+    CHECK_EQ(settings_set(&s, 10, 2400), ERROR_BAD_SETTING_VALUE); /* equal ends: no span */
+    CHECK_EQ(settings_set(&s, 10, 2500), STATUS_OK);               /* reversed direction */
+    CHECK_EQ(settings_set(&s, 0, 0), STATUS_OK);                   /* timeout off */
+}
+
+static void test_settings_corrupt_eeprom_restores_defaults(void)
+{
+    settings_t s;
+    fresh_settings(&s);
+    CHECK_EQ(settings_set(&s, 2, 90), STATUS_OK);
+    nvm_fake_bytes[5] ^= 0x10;
+    CHECK_EQ(settings_load(&s), SETTINGS_RESTORED);
+    CHECK_EQ(s.slew_deg_per_s, 180);
+    nvm_fake_bytes[0] = 0x77; /* another layout version */
+    CHECK_EQ(settings_load(&s), SETTINGS_RESTORED);
+    CHECK_EQ(settings_load(&s), SETTINGS_LOADED);
+}
+
+static void test_motion_power_up_and_slew(void)
+{
+    settings_t s;
+    motion_t m;
+    fresh_settings(&s);
+    motion_init(&m);
+    CHECK_EQ(motion_pulses_on(&m), 0);
+    CHECK_EQ(motion_step(&m, &s, 20), MOTION_EVENT_NONE);
+    CHECK_EQ(motion_pulses_on(&m), 0);
+    const uint16_t first[3] = { 0, 180, 45 };
+    CHECK_EQ(motion_command_move(&m, &s, first), STATUS_OK);
+    CHECK_EQ(motion_pulses_on(&m), 1);
+    CHECK_EQ(m.pos_cdeg[0], 0); /* no slew from an unknown position: straight to the first pose */
+    CHECK_EQ(m.pos_cdeg[4], 9000);
+    CHECK_EQ(motion_pulse_ticks(&m, &s, 0, 2), 1088);
+    CHECK_EQ(motion_pulse_ticks(&m, &s, 1, 2), 4800);
+    CHECK_EQ(motion_pulse_ticks(&m, &s, 2, 2), 2016); /* 544 + 1856/4 = 1008 us */
+    const uint16_t next[3] = { 180, 180, 45 };
+    CHECK_EQ(motion_command_move(&m, &s, next), STATUS_OK);
+    motion_step(&m, &s, 20);
+    CHECK_EQ(m.pos_cdeg[0], 360); /* 180 deg/s for 20 ms */
+    for (int i = 0; i < 49; i++) {
+        motion_step(&m, &s, 20);
+    }
+    CHECK_EQ(m.pos_cdeg[0], 18000);
+    CHECK_EQ(motion_pulse_ticks(&m, &s, 0, 2), 4800);
+}
+
+static void test_motion_limits_and_stop(void)
+{
+    settings_t s;
+    motion_t m;
+    fresh_settings(&s);
+    motion_init(&m);
+    CHECK_EQ(settings_set(&s, 30, 20), STATUS_OK);
+    const uint16_t low[3] = { 10, 90, 90 };
+    CHECK_EQ(motion_command_move(&m, &s, low), ERROR_ANGLE_OUT_OF_RANGE);
+    CHECK_EQ(motion_pulses_on(&m), 0);
+    const uint16_t ok[3] = { 30, 90, 90 };
+    CHECK_EQ(motion_command_move(&m, &s, ok), STATUS_OK);
+    CHECK_EQ(motion_command_channel(&m, &s, 4, 10), STATUS_OK);
+    motion_step(&m, &s, 20);
+    motion_stop(&m);
+    CHECK_EQ(m.state, MOTION_STOPPED);
+    CHECK_EQ(motion_command_move(&m, &s, ok), ERROR_STOPPED);
+    uint16_t frozen = m.pos_cdeg[4];
+    motion_step(&m, &s, 20);
+    CHECK_EQ(m.pos_cdeg[4], frozen);
+    motion_resume(&m);
+    CHECK_EQ(motion_command_move(&m, &s, ok), STATUS_OK);
+    CHECK_EQ(settings_set(&s, 30, 40), STATUS_OK);
+    motion_apply_limits(&m, &s);
+    CHECK_EQ(m.target_cdeg[0], 4000);
+}
+
+static void test_motion_timeout(void)
+{
+    settings_t s;
+    motion_t m;
+    fresh_settings(&s);
+    motion_init(&m);
+    const uint16_t pose[3] = { 10, 20, 30 };
+    CHECK_EQ(motion_command_move(&m, &s, pose), STATUS_OK);
+    int frames = 0;
+    while (motion_step(&m, &s, 20) == MOTION_EVENT_NONE && frames < 1000) {
+        frames++;
+    }
+    CHECK_EQ(frames, 49); /* fires on the 50th frame: 1000 ms */
+    CHECK_EQ(m.state, MOTION_TIMEOUT);
+    CHECK_EQ(m.target_cdeg[0], 9000);
+    CHECK_EQ(motion_step(&m, &s, 20), MOTION_EVENT_NONE); /* reported once */
+    CHECK_EQ(motion_command_move(&m, &s, pose), STATUS_OK);
+    CHECK_EQ(m.state, MOTION_RUN);
+    CHECK_EQ(settings_set(&s, 1, TIMEOUT_ACTION_HOLD), STATUS_OK);
+    for (int i = 0; i < 50; i++) {
+        motion_step(&m, &s, 20);
+    }
+    CHECK_EQ(m.state, MOTION_TIMEOUT);
+    CHECK_EQ(m.target_cdeg[0], 1000); /* held */
+}
+
+int main(void)
+{
+    test_parser_accepts_moves();
+    test_parser_rejects_like_the_host_codec();
+    test_parser_system_commands();
+    test_settings_defaults_and_persistence();
+    test_settings_reject_and_keep();
+    test_settings_corrupt_eeprom_restores_defaults();
+    test_motion_power_up_and_slew();
+    test_motion_limits_and_stop();
+    test_motion_timeout();
+    printf("unit tests: %d checks, %d failed\n", checks, failures);
+    return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
