@@ -2,7 +2,7 @@
 MVN ?= mvn -B --no-transfer-progress
 JAVA_LIB_PATH := /usr/lib/jni
 
-.PHONY: all deps build test demo videos benchmark clean
+.PHONY: all deps build test demo videos benchmark clean firmware firmware-check
 
 all: build
 
@@ -12,8 +12,17 @@ deps:
 build: deps
 	$(MVN) -DskipTests install
 
-test: deps
+test: deps firmware-check
 	$(MVN) install
+
+# The ATmega328p firmware (both ELFs, size budget) and its simavr harness build/sim/glovearm_sim,
+# which the Java link tests run; firmware-check adds the firmware's host unit tests and fuzzer.
+firmware:
+	$(MAKE) -C firmware elf size
+	$(MAKE) -C sim/src/main/c
+
+firmware-check: firmware
+	$(MAKE) -C firmware test
 
 demo: build
 	scripts/demo.sh
@@ -23,4 +32,5 @@ videos: build
 
 clean:
 	$(MVN) clean
+	$(MAKE) -C firmware clean
 	rm -rf build

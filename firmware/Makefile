@@ -19,7 +19,8 @@ AVR_CC := avr-gcc
 AVR_CFLAGS := -mmcu=$(MCU) -DF_CPU=$(F_CPU) -DBAUD_RATE=$(BAUD_RATE)UL -Os -std=gnu11 \
   -Wall -Wextra -Werror -ffunction-sections -fdata-sections -flto
 AVR_LDFLAGS := -Wl,--gc-sections -flto
-SIMAVR_FLAGS := -DSIMAVR -I/usr/include/simavr/avr -Wl,--undefined=_mmcu,--section-start=.mmcu=0x910000
+SIMAVR_FLAGS := -DSIMAVR -I/usr/include/simavr/avr
+SIMAVR_LDFLAGS := -Wl,--undefined=_mmcu,--section-start=.mmcu=0x910000
 
 # The logic that also runs on the host; the rest touches registers.
 LOGIC_SRC := parser.c settings.c motion.c
@@ -39,8 +40,13 @@ elf: $(BUILD)/glovearm.elf $(BUILD)/glovearm-simavr.elf
 $(BUILD)/glovearm.elf: $(AVR_SRC) $(HEADERS) | $(BUILD)
 	$(AVR_CC) $(AVR_CFLAGS) $(AVR_LDFLAGS) -o $@ $(AVR_SRC)
 
-$(BUILD)/glovearm-simavr.elf: $(AVR_SRC) $(HEADERS) | $(BUILD)
-	$(AVR_CC) $(AVR_CFLAGS) $(SIMAVR_FLAGS) $(AVR_LDFLAGS) -o $@ $(AVR_SRC)
+# The .mmcu tags tell simavr the MCU and clock; LTO would drop them as unreferenced, so their
+# file is compiled without it.
+$(BUILD)/simavr_mcu.o: simavr_mcu.c | $(BUILD)
+	$(AVR_CC) $(filter-out -flto,$(AVR_CFLAGS)) $(SIMAVR_FLAGS) -fno-lto -c -o $@ $<
+
+$(BUILD)/glovearm-simavr.elf: $(AVR_SRC) $(HEADERS) $(BUILD)/simavr_mcu.o | $(BUILD)
+	$(AVR_CC) $(AVR_CFLAGS) $(SIMAVR_FLAGS) $(AVR_LDFLAGS) $(SIMAVR_LDFLAGS) -o $@ $(AVR_SRC) $(BUILD)/simavr_mcu.o
 
 $(BUILD)/glovearm.hex: $(BUILD)/glovearm.elf
 	avr-objcopy -O ihex -R .eeprom $< $@

@@ -7,11 +7,13 @@
 
 #include <avr/io.h>
 
-/* Servo signal pins: Arduino D2..D6 = PD2..PD6 (PD0/PD1 are the UART). Channel order:
- * 0 base, 1 shoulder, 2 elbow, 3 wrist, 4 claw. */
-#define SERVO_DDR DDRD
-#define SERVO_PORT PORTD
-#define SERVO_PIN_FIRST 2
+/* Servo signal pins: Arduino A0..A4 = PC0..PC4, used as digital outputs. Channel order:
+ * 0 base, 1 shoulder, 2 elbow, 3 wrist, 4 claw. This leaves D2/D3 (INT0/INT1) free for a stop
+ * button and D11..D13 free for the ISP programmer; it also keeps simavr fast, which polls
+ * INT0/INT1 every cycle while they are low in level-trigger mode. */
+#define SERVO_DDR DDRC
+#define SERVO_PORT PORTC
+#define SERVO_PIN_FIRST 0
 #define SERVO_PIN_MASK(ch) (1u << (SERVO_PIN_FIRST + (ch)))
 
 /* Timer1 counts at F_CPU/8 = 2 MHz (SERVO_TICKS_PER_US in servo.h); compare A times every

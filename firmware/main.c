@@ -13,11 +13,6 @@
 #include "servo.h"
 #include "system.h"
 
-#ifdef SIMAVR
-#include <avr_mcu_section.h>
-AVR_MCU(F_CPU, "atmega328p");
-#endif
-
 static uint8_t has_work(void)
 {
     return serial_has_work() || servo_has_work();

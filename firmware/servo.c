@@ -1,5 +1,7 @@
-/* servo.c - see servo.h. Compare times advance by exact tick counts (OCR1A += width), so ISR
- * latency shifts both edges of a pulse alike and never lengthens or shortens it. */
+/* servo.c - see servo.h. Each compare interrupt is scheduled EDGE_LEAD_TICKS early and waits
+ * for the exact tick of its edge, then ends one pulse and starts the next with a single port
+ * write. So interrupt latency (another ISR running, a short cli) up to the lead changes no
+ * width, and edge times advance by exact tick counts without drift. */
 #include "servo.h"
 
 #include <avr/interrupt.h>
@@ -10,6 +12,7 @@
 #include "defaults.h"
 
 #define FRAME_TICKS ((uint16_t)(SERVO_FRAME_US * SERVO_TICKS_PER_US))
+#define EDGE_LEAD_TICKS (8 * SERVO_TICKS_PER_US)
 #define IDLE_SLOT SERVO_COUNT
 
 static volatile uint16_t pulse_ticks[SERVO_COUNT];
@@ -17,6 +20,7 @@ static volatile uint8_t pulses_on;
 static volatile uint8_t frames_begun;
 static uint8_t slot = IDLE_SLOT;
 static uint16_t frame_start;
+static uint16_t next_edge;
 
 void servo_init(void)
 {
@@ -27,8 +31,8 @@ void servo_init(void)
     }
     TCCR1A = 0; /* normal mode: the counter runs freely, compare A schedules the edges */
     TCNT1 = 0;
-    OCR1A = FRAME_TICKS;
-    frame_start = 0;
+    next_edge = FRAME_TICKS;
+    OCR1A = next_edge - EDGE_LEAD_TICKS;
     TIFR1 = (1 << OCF1A);
     TIMSK1 = (1 << OCIE1A);
     TCCR1B = SERVO_TIMER_PRESCALE_BITS;
@@ -36,22 +40,24 @@ void servo_init(void)
 
 ISR(TIMER1_COMPA_vect)
 {
-    if (slot < SERVO_COUNT) {
-        SERVO_PORT &= ~SERVO_PIN_MASK(slot);
+    uint8_t fall = slot < SERVO_COUNT ? SERVO_PIN_MASK(slot) : 0;
+    uint8_t next_slot = slot == IDLE_SLOT ? 0 : slot + 1;
+    uint8_t rise = next_slot < SERVO_COUNT && pulses_on ? SERVO_PIN_MASK(next_slot) : 0;
+    uint16_t edge = next_edge;
+    while ((int16_t)(TCNT1 - edge) < 0) {
     }
-    slot = slot == IDLE_SLOT ? 0 : slot + 1;
+    SERVO_PORT = (uint8_t)((SERVO_PORT & ~fall) | rise);
+    slot = next_slot;
     if (slot == IDLE_SLOT) {
-        OCR1A = frame_start + FRAME_TICKS;
-        return;
+        next_edge = frame_start + FRAME_TICKS;
+    } else {
+        if (slot == 0) {
+            frame_start = edge;
+            frames_begun++;
+        }
+        next_edge = edge + pulse_ticks[slot];
     }
-    if (slot == 0) {
-        frame_start = OCR1A;
-        frames_begun++;
-    }
-    if (pulses_on) {
-        SERVO_PORT |= SERVO_PIN_MASK(slot);
-    }
-    OCR1A += pulse_ticks[slot];
+    OCR1A = next_edge - EDGE_LEAD_TICKS;
 }
 
 void servo_set_ticks(uint8_t ch, uint16_t ticks)
