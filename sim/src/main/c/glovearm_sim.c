@@ -54,6 +54,10 @@
 #define NOPULSE_AFTER_US 40000
 #define REPORT_CHANGE_US 1.0
 #define TX_PENDING_MAX 65536
+/* ATmega328p UCSR0B and its RXEN0 bit: bytes offered before the firmware enables its receiver
+ * (at start-up, during a reset) would be dropped by simavr, so they wait in the pty meanwhile. */
+#define UCSR0B_ADDR 0xC1
+#define RXEN0_BIT 4
 
 typedef struct {
     double speed;
@@ -252,7 +256,8 @@ static void serve_pty(sim_t *sim)
         sim->rx_done = 0;
     }
     /* The UART's own fifo paces the bytes at the line rate; XOFF says it is full. */
-    while (sim->uart_ready && sim->rx_done < sim->rx_len) {
+    int receiving = (sim->avr->data[UCSR0B_ADDR] >> RXEN0_BIT) & 1;
+    while (receiving && sim->uart_ready && sim->rx_done < sim->rx_len) {
         avr_raise_irq(sim->uart_input, sim->rx_pending[sim->rx_done++]);
     }
 }
