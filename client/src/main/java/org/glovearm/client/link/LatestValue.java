@@ -26,6 +26,19 @@ final class LatestValue<T> {
         }
     }
 
+    /** Stores {@code v} only when the slot is empty: a resend must not replace a newer command. */
+    void putIfEmpty(T v) {
+        lock.lock();
+        try {
+            if (value == null) {
+                value = v;
+                filled.signal();
+            }
+        } finally {
+            lock.unlock();
+        }
+    }
+
     /** Takes the value, waiting at most {@code timeoutMs}; null when none came. */
     T take(long timeoutMs) throws InterruptedException {
         lock.lock();

@@ -17,9 +17,18 @@ import org.slf4j.LoggerFactory;
  *
  * <p>One command is in flight at a time: the link writes a line, then waits for its {@code ok} or
  * {@code error:N} before the next, so the board's small receive buffer never overflows. Commands
- * submitted meanwhile replace each other (latest value wins). A reply that does not come within
- * the reply timeout is counted and the link moves on; a lost device is closed and opened again
- * with a growing back-off. None of this ever blocks {@link #submit}.
+ * submitted meanwhile replace each other (latest value wins). None of this ever blocks
+ * {@link #submit}. Recovery, in the firmware's terms (docs/protocol.md, "Serial line (firmware)"):
+ * <ul>
+ *   <li>A reply that does not come within the reply timeout is counted, then the link
+ *       resynchronises: it sends the status query byte {@code ?} and drops every line up to the
+ *       status report, so a late reply is never taken for the next command's. A board that
+ *       answers no query {@value #MAX_FAILED_RESYNCS} times running is treated as lost.</li>
+ *   <li>A banner ({@code glovearm <version> reset:<cause>}) means the board reset and forgot its
+ *       pose (it sends no pulses until told): the last command sent is queued again, unless a
+ *       newer one waits. The same happens after every reconnect.</li>
+ *   <li>A lost device is closed and opened again with a growing back-off.</li>
+ * </ul>
  *
  * <p>Threads: {@code arm-link-io} writes and waits for replies, {@code arm-link-reader} reads the
  * device and cuts replies into lines.
@@ -28,6 +37,11 @@ public final class SerialArmLink implements ArmLink {
     private static final Logger log = LoggerFactory.getLogger(SerialArmLink.class);
     /** Longest reply or banner line accepted from the board. */
     static final int MAX_REPLY_BYTES = 128;
+    /** Unanswered status queries in a row after which the board counts as gone. */
+    static final int MAX_FAILED_RESYNCS = 3;
+    /** How every firmware banner starts (firmware/report.c). */
+    static final String BANNER_PREFIX = "glovearm ";
+    private static final byte[] STATUS_QUERY = {'?'};
 
     /** Timing of the link; all in milliseconds. */
     public record Timing(long replyTimeoutMs, long minBackoffMs, long maxBackoffMs) {
@@ -42,6 +56,7 @@ public final class SerialArmLink implements ArmLink {
     private final Thread ioThread;
     private volatile boolean closed;
     private volatile DeviceConnection connection;
+    private volatile ArmCommand lastSent;
 
     private final AtomicLong submitted = new AtomicLong();
     private final AtomicLong sent = new AtomicLong();
@@ -50,6 +65,7 @@ public final class SerialArmLink implements ArmLink {
     private final AtomicLong superseded = new AtomicLong();
     private final AtomicLong timeouts = new AtomicLong();
     private final AtomicLong reconnects = new AtomicLong();
+    private final AtomicLong boardResets = new AtomicLong();
 
     public SerialArmLink(DeviceConnection.Opener opener, Timing timing) {
         this.opener = opener;
@@ -76,6 +92,11 @@ public final class SerialArmLink implements ArmLink {
     public LinkStats stats() {
         return new LinkStats(submitted.get(), sent.get(), acknowledged.get(), rejected.get(),
                 superseded.get(), timeouts.get(), reconnects.get());
+    }
+
+    /** Banners seen: how often the board reset (power, watchdog, DTR on open) while linked. */
+    public long boardResets() {
+        return boardResets.get();
     }
 
     @Override
@@ -124,6 +145,15 @@ public final class SerialArmLink implements ArmLink {
         reader.setDaemon(true);
         reader.start();
         log.info("arm link open on {}", opener.describe());
+        resendLastState();
+    }
+
+    /** The board may have reset while the link was away or just now: give it its pose again. */
+    private void resendLastState() {
+        ArmCommand last = lastSent;
+        if (last != null) {
+            pending.putIfEmpty(last);
+        }
     }
 
     /** Sends commands one at a time until the connection fails. */
@@ -137,36 +167,77 @@ public final class SerialArmLink implements ArmLink {
             if (command == null) {
                 continue;
             }
+            dropStaleLines();
             c.output().write(ArmCommandCodec.encodeLine(command));
             c.output().flush();
             sent.incrementAndGet();
-            awaitReply(command);
+            lastSent = command;
+            if (!awaitReply(command)) {
+                resynchronise(c);
+            }
         }
     }
 
-    private void awaitReply(ArmCommand command) throws IOException, InterruptedException {
+    /** With one command in flight, whatever arrived before it is sent is no reply to it. */
+    private void dropStaleLines() throws IOException {
+        for (String line; (line = replies.poll()) != null; ) {
+            if (line.equals(LOST)) {
+                throw new IOException("device vanished");
+            }
+            log.debug("arm link: dropped {}", line);
+        }
+    }
+
+    /** Waits for the reply; false when none came in time. */
+    private boolean awaitReply(ArmCommand command) throws IOException, InterruptedException {
         long deadlineNs = System.nanoTime() + TimeUnit.MILLISECONDS.toNanos(timing.replyTimeoutMs());
         while (true) {
             String line = replies.poll(Math.max(0, deadlineNs - System.nanoTime()), TimeUnit.NANOSECONDS);
             if (line == null) {
                 timeouts.incrementAndGet();
                 log.warn("arm link: no reply to {} within {} ms", command, timing.replyTimeoutMs());
-                return;
+                return false;
             }
             if (line.equals(LOST)) {
                 throw new IOException("device vanished");
             }
             if (line.equals("ok")) {
                 acknowledged.incrementAndGet();
-                return;
+                return true;
             }
             if (line.startsWith("error:")) {
                 rejected.incrementAndGet();
                 log.warn("arm rejected {}: {}", command, line);
-                return;
+                return true;
+            }
+            if (line.startsWith(BANNER_PREFIX)) {
+                return true; // the reset lost the command; the reader queued it again
             }
             log.info("arm says: {}", line);
         }
+    }
+
+    /**
+     * After a timeout a late reply may still come: ask for a status report, which the board sends
+     * at once (a real-time byte, never queued behind lines), and drop everything before it.
+     */
+    private void resynchronise(DeviceConnection c) throws IOException, InterruptedException {
+        for (int attempt = 1; attempt <= MAX_FAILED_RESYNCS; attempt++) {
+            c.output().write(STATUS_QUERY);
+            c.output().flush();
+            long deadlineNs = System.nanoTime() + TimeUnit.MILLISECONDS.toNanos(timing.replyTimeoutMs());
+            String line;
+            while ((line = replies.poll(Math.max(0, deadlineNs - System.nanoTime()), TimeUnit.NANOSECONDS)) != null) {
+                if (line.equals(LOST)) {
+                    throw new IOException("device vanished");
+                }
+                if (line.startsWith("<")) {
+                    log.info("arm link resynchronised: {}", line);
+                    return;
+                }
+            }
+        }
+        throw new IOException("board answers no status query");
     }
 
     /** Marker the reader queues when the device is gone; no device line can contain a NUL. */
@@ -177,6 +248,11 @@ public final class SerialArmLink implements ArmLink {
         LineFramer.Sink sink = new LineFramer.Sink() {
             @Override
             public void onLine(String line) {
+                if (line.startsWith(BANNER_PREFIX)) {
+                    boardResets.incrementAndGet();
+                    log.warn("arm board reset: {}", line);
+                    resendLastState();
+                }
                 replies.add(line);
             }
 

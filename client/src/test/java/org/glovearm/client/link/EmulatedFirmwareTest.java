@@ -122,10 +122,11 @@ class EmulatedFirmwareTest {
 
     @Test
     void stopFreezesAndRefusesMotionUntilResume() throws Exception {
+        assertEquals("ok", console.command("$2=30")); // slow: 6 s of board time for 180 degrees
         assertEquals("ok", console.command("(0,0,0)"));
         awaitPose(0, 0, 0);
         assertEquals("ok", console.command("(180,180,180)"));
-        Thread.sleep(30); // part of the way: 0.3 s at 180 deg/s
+        board.awaitWidth(0, expectedUs(90), expectedUs(80) - expectedUs(0), WAIT); // under way, 10..170
         console.send("!");
         assertEquals("error:6", console.command("(90,90,90)"));
         console.send("?");

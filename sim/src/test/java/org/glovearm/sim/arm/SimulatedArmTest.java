@@ -56,7 +56,10 @@ class SimulatedArmTest {
         feed("\n");
         ArmCommand pose = arm.pose();
         // Random bytes can contain a valid line only by a vanishingly small chance; the arm then
-        // holds a valid command. Either way nothing outside the grammar is ever applied.
-        assertEquals(pose, arm.received().get(arm.received().size() - 1).command());
+        // holds a valid command. A ctrl-x among them resets the board, which then has no pose.
+        // Either way nothing outside the grammar is ever applied.
+        if (pose != null) {
+            assertEquals(pose, arm.received().get(arm.received().size() - 1).command());
+        }
     }
 }

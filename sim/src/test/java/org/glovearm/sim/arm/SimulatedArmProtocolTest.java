@@ -1,0 +1,127 @@
+package org.glovearm.sim.arm;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.ByteArrayOutputStream;
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.util.concurrent.atomic.AtomicLong;
+import org.glovearm.protocol.ArmCommand;
+import org.junit.jupiter.api.Test;
+
+/** The firmware's protocol as the twin speaks it: the same cases the emulator tests run on the board. */
+class SimulatedArmProtocolTest {
+    private final AtomicLong nowMs = new AtomicLong(1_000);
+    private final SimulatedArm arm = new SimulatedArm(nowMs::get);
+    private final ByteArrayOutputStream replies = new ByteArrayOutputStream();
+
+    private String feed(String text) throws IOException {
+        replies.reset();
+        byte[] b = text.getBytes(StandardCharsets.ISO_8859_1);
+        arm.receive(b, 0, b.length, replies);
+        return replies.toString(StandardCharsets.US_ASCII);
+    }
+
+    private String advance(long ms) throws IOException {
+        replies.reset();
+        nowMs.addAndGet(ms);
+        arm.advance(replies);
+        return replies.toString(StandardCharsets.US_ASCII);
+    }
+
+    @Test
+    void bannerOnResetAndNoPulsesUntilTheFirstCommand() throws IOException {
+        arm.reset("power", replies);
+        assertEquals("glovearm 0.1.0 reset:power\n", replies.toString(StandardCharsets.US_ASCII));
+        assertEquals(0, arm.pulseWidthUs(0));
+        assertEquals("ok\n", feed("(0,180,90)\n"));
+        assertEquals(544, arm.pulseWidthUs(0), 1e-9);
+        assertEquals(2400, arm.pulseWidthUs(1), 1e-9);
+        assertEquals(1472, arm.pulseWidthUs(4), 1e-9); // claw at its safe angle
+        assertEquals("glovearm 0.1.0 reset:soft\n", feed("\u0018"));
+        assertNull(arm.pose());
+        assertEquals(0, arm.pulseWidthUs(0));
+    }
+
+    @Test
+    void statusByteIsAnsweredAtOnceEvenInsideALine() throws IOException {
+        assertEquals("<off|A:0,0,0,0,0|C:0>\n", feed("?"));
+        assertEquals("ok\n", feed("(10,20,30)\n"));
+        assertEquals("<run|A:10,20,30,90,90|C:0>\n", feed("(1,?"));
+        assertEquals("ok\n", feed("2,3)\n"));
+    }
+
+    @Test
+    void slewRateLimitsTheMove() throws IOException {
+        feed("(0,0,0)\n");
+        feed("(180,0,0)\n");
+        advance(500); // 180 deg/s
+        assertEquals(544 + 1856 / 2.0, arm.pulseWidthUs(0), 1e-6);
+        advance(600);
+        assertEquals(2400, arm.pulseWidthUs(0), 1e-6);
+    }
+
+    @Test
+    void checkModeAnswersWithoutMoving() throws IOException {
+        feed("(10,20,30)\n");
+        assertEquals("ok\n", feed("$C\n"));
+        assertTrue(arm.checkMode());
+        assertEquals("ok\nerror:2\n", feed("(100,100,100)\n(181,0,0)\n"));
+        assertEquals(new ArmCommand(10, 20, 30), arm.pose());
+        assertEquals("ok\n", feed("$C\n"));
+        assertFalse(arm.checkMode());
+    }
+
+    @Test
+    void stopRefusesMotionUntilResume() throws IOException {
+        feed("(10,20,30)\n");
+        assertEquals("error:6\n", feed("!(50,50,50)\n"));
+        assertEquals(SimulatedArm.State.STOP, arm.state());
+        assertEquals("ok\n", feed("~(50,50,50)\n"));
+    }
+
+    @Test
+    void settingsAreValidatedLikeTheFirmwares() throws IOException {
+        assertEquals("error:5\n", feed("$10=300\n"));
+        assertEquals("error:5\n", feed("$40=80\n"));
+        assertEquals("error:5\n", feed("$0=70000\n"));
+        assertEquals("error:4\n", feed("$99=1\n"));
+        assertEquals("error:4\n", feed("$Q\n"));
+        assertEquals("error:1\n", feed("$123=1\n"));
+        assertEquals("error:4\n", feed("$P7=1\n"));
+        assertEquals("error:2\n", feed("$P7=181\n"));
+        assertEquals("ok\n", feed("$31=20\n"));
+        assertEquals("error:2\n", feed("(90,10,90)\n"));
+        String listing = feed("$$\n");
+        assertTrue(listing.startsWith("$0=1000\n$1=1\n$2=180\n$10=544\n"), listing);
+        assertTrue(listing.contains("$31=20\n") && listing.endsWith("$54=90\nok\n"), listing);
+        feed("\u0018");
+        assertEquals(20, arm.setting(31), "settings survive a reset");
+        assertEquals("ok\n", feed("$RST\n"));
+        assertEquals(0, arm.setting(31));
+    }
+
+    @Test
+    void silenceTimesOutToTheSafePoseAndReportsOnce() throws IOException {
+        feed("$50=45\n");
+        feed("$2=1000\n");
+        feed("(120,30,150)\n");
+        assertEquals("", advance(999));
+        assertEquals("[MSG:timeout: safe pose]\n", advance(1));
+        assertEquals("", advance(500));
+        assertEquals(544 + 1856 / 4.0, arm.pulseWidthUs(0), 1e-6);
+        assertEquals(SimulatedArm.State.TIMEOUT, arm.state());
+        assertEquals("ok\n", feed("(1,2,3)\n"));
+        assertEquals(SimulatedArm.State.RUN, arm.state());
+    }
+
+    @Test
+    void linesLongerThanTheFirmwaresLimitAreRefused() throws IOException {
+        assertEquals("ok\n", feed("(180,180,180)\r\n"));
+        assertEquals("error:3\n", feed("(180,180,180)0\n"));
+        assertEquals("error:3\n", feed("$" + "1".repeat(13) + "\n"));
+    }
+}
