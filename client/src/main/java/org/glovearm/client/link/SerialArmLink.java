@@ -43,10 +43,19 @@ public final class SerialArmLink implements ArmLink {
     static final String BANNER_PREFIX = "glovearm ";
     private static final byte[] STATUS_QUERY = {'?'};
 
-    /** Timing of the link; all in milliseconds. */
-    public record Timing(long replyTimeoutMs, long minBackoffMs, long maxBackoffMs) {
+    /**
+     * Timing of the link; all in milliseconds. {@code resyncTimeoutMs} is how long one status
+     * query may take to be answered: at 9600 bps a status report alone takes 30 ms, behind a
+     * pending reply or listing longer.
+     */
+    public record Timing(long replyTimeoutMs, long minBackoffMs, long maxBackoffMs, long resyncTimeoutMs) {
         /** At 9600 bps a 14-byte line and its reply take about 20 ms; 500 ms is a generous wait. */
-        public static final Timing DEFAULT = new Timing(500, 100, 2_000);
+        public static final Timing DEFAULT = new Timing(500, 100, 2_000, 1_000);
+
+        /** With the default resynchronisation wait of one second. */
+        public Timing(long replyTimeoutMs, long minBackoffMs, long maxBackoffMs) {
+            this(replyTimeoutMs, minBackoffMs, maxBackoffMs, 1_000);
+        }
     }
 
     private final DeviceConnection.Opener opener;
@@ -225,7 +234,7 @@ public final class SerialArmLink implements ArmLink {
         for (int attempt = 1; attempt <= MAX_FAILED_RESYNCS; attempt++) {
             c.output().write(STATUS_QUERY);
             c.output().flush();
-            long deadlineNs = System.nanoTime() + TimeUnit.MILLISECONDS.toNanos(timing.replyTimeoutMs());
+            long deadlineNs = System.nanoTime() + TimeUnit.MILLISECONDS.toNanos(timing.resyncTimeoutMs());
             String line;
             while ((line = replies.poll(Math.max(0, deadlineNs - System.nanoTime()), TimeUnit.NANOSECONDS)) != null) {
                 if (line.equals(LOST)) {
@@ -248,12 +257,14 @@ public final class SerialArmLink implements ArmLink {
         LineFramer.Sink sink = new LineFramer.Sink() {
             @Override
             public void onLine(String line) {
+                // The banner is queued before the resend, so the resent command can never be
+                // taken as lost to this same reset.
+                replies.add(line);
                 if (line.startsWith(BANNER_PREFIX)) {
                     boardResets.incrementAndGet();
                     log.warn("arm board reset: {}", line);
                     resendLastState();
                 }
-                replies.add(line);
             }
 
             @Override

@@ -1,6 +1,7 @@
 package org.glovearm.client.link;
 
 import com.fazecast.jSerialComm.SerialPort;
+import com.fazecast.jSerialComm.SerialPortInvalidPortException;
 import com.fazecast.jSerialComm.SerialPortTimeoutException;
 import java.io.IOException;
 import java.io.InputStream;
@@ -25,7 +26,14 @@ public final class SerialPortOpener implements DeviceConnection.Opener {
 
     @Override
     public DeviceConnection open() throws IOException {
-        SerialPort port = SerialPort.getCommPort(path);
+        SerialPort port;
+        try {
+            port = SerialPort.getCommPort(path);
+        } catch (SerialPortInvalidPortException e) {
+            // A vanished USB port (or a pty whose emulator died) is an I/O condition to retry, not
+            // a programming error: it must not end the link's thread.
+            throw new IOException("serial port " + path + " is not there", e);
+        }
         port.setComPortParameters(baud, 8, SerialPort.ONE_STOP_BIT, SerialPort.NO_PARITY);
         port.setComPortTimeouts(SerialPort.TIMEOUT_READ_SEMI_BLOCKING | SerialPort.TIMEOUT_WRITE_BLOCKING,
                 READ_TIMEOUT_MS, 1_000);

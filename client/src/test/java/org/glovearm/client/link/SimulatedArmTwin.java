@@ -36,6 +36,14 @@ public final class SimulatedArmTwin implements DeviceConnection.Opener {
         this.mute = mute;
     }
 
+    /** The board resets (power glitch, watchdog): it sends its banner on the current cable. */
+    public void resetBoard() throws IOException {
+        Cable c = current;
+        if (c != null) {
+            arm.reset("power", c.armReplies);
+        }
+    }
+
     public void unplug() throws IOException {
         Cable c = current;
         if (c != null) {

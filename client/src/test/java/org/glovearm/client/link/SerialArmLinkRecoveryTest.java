@@ -1,0 +1,72 @@
+package org.glovearm.client.link;
+
+import static org.glovearm.client.link.SerialArmLinkTest.await;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.IOException;
+import org.glovearm.protocol.ArmCommand;
+import org.junit.jupiter.api.Test;
+
+/** How the link recovers, against the firmware's twin: banner, resynchronisation, missing port. */
+class SerialArmLinkRecoveryTest {
+    private static final SerialArmLink.Timing FAST = new SerialArmLink.Timing(200, 10, 80, 200);
+
+    @Test
+    void aBannerMakesTheLinkSendTheLastPoseAgain() throws Exception {
+        SimulatedArmTwin device = new SimulatedArmTwin();
+        try (SerialArmLink link = new SerialArmLink(device, FAST)) {
+            ArmCommand pose = new ArmCommand(12, 34, 56);
+            link.submit(pose);
+            await("ack", () -> link.stats().acknowledged() == 1);
+            device.resetBoard();
+            assertNull(device.arm().pose(), "the reset board sends no pulses");
+            await("resent after the banner", () -> pose.equals(device.arm().pose()));
+            assertEquals(1, link.boardResets());
+            assertEquals(2, link.stats().sent());
+            assertEquals(1, link.stats().submitted());
+        }
+    }
+
+    @Test
+    void aBannerDoesNotReplaceANewerCommand() throws Exception {
+        SimulatedArmTwin device = new SimulatedArmTwin();
+        try (SerialArmLink link = new SerialArmLink(device, FAST)) {
+            link.submit(new ArmCommand(1, 1, 1));
+            await("ack", () -> link.stats().acknowledged() == 1);
+            device.mute(true); // the next command hangs, so a newer one waits in the mailbox
+            link.submit(new ArmCommand(2, 2, 2));
+            await("sent", () -> link.stats().sent() == 2);
+            link.submit(new ArmCommand(3, 3, 3));
+            device.mute(false);
+            device.resetBoard();
+            await("newest pose", () -> new ArmCommand(3, 3, 3).equals(device.arm().pose()));
+        }
+    }
+
+    @Test
+    void aBoardThatAnswersNothingIsReopened() throws Exception {
+        SimulatedArmTwin device = new SimulatedArmTwin();
+        try (SerialArmLink link = new SerialArmLink(device, FAST)) {
+            link.submit(new ArmCommand(1, 2, 3));
+            await("ack", () -> link.stats().acknowledged() == 1);
+            device.mute(true); // hung: neither replies nor status reports
+            link.submit(new ArmCommand(4, 5, 6));
+            await("timeout", () -> link.stats().timeouts() == 1);
+            await("reopened after three unanswered status queries", () -> device.opens() == 2);
+            assertEquals(1, link.stats().reconnects());
+            device.mute(false);
+            link.submit(new ArmCommand(7, 8, 9));
+            await("pose after reopening", () -> new ArmCommand(7, 8, 9).equals(device.arm().pose()));
+        }
+    }
+
+    @Test
+    void aMissingPortIsAnIoErrorThatNamesIt() {
+        IOException e = assertThrows(IOException.class,
+                () -> new SerialPortOpener("/nonexistent/glovearm-tty", 9600).open());
+        assertTrue(e.getMessage().contains("/nonexistent/glovearm-tty"), e.getMessage());
+    }
+}
