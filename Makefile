@@ -2,7 +2,7 @@
 MVN ?= mvn -B --no-transfer-progress
 JAVA_LIB_PATH := /usr/lib/jni
 
-.PHONY: all deps build test demo videos benchmark clean firmware firmware-check
+.PHONY: all deps build test demo videos benchmark clean firmware firmware-check benchmark-serial
 
 all: build
 
@@ -23,6 +23,10 @@ firmware:
 
 firmware-check: firmware
 	$(MAKE) -C firmware test
+
+# Commands/s and reply latency over the emulated 9600-bps link (docs/benchmarks.md).
+benchmark-serial: firmware
+	scripts/bench-serial.sh
 
 demo: build
 	scripts/demo.sh

@@ -20,7 +20,15 @@
  * pulse edge. */
 #define SERVO_TIMER_PRESCALE_BITS (1 << CS11)
 
-/* UART0 at U2X speed, the setting with the smaller baud error at 16 MHz. */
+/* UART0 divider. At 9600 bps the normal mode (UBRR 103, +0.2%) is as exact as double speed;
+ * 115200 needs double speed (U2X, UBRR 16, +2.1%; normal mode would be -3.5%). simavr 1.6
+ * ignores U2X, so only the 9600 build runs at its true rate in the emulator. */
+#if BAUD_RATE > 57600UL
+#define UART_DOUBLE_SPEED 1
 #define UART_UBRR_VALUE ((F_CPU / (8UL * BAUD_RATE)) - 1)
+#else
+#define UART_DOUBLE_SPEED 0
+#define UART_UBRR_VALUE ((F_CPU / (16UL * BAUD_RATE)) - 1)
+#endif
 
 #endif

@@ -28,7 +28,7 @@ void serial_init(void)
 {
     UBRR0H = (uint8_t)(UART_UBRR_VALUE >> 8);
     UBRR0L = (uint8_t)UART_UBRR_VALUE;
-    UCSR0A = (1 << U2X0);
+    UCSR0A = UART_DOUBLE_SPEED ? (1 << U2X0) : 0;
     UCSR0C = (1 << UCSZ01) | (1 << UCSZ00); /* 8N1 */
     UCSR0B = (1 << RXEN0) | (1 << TXEN0) | (1 << RXCIE0);
 }

@@ -20,7 +20,7 @@ import java.util.concurrent.TimeUnit;
  *
  * <p>Threads: {@code emulator-stdout} reads the harness's events.
  */
-final class EmulatedBoard implements AutoCloseable {
+public final class EmulatedBoard implements AutoCloseable {
     /** One measured pulse width report; {@code widthUs} 0 means the channel stopped pulsing. */
     record Pulse(long seq, long tUs, int channel, double widthUs) {
     }
@@ -40,7 +40,7 @@ final class EmulatedBoard implements AutoCloseable {
      * @param eeprom EEPROM image kept across restarts of the harness
      * @param speed emulated time per wall time; 0 for as fast as the host runs
      */
-    EmulatedBoard(Path link, Path eeprom, double speed) throws IOException, InterruptedException {
+    public EmulatedBoard(Path link, Path eeprom, double speed) throws IOException, InterruptedException {
         this.link = link;
         Path harness = artefact("build/sim/glovearm_sim");
         Path elf = artefact("firmware/build/glovearm-simavr.elf");
@@ -67,7 +67,7 @@ final class EmulatedBoard implements AutoCloseable {
         return path;
     }
 
-    Path link() {
+    public Path link() {
         return link;
     }
 

@@ -38,6 +38,7 @@ public final class SimulatedArmMain implements Callable<Integer> {
             SimulatedArm arm = new SimulatedArm(() -> (System.nanoTime() - startNs) / 1_000_000);
             Runtime.getRuntime().addShutdownHook(new Thread(() -> summarise(arm), "sim-arm-summary"));
             System.out.println("sim-arm: serving " + port);
+            arm.reset("power", out); // the board's banner, as after power-up
             byte[] buffer = new byte[256];
             int seen = 0;
             int n;

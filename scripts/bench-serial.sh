@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Serial link benchmark: commands/s and reply latency over the emulated 9600-bps link to the real
+# firmware (simavr at real-time speed). Usage: scripts/bench-serial.sh [commands per run]
+# Needs `make firmware` (the ELF and the harness); builds the client's test classes itself.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+cd "$root"
+mvn -B -q -pl client -am test-compile
+mvn -B -q -pl client dependency:build-classpath -Dmdep.includeScope=test -Dmdep.outputFile=target/bench-classpath.txt
+cp="client/target/test-classes:client/target/classes:common-protocol/target/classes:$(cat client/target/bench-classpath.txt)"
+exec java -Dglovearm.repo.root="$root" -cp "$cp" org.glovearm.client.bench.SerialLinkBenchmark "$@"
