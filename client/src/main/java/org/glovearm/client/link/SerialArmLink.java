@@ -177,10 +177,10 @@ public final class SerialArmLink implements ArmLink {
                 continue;
             }
             dropStaleLines();
+            lastSent = command; // before the write: a banner read meanwhile must find it to resend
             c.output().write(ArmCommandCodec.encodeLine(command));
             c.output().flush();
             sent.incrementAndGet();
-            lastSent = command;
             if (!awaitReply(command)) {
                 resynchronise(c);
             }

@@ -55,8 +55,8 @@ class SerialArmLinkRecoveryTest {
             device.mute(true); // hung: neither replies nor status reports
             link.submit(new ArmCommand(4, 5, 6));
             await("timeout", () -> link.stats().timeouts() == 1);
-            await("reopened after three unanswered status queries", () -> device.opens() == 2);
-            assertEquals(1, link.stats().reconnects());
+            await("reopened after three unanswered status queries", () -> link.stats().reconnects() == 1);
+            assertEquals(2, device.opens());
             device.mute(false);
             link.submit(new ArmCommand(7, 8, 9));
             await("pose after reopening", () -> new ArmCommand(7, 8, 9).equals(device.arm().pose()));
