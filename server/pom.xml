@@ -11,10 +11,48 @@
   <artifactId>server</artifactId>
   <name>glovearm server</name>
   <description>The PC server: many clients, roles, routing, recording, the web app.</description>
+  <properties>
+    <glovearm.main.class>org.glovearm.server.ServerMain</glovearm.main.class>
+  </properties>
   <dependencies>
     <dependency><groupId>org.glovearm</groupId><artifactId>common-protocol</artifactId></dependency>
     <dependency><groupId>org.slf4j</groupId><artifactId>slf4j-api</artifactId></dependency>
     <dependency><groupId>info.picocli</groupId><artifactId>picocli</artifactId></dependency>
     <dependency><groupId>org.slf4j</groupId><artifactId>slf4j-simple</artifactId><scope>runtime</scope></dependency>
+    <!-- HdrHistogram: exact-enough percentiles at fixed memory per client for the status
+         command's latency columns, and the benchmark's latency against intended send time;
+         a hand-written histogram would be coarser and no smaller. No dependencies of its own. -->
+    <dependency><groupId>org.hdrhistogram</groupId><artifactId>HdrHistogram</artifactId><version>2.2.2</version></dependency>
   </dependencies>
+  <build>
+    <plugins>
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-enforcer-plugin</artifactId>
+        <executions>
+          <execution>
+            <id>no-sibling-in-main-scope</id>
+            <goals><goal>enforce</goal></goals>
+            <configuration>
+              <rules>
+                <!-- client, server and sim never depend on each other; tests may. -->
+                <bannedDependencies>
+                  <excludes>
+                    <exclude>org.glovearm:client:*:*:compile</exclude>
+                    <exclude>org.glovearm:client:*:*:runtime</exclude>
+                    <exclude>org.glovearm:server:*:*:compile</exclude>
+                    <exclude>org.glovearm:server:*:*:runtime</exclude>
+                    <exclude>org.glovearm:sim:*:*:compile</exclude>
+                    <exclude>org.glovearm:sim:*:*:runtime</exclude>
+                  </excludes>
+                </bannedDependencies>
+              </rules>
+            </configuration>
+          </execution>
+        </executions>
+      </plugin>
+      <plugin><groupId>org.apache.maven.plugins</groupId><artifactId>maven-jar-plugin</artifactId></plugin>
+      <plugin><groupId>org.apache.maven.plugins</groupId><artifactId>maven-dependency-plugin</artifactId></plugin>
+    </plugins>
+  </build>
 </project>

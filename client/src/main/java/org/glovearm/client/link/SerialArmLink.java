@@ -66,6 +66,7 @@ public final class SerialArmLink implements ArmLink {
     private volatile boolean closed;
     private volatile DeviceConnection connection;
     private volatile ArmCommand lastSent;
+    private volatile boolean awaitingReply;
 
     private final AtomicLong submitted = new AtomicLong();
     private final AtomicLong sent = new AtomicLong();
@@ -95,6 +96,11 @@ public final class SerialArmLink implements ArmLink {
         if (pending.put(command)) {
             superseded.incrementAndGet();
         }
+    }
+
+    @Override
+    public boolean isIdle() {
+        return pending.isEmpty() && !awaitingReply;
     }
 
     @Override
@@ -176,13 +182,18 @@ public final class SerialArmLink implements ArmLink {
             if (command == null) {
                 continue;
             }
-            dropStaleLines();
-            lastSent = command; // before the write: a banner read meanwhile must find it to resend
-            c.output().write(ArmCommandCodec.encodeLine(command));
-            c.output().flush();
-            sent.incrementAndGet();
-            if (!awaitReply(command)) {
-                resynchronise(c);
+            awaitingReply = true;
+            try {
+                dropStaleLines();
+                lastSent = command; // before the write: a banner read meanwhile must find it to resend
+                c.output().write(ArmCommandCodec.encodeLine(command));
+                c.output().flush();
+                sent.incrementAndGet();
+                if (!awaitReply(command)) {
+                    resynchronise(c);
+                }
+            } finally {
+                awaitingReply = false;
             }
         }
     }
