@@ -164,7 +164,10 @@ class NetCodecTest {
     void serialCodesKeepTheirNumbers() {
         for (org.glovearm.protocol.ErrorCode serial : org.glovearm.protocol.ErrorCode.values()) {
             NetError net = NetError.of(serial);
-            if (serial != org.glovearm.protocol.ErrorCode.BAD_SETTING_VALUE) {
+            // Settings, stop and receive-buffer codes exist on the board's serial line only.
+            if (!java.util.EnumSet.of(org.glovearm.protocol.ErrorCode.BAD_SETTING_VALUE,
+                    org.glovearm.protocol.ErrorCode.STOPPED, org.glovearm.protocol.ErrorCode.RX_OVERFLOW)
+                    .contains(serial)) {
                 assertEquals(serial.code(), net.code(), serial.name());
             }
         }
