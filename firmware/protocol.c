@@ -4,6 +4,8 @@
  */
 #include "protocol.h"
 
+#include <avr/pgmspace.h>
+
 #include "config.h"
 #include "motion.h"
 #include "parser.h"
@@ -143,8 +145,8 @@ static void run_frames(void)
     }
     while (frames-- > 0) {
         if (motion_step(&motion, &settings, FRAME_MS) == MOTION_EVENT_TIMEOUT) {
-            report_message(settings.timeout_action == TIMEOUT_ACTION_SAFE_POSE
-                               ? "timeout: safe pose" : "timeout: hold");
+            report_message_P(settings.timeout_action == TIMEOUT_ACTION_SAFE_POSE
+                                 ? PSTR("timeout: safe pose") : PSTR("timeout: hold"));
         }
     }
     servos_update();
@@ -164,7 +166,7 @@ static void run_lines(void)
 void protocol_init(void)
 {
     if (settings_load(&settings) == SETTINGS_RESTORED) {
-        report_message("settings restored to defaults");
+        report_message_P(PSTR("settings restored to defaults"));
     }
     motion_init(&motion);
     servos_update();

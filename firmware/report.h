@@ -14,8 +14,8 @@
 void report_status(uint8_t status);
 /* glovearm <version> reset:<cause> */
 void report_banner(reset_cause_t cause);
-/* [MSG:<text>]: not a reply; sent unprompted */
-void report_message(const char *text);
+/* [MSG:<text>]: not a reply; sent unprompted. `text` is in flash (PSTR). */
+void report_message_P(const char *text);
 /* <state|A:b,s,e,w,c|C:check> */
 void report_state(const motion_t *m, uint8_t check_mode);
 /* $N=V lines, one per setting */

@@ -3,6 +3,7 @@
 #include "serial.h"
 
 #include <avr/interrupt.h>
+#include <avr/pgmspace.h>
 #include <avr/wdt.h>
 #include <util/delay.h>
 #include <util/atomic.h>
@@ -123,10 +124,11 @@ void serial_write(uint8_t byte)
     }
 }
 
-void serial_write_text(const char *text)
+void serial_write_text_P(const char *text)
 {
-    while (*text != '\0') {
-        serial_write((uint8_t)*text++);
+    char c;
+    while ((c = (char)pgm_read_byte(text++)) != '\0') {
+        serial_write((uint8_t)c);
     }
 }
 

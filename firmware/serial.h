@@ -26,7 +26,8 @@ uint8_t serial_take_realtime(void);
 uint8_t serial_has_work(void);
 /* Queues one byte; waits for room when the ring is full. */
 void serial_write(uint8_t byte);
-void serial_write_text(const char *text);
+/* Queues a string kept in flash (PSTR, PROGMEM): constant text costs no RAM. */
+void serial_write_text_P(const char *text);
 void serial_write_uint(uint16_t value);
 /* Waits until every queued byte has left, e.g. before a reset. */
 void serial_flush(void);

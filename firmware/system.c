@@ -3,6 +3,7 @@
 
 #include <avr/interrupt.h>
 #include <avr/io.h>
+#include <avr/pgmspace.h>
 #include <avr/sleep.h>
 #include <avr/wdt.h>
 
@@ -43,12 +44,12 @@ reset_cause_t system_reset_cause(void)
 const char *system_reset_cause_name(reset_cause_t cause)
 {
     switch (cause) {
-    case RESET_POWER: return "power";
-    case RESET_EXTERNAL: return "external";
-    case RESET_BROWNOUT: return "brownout";
-    case RESET_WATCHDOG: return "watchdog";
-    case RESET_SOFT: return "soft";
-    default: return "unknown";
+    case RESET_POWER: return PSTR("power");
+    case RESET_EXTERNAL: return PSTR("external");
+    case RESET_BROWNOUT: return PSTR("brownout");
+    case RESET_WATCHDOG: return PSTR("watchdog");
+    case RESET_SOFT: return PSTR("soft");
+    default: return PSTR("unknown");
     }
 }
 

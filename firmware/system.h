@@ -17,6 +17,7 @@ typedef enum {
 
 /* Why the chip last reset; read once at start-up. */
 reset_cause_t system_reset_cause(void);
+/* The cause's name for the banner, in flash (for serial_write_text_P). */
 const char *system_reset_cause_name(reset_cause_t cause);
 /* Arms the hardware watchdog; main's loop calls wdt_reset() on every pass. */
 void system_watchdog_start(void);

@@ -14,7 +14,7 @@
  * Diagnostics go to stderr.
  *
  * --speed X paces emulated time to X times wall time (default 1: a real 9600-bps board); 0 runs
- * as fast as the host allows. The process ends on SIGTERM/SIGINT/SIGHUP, on EOF of stdin (unless
+ * as fast as the host allows. After a stall of the host it catches up by at most 2 ms. The process ends on SIGTERM/SIGINT/SIGHUP, on EOF of stdin (unless
  * --ignore-stdin), after --max-wall-s seconds of wall time (default 900), and when its parent
  * dies (PR_SET_PDEATHSIG). --eeprom FILE loads the EEPROM from FILE when it exists and saves it
  * there on exit, so settings survive a restart of the emulator like a power cycle of the board.
@@ -305,15 +305,22 @@ static void no_sleep(avr_t *avr, avr_cycle_count_t how_long)
     (void)how_long;
 }
 
-static void pace(const sim_t *sim, double speed, double wall_start)
+/* Keeps emulated time at `speed` times wall time. When the host stalled the emulator, it catches
+ * up by at most CATCH_UP_MAX_S and forgets the rest, as a real board never runs faster to make up
+ * for a slow host: a 9600-bps line stays 9600 bps seen from the host. */
+#define CATCH_UP_MAX_S 0.002
+
+static void pace(const sim_t *sim, double speed, double *wall_start)
 {
     if (speed == 0) {
         return;
     }
-    double ahead_s = emulated_us(sim->avr, sim->avr->cycle) / 1e6 / speed - (wall_s() - wall_start);
+    double ahead_s = emulated_us(sim->avr, sim->avr->cycle) / 1e6 / speed - (wall_s() - *wall_start);
     if (ahead_s > 0.0005) {
         struct timespec ts = { (time_t)ahead_s, (long)((ahead_s - (time_t)ahead_s) * 1e9) };
         nanosleep(&ts, NULL);
+    } else if (ahead_s < -CATCH_UP_MAX_S) {
+        *wall_start += -ahead_s - CATCH_UP_MAX_S;
     }
 }
 
@@ -381,6 +388,7 @@ static avr_t *load_firmware(const char *path)
 static const char *run(sim_t *sim, const options_t *o)
 {
     double wall_start = wall_s();
+    double pace_start = wall_start;
     avr_cycle_count_t service_cycles = (avr_cycle_count_t)sim->avr->frequency / 1000000 * SERVICE_PERIOD_US;
     avr_cycle_count_t next_service = 0;
     for (;;) {
@@ -403,7 +411,7 @@ static const char *run(sim_t *sim, const options_t *o)
         if (wall_s() - wall_start > o->max_wall_s) {
             return "wall-limit";
         }
-        pace(sim, o->speed, wall_start);
+        pace(sim, o->speed, &pace_start);
     }
 }
 

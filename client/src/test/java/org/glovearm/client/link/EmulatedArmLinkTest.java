@@ -116,9 +116,10 @@ class EmulatedArmLinkTest {
     @Test
     void aReplyTimeoutResynchronisesSoLateRepliesAreNeverMistaken() throws Exception {
         configure("$0=0", "$2=1000");
-        // At real speed a 14-byte line and its reply take about 20 ms: a 12 ms reply timeout
-        // expires on every command, and every reply arrives late.
-        SerialArmLink.Timing impatient = new SerialArmLink.Timing(12, 10, 80);
+        // At real speed a 14-byte line alone takes 16 ms and its reply 3.4 ms more (the harness
+        // catches up at most 2 ms after a host stall): an 8 ms reply timeout expires on every
+        // command, and every reply arrives late.
+        SerialArmLink.Timing impatient = new SerialArmLink.Timing(8, 10, 80);
         try (EmulatedBoard board = new EmulatedBoard(dir.resolve("arm"), dir.resolve("eeprom.bin"), 1);
              SerialArmLink link = new SerialArmLink(new SerialPortOpener(board.link().toString(), 9600), impatient)) {
             for (int i = 0; i < 8; i++) {
