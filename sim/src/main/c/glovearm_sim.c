@@ -2,7 +2,8 @@
  * glovearm_sim - runs the real glovearm firmware ELF in simavr (libsimavr), bridges its UART0 to
  * a pseudo-terminal and reports the width of every servo pulse measured in emulated time.
  *
- *   glovearm_sim [--speed X] [--link PATH] [--eeprom FILE] [--max-wall-s S] [--ignore-stdin] ELF
+ *   glovearm_sim [--speed X] [--catch-up-ms M] [--link PATH] [--eeprom FILE] [--max-wall-s S]
+ *                [--ignore-stdin] ELF
  *
  * stdout (line-buffered; one event per line, fields key=value, see docs/protocol.md):
  *   pty <slave path>                           first line: open this as the board's serial port
@@ -14,7 +15,9 @@
  * Diagnostics go to stderr.
  *
  * --speed X paces emulated time to X times wall time (default 1: a real 9600-bps board); 0 runs
- * as fast as the host allows. After a stall of the host it catches up by at most 2 ms. The process ends on SIGTERM/SIGINT/SIGHUP, on EOF of stdin (unless
+ * as fast as the host allows. After a stall of the host it catches up by at most --catch-up-ms
+ * (default 2) of wall time and forgets the rest, as a real board never runs faster to make up for
+ * a slow host; a benchmark that wants emulated time to equal wall time over a run sets it large. The process ends on SIGTERM/SIGINT/SIGHUP, on EOF of stdin (unless
  * --ignore-stdin), after --max-wall-s seconds of wall time (default 900), and when its parent
  * dies (PR_SET_PDEATHSIG). --eeprom FILE loads the EEPROM from FILE when it exists and saves it
  * there on exit, so settings survive a restart of the emulator like a power cycle of the board.
@@ -61,6 +64,7 @@
 
 typedef struct {
     double speed;
+    double catch_up_max_s;
     const char *link_path;
     const char *eeprom_path;
     double max_wall_s;
@@ -102,19 +106,21 @@ static double emulated_us(const avr_t *avr, avr_cycle_count_t cycle)
 
 static void usage_exit(const char *why)
 {
-    fprintf(stderr, "glovearm_sim: %s\nusage: glovearm_sim [--speed X] [--link PATH] "
+    fprintf(stderr, "glovearm_sim: %s\nusage: glovearm_sim [--speed X] [--catch-up-ms M] [--link PATH] "
                     "[--eeprom FILE] [--max-wall-s S] [--ignore-stdin] FIRMWARE.elf\n", why);
     exit(2);
 }
 
 static options_t parse_options(int argc, char **argv)
 {
-    options_t o = { 1.0, NULL, NULL, 900.0, 1, NULL };
+    options_t o = { 1.0, 0.002, NULL, NULL, 900.0, 1, NULL };
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         int has_value = i + 1 < argc;
         if (strcmp(a, "--speed") == 0 && has_value) {
             o.speed = atof(argv[++i]);
+        } else if (strcmp(a, "--catch-up-ms") == 0 && has_value) {
+            o.catch_up_max_s = atof(argv[++i]) / 1000;
         } else if (strcmp(a, "--link") == 0 && has_value) {
             o.link_path = argv[++i];
         } else if (strcmp(a, "--eeprom") == 0 && has_value) {
@@ -129,7 +135,7 @@ static options_t parse_options(int argc, char **argv)
             usage_exit("bad argument");
         }
     }
-    if (o.elf_path == NULL || o.speed < 0 || o.max_wall_s <= 0) {
+    if (o.elf_path == NULL || o.speed < 0 || o.catch_up_max_s < 0 || o.max_wall_s <= 0) {
         usage_exit("missing firmware or bad value");
     }
     return o;
@@ -305,12 +311,9 @@ static void no_sleep(avr_t *avr, avr_cycle_count_t how_long)
     (void)how_long;
 }
 
-/* Keeps emulated time at `speed` times wall time. When the host stalled the emulator, it catches
- * up by at most CATCH_UP_MAX_S and forgets the rest, as a real board never runs faster to make up
- * for a slow host: a 9600-bps line stays 9600 bps seen from the host. */
-#define CATCH_UP_MAX_S 0.002
-
-static void pace(const sim_t *sim, double speed, double *wall_start)
+/* Keeps emulated time at `speed` times wall time; after a stall catches up by at most
+ * catch_up_max_s, so a 9600-bps line stays 9600 bps seen from the host. */
+static void pace(const sim_t *sim, double speed, double catch_up_max_s, double *wall_start)
 {
     if (speed == 0) {
         return;
@@ -319,8 +322,8 @@ static void pace(const sim_t *sim, double speed, double *wall_start)
     if (ahead_s > 0.0005) {
         struct timespec ts = { (time_t)ahead_s, (long)((ahead_s - (time_t)ahead_s) * 1e9) };
         nanosleep(&ts, NULL);
-    } else if (ahead_s < -CATCH_UP_MAX_S) {
-        *wall_start += -ahead_s - CATCH_UP_MAX_S;
+    } else if (ahead_s < -catch_up_max_s) {
+        *wall_start += -ahead_s - catch_up_max_s;
     }
 }
 
@@ -411,7 +414,7 @@ static const char *run(sim_t *sim, const options_t *o)
         if (wall_s() - wall_start > o->max_wall_s) {
             return "wall-limit";
         }
-        pace(sim, o->speed, &pace_start);
+        pace(sim, o->speed, o->catch_up_max_s, &pace_start);
     }
 }
 

@@ -47,7 +47,9 @@ public final class SerialLinkBenchmark {
     public static void main(String[] args) throws Exception {
         int commands = args.length > 0 ? Integer.parseInt(args[0]) : 600;
         Path dir = Files.createTempDirectory("glovearm-bench");
-        EmulatedBoard board = new EmulatedBoard(dir.resolve("arm"), dir.resolve("eeprom.bin"), 1.0);
+        // Unbounded catch-up: over a run emulated time equals wall time, so a rate per wall
+        // second is a rate over the emulated line even when the shared host stalls the emulator.
+        EmulatedBoard board = new EmulatedBoard(dir.resolve("arm"), dir.resolve("eeprom.bin"), 1.0, 1e9);
         try {
             DeviceConnection port = new SerialPortOpener(board.link().toString(), 9600).open();
             SerialLinkBenchmark bench = new SerialLinkBenchmark(port);

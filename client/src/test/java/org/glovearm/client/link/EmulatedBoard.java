@@ -41,11 +41,22 @@ public final class EmulatedBoard implements AutoCloseable {
      * @param speed emulated time per wall time; 0 for as fast as the host runs
      */
     public EmulatedBoard(Path link, Path eeprom, double speed) throws IOException, InterruptedException {
+        this(link, eeprom, speed, 2);
+    }
+
+    /**
+     * @param catchUpMs how much wall time the emulator may make up after a host stall; large
+     *     keeps emulated time equal to wall time over a run (for rates), small keeps the line
+     *     never faster than a real one (for timeouts)
+     */
+    public EmulatedBoard(Path link, Path eeprom, double speed, double catchUpMs)
+            throws IOException, InterruptedException {
         this.link = link;
         Path harness = artefact("build/sim/glovearm_sim");
         Path elf = artefact("firmware/build/glovearm-simavr.elf");
-        process = new ProcessBuilder(harness.toString(), "--speed", Double.toString(speed), "--link",
-                link.toString(), "--eeprom", eeprom.toString(), "--max-wall-s", "120", elf.toString())
+        process = new ProcessBuilder(harness.toString(), "--speed", Double.toString(speed), "--catch-up-ms",
+                Double.toString(catchUpMs), "--link", link.toString(), "--eeprom", eeprom.toString(),
+                "--max-wall-s", "120", elf.toString())
                 .redirectError(ProcessBuilder.Redirect.DISCARD)
                 .start();
         reader = new Thread(this::readEvents, "emulator-stdout");
