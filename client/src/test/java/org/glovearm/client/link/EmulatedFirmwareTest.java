@@ -157,6 +157,11 @@ class EmulatedFirmwareTest {
                 listing.toString());
         assertEquals(28, listing.size());
         assertEquals("error:2", console.command("(90,10,90)")); // below the new shoulder limit
+        assertEquals("ok", console.command("$RST"));
+        listing.clear();
+        assertEquals("ok", console.command("$$", listing)); // no watchdog reset while storing
+        assertEquals(SimulatedArmDefaults.listing(), listing);
+        assertEquals("ok", console.command("$21=2000"));
         console.close();
         board.stop();
         board = new EmulatedBoard(dir.resolve("arm"), dir.resolve("eeprom.bin"), SPEED);
@@ -166,6 +171,28 @@ class EmulatedFirmwareTest {
         assertTrue(listing.contains("$21=2000"), listing.toString());
         assertEquals("ok", console.command("(90,90,90)"));
         board.awaitWidth(1, 544 + (2000 - 544) / 2.0, TOLERANCE_US, WAIT);
+    }
+
+    @Test
+    void aHostThatSendsTooFarAheadGetsErrorSevenAndTheBoardCarriesOn() throws Exception {
+        // The 28-line listing blocks the main loop for about 250 ms on its transmit buffer while
+        // 30 more lines (330 bytes) arrive: the 128-byte receive buffer overflows.
+        console.send("$$\n" + "(10,20,30)\n".repeat(30));
+        console.send("?"); // answered at once: its report marks where the burst was taken in
+        List<String> replies = new ArrayList<>();
+        String line;
+        while (!(line = console.nextLine(3_000)).startsWith("<")) {
+            if (!line.startsWith("$")) {
+                replies.add(line);
+            }
+        }
+        Thread.sleep(200);
+        console.send("?");
+        console.awaitLineStartingWith("<run|A:10,20,30,", 2_000);
+        assertTrue(replies.contains("error:7"), replies.toString());
+        assertTrue(replies.stream().allMatch(r -> r.equals("ok") || r.equals("error:7")), replies.toString());
+        assertEquals("ok", console.command("(40,50,60)"));
+        awaitPose(40, 50, 60);
     }
 
     @Test
