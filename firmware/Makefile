@@ -1,6 +1,7 @@
 # glovearm firmware for the ATmega328p (Arduino Uno, 16 MHz).
 #   make            both ELFs, their sizes checked against the budget, host tests and fuzzer
-#   make elf        build/glovearm.elf (the board) and build/glovearm-simavr.elf (the emulator)
+#   make elf        build/glovearm.elf (the board), build/glovearm-simavr.elf (the emulator) and
+#                   build/glovearm-simavr-faults.elf (the emulator with fault injection, tests only)
 #   make flash      avrdude to an Uno's bootloader on PORT (default /dev/ttyACM0)
 #   make BAUD_RATE=115200   the faster link
 BUILD := build
@@ -35,7 +36,7 @@ HOST_CFLAGS := -std=gnu11 -O1 -g -Wall -Wextra -Werror -I. -fsanitize=address,un
 
 all: size test
 
-elf: $(BUILD)/glovearm.elf $(BUILD)/glovearm-simavr.elf
+elf: $(BUILD)/glovearm.elf $(BUILD)/glovearm-simavr.elf $(BUILD)/glovearm-simavr-faults.elf
 
 $(BUILD)/glovearm.elf: $(AVR_SRC) $(HEADERS) | $(BUILD)
 	$(AVR_CC) $(AVR_CFLAGS) $(AVR_LDFLAGS) -o $@ $(AVR_SRC)
@@ -47,6 +48,10 @@ $(BUILD)/simavr_mcu.o: simavr_mcu.c | $(BUILD)
 
 $(BUILD)/glovearm-simavr.elf: $(AVR_SRC) $(HEADERS) $(BUILD)/simavr_mcu.o | $(BUILD)
 	$(AVR_CC) $(AVR_CFLAGS) $(SIMAVR_FLAGS) $(AVR_LDFLAGS) $(SIMAVR_LDFLAGS) -o $@ $(AVR_SRC) $(BUILD)/simavr_mcu.o
+
+# For tests only: the SIMAVR build plus fault injection (`$HANG`, see protocol.c).
+$(BUILD)/glovearm-simavr-faults.elf: $(AVR_SRC) $(HEADERS) $(BUILD)/simavr_mcu.o | $(BUILD)
+	$(AVR_CC) $(AVR_CFLAGS) $(SIMAVR_FLAGS) -DFAULT_INJECTION $(AVR_LDFLAGS) $(SIMAVR_LDFLAGS) -o $@ $(AVR_SRC) $(BUILD)/simavr_mcu.o
 
 $(BUILD)/glovearm.hex: $(BUILD)/glovearm.elf
 	avr-objcopy -O ihex -R .eeprom $< $@

@@ -5,6 +5,7 @@
 #include "protocol.h"
 
 #include <avr/pgmspace.h>
+#include <string.h>
 
 #include "config.h"
 #include "motion.h"
@@ -87,10 +88,26 @@ static uint8_t execute(const command_t *cmd)
     }
 }
 
+#ifdef FAULT_INJECTION
+/* Test builds only (build/glovearm-simavr-faults.elf): `$HANG` stops the main loop with the
+ * interrupts still running, so a test can see the hardware watchdog reset a hung firmware. */
+static void fault_hang_if_asked(void)
+{
+    static const char hang[] = "$HANG";
+    if (line.len == sizeof(hang) - 1 && memcmp(line.text, hang, line.len) == 0) {
+        for (;;) {
+        }
+    }
+}
+#endif
+
 static void line_finish(void)
 {
     uint8_t status;
     command_t cmd;
+#ifdef FAULT_INJECTION
+    fault_hang_if_asked();
+#endif
     if (line.lost_bytes) {
         status = ERROR_RX_OVERFLOW;
     } else if (line.too_long) {

@@ -51,9 +51,19 @@ public final class EmulatedBoard implements AutoCloseable {
      */
     public EmulatedBoard(Path link, Path eeprom, double speed, double catchUpMs)
             throws IOException, InterruptedException {
+        this(link, eeprom, speed, catchUpMs, FIRMWARE);
+    }
+
+    /** The SIMAVR build of the firmware, the same code as the board's. */
+    static final String FIRMWARE = "firmware/build/glovearm-simavr.elf";
+    /** The same plus test-only fault injection ({@code $HANG}). */
+    static final String FIRMWARE_WITH_FAULTS = "firmware/build/glovearm-simavr-faults.elf";
+
+    EmulatedBoard(Path link, Path eeprom, double speed, double catchUpMs, String firmware)
+            throws IOException, InterruptedException {
         this.link = link;
         Path harness = artefact("build/sim/glovearm_sim");
-        Path elf = artefact("firmware/build/glovearm-simavr.elf");
+        Path elf = artefact(firmware);
         process = new ProcessBuilder(harness.toString(), "--speed", Double.toString(speed), "--catch-up-ms",
                 Double.toString(catchUpMs), "--link", link.toString(), "--eeprom", eeprom.toString(),
                 "--max-wall-s", "120", elf.toString())

@@ -1,0 +1,46 @@
+package org.glovearm.client.link;
+
+import static org.glovearm.client.link.EmulatedFirmwareTest.TOLERANCE_US;
+import static org.glovearm.client.link.EmulatedFirmwareTest.expectedUs;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.file.Path;
+import java.time.Duration;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/**
+ * The AVR hardware watchdog on the emulated chip: a main loop that stops (the fault-injection
+ * build's {@code $HANG}) is reset within the watchdog period, and the board comes back as after
+ * any reset: banner, no pulses until told.
+ */
+class EmulatedWatchdogTest {
+    @TempDir
+    Path dir;
+
+    @Test
+    void aHungMainLoopIsResetByTheHardwareWatchdog() throws Exception {
+        try (EmulatedBoard board = new EmulatedBoard(dir.resolve("arm"), dir.resolve("eeprom.bin"), 10, 2,
+                EmulatedBoard.FIRMWARE_WITH_FAULTS);
+             BoardConsole console = new BoardConsole(board.link())) {
+            assertEquals("ok", console.command("$0=0"));
+            assertEquals("ok", console.command("(45,90,135)"));
+            board.awaitWidth(2, expectedUs(135), TOLERANCE_US, Duration.ofSeconds(5));
+            console.drain();
+            long mark = board.mark();
+            long hungAtUs = board.lastEventUs();
+            console.send("$HANG\n");
+            assertEquals("glovearm 0.1.0 reset:watchdog", console.awaitLineStartingWith("glovearm", 3_000));
+            List<EmulatedBoard.Pulse> after = board.pulsesSince(mark);
+            assertTrue(after.stream().allMatch(p -> p.widthUs() == 0), "pulses after the hang: " + after);
+            assertEquals(5, after.size(), "every channel stopped after the reset: " + after);
+            long silentAtUs = after.get(0).tUs();
+            // 500 ms watchdog period (plus the 40 ms the harness waits before reporting silence)
+            assertTrue(silentAtUs - hungAtUs < 700_000, "reset after " + (silentAtUs - hungAtUs) + " us");
+            assertEquals("ok", console.command("(45,90,135)")); // alive again
+            board.awaitWidth(2, expectedUs(135), TOLERANCE_US, Duration.ofSeconds(5));
+        }
+    }
+}
