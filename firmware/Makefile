@@ -56,9 +56,14 @@ $(BUILD)/glovearm-simavr-faults.elf: $(AVR_SRC) $(HEADERS) $(BUILD)/simavr_mcu.o
 $(BUILD)/glovearm.hex: $(BUILD)/glovearm.elf
 	avr-objcopy -O ihex -R .eeprom $< $@
 
-size: elf
+# The 115200-bps build option must keep compiling and fitting too.
+$(BUILD)/glovearm-115200.elf: $(AVR_SRC) $(HEADERS) | $(BUILD)
+	$(AVR_CC) $(subst -DBAUD_RATE=$(BAUD_RATE)UL,-DBAUD_RATE=115200UL,$(AVR_CFLAGS)) $(AVR_LDFLAGS) -o $@ $(AVR_SRC)
+
+size: elf $(BUILD)/glovearm-115200.elf
 	avr-size --mcu=$(MCU) -C $(BUILD)/glovearm.elf
 	./check-size.sh $(BUILD)/glovearm.elf $(FLASH_BUDGET_BYTES) $(RAM_BUDGET_BYTES)
+	./check-size.sh $(BUILD)/glovearm-115200.elf $(FLASH_BUDGET_BYTES) $(RAM_BUDGET_BYTES)
 
 test: host-test fuzz
 
