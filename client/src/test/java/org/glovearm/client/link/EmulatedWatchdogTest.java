@@ -27,16 +27,25 @@ class EmulatedWatchdogTest {
              BoardConsole console = new BoardConsole(board.link())) {
             assertEquals("ok", console.command("$0=0"));
             assertEquals("ok", console.command("(45,90,135)"));
-            board.awaitWidth(2, expectedUs(135), TOLERANCE_US, Duration.ofSeconds(5));
+            int[] pose = {45, 90, 135, 90, 90};
+            for (int ch = 0; ch < pose.length; ch++) {
+                board.awaitWidth(ch, expectedUs(pose[ch]), TOLERANCE_US, Duration.ofSeconds(5));
+            }
             console.drain();
             long mark = board.mark();
             long hungAtUs = board.lastEventUs();
             console.send("$HANG\n");
             assertEquals("glovearm 0.1.0 reset:watchdog", console.awaitLineStartingWith("glovearm", 3_000));
+            // While hung the pulse interrupt still runs, so the servos hold. The reset then stops
+            // every channel; one pulse under way at that instant is cut short (the pins go
+            // high-impedance at reset, docs/protocol.md).
             List<EmulatedBoard.Pulse> after = board.pulsesSince(mark);
-            assertTrue(after.stream().allMatch(p -> p.widthUs() == 0), "pulses after the hang: " + after);
-            assertEquals(5, after.size(), "every channel stopped after the reset: " + after);
-            long silentAtUs = after.get(0).tUs();
+            List<EmulatedBoard.Pulse> cut = after.stream().filter(p -> p.widthUs() != 0).toList();
+            assertTrue(cut.size() <= 1 && cut.stream().allMatch(p -> p.widthUs() < expectedUs(pose[p.channel()])),
+                    "pulses after the hang: " + after);
+            List<EmulatedBoard.Pulse> stopped = after.stream().filter(p -> p.widthUs() == 0).toList();
+            assertEquals(5, stopped.size(), "every channel stopped after the reset: " + after);
+            long silentAtUs = stopped.get(0).tUs();
             // 500 ms watchdog period (plus the 40 ms the harness waits before reporting silence)
             assertTrue(silentAtUs - hungAtUs < 700_000, "reset after " + (silentAtUs - hungAtUs) + " us");
             assertEquals("ok", console.command("(45,90,135)")); // alive again
