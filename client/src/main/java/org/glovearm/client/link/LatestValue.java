@@ -26,6 +26,19 @@ public final class LatestValue<T> {
         }
     }
 
+    /** Stores {@code v} only when the slot is empty: a resend must not replace a newer command. */
+    public void putIfEmpty(T v) {
+        lock.lock();
+        try {
+            if (value == null) {
+                value = v;
+                filled.signal();
+            }
+        } finally {
+            lock.unlock();
+        }
+    }
+
     /** True when no value waits to be taken. */
     public boolean isEmpty() {
         lock.lock();
