@@ -28,7 +28,7 @@ firmware-check: firmware
 benchmark-serial: firmware
 	scripts/bench-serial.sh
 
-demo: build
+demo: build firmware
 	scripts/demo.sh
 
 videos: build
