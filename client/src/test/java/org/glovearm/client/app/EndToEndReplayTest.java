@@ -10,6 +10,7 @@ import java.security.SecureRandom;
 import java.util.ArrayList;
 import java.util.List;
 import org.glovearm.client.TestVideos;
+import org.glovearm.client.capture.Clock;
 import org.glovearm.client.capture.VideoFileSource;
 import org.glovearm.client.control.LinearArmController;
 import org.glovearm.client.link.ArmLink;
@@ -75,26 +76,35 @@ class EndToEndReplayTest {
              SerialArmLink remoteSerial = new SerialArmLink(remoteDevice, timing);
              ServerFeed remoteArm = ServerFeed.arm(ServerEndpoint.plain("127.0.0.1", server.port(), "arm-2",
                      tokens.of(Role.ARM)), "glove-1", remoteSerial, netTiming);
-             VideoFileSource source = new VideoFileSource(TestVideos.video(VIDEO));
              HandDetector detector = Detectors.create(Detectors.DEFAULT);
              SerialArmLink serial = new SerialArmLink(device, timing);
              ServerLink toServer = new ServerLink(ServerEndpoint.plain("127.0.0.1", server.port(), "glove-1",
                      tokens.of(Role.SOURCE)), netTiming)) {
             awaitConnected(toServer, remoteArm);
-            List<ArmLink> links = List.of(serial, toServer);
-            ClientPipeline pipeline = new ClientPipeline(detector, controller, links);
-            double h = source.heightPx();
-            long frames = VideoReplay.run(source, pipeline, false, (gray, r) -> {
-                FrameTruth t = truth.get((int) r.frame());
-                FrameTruth t0 = truth.get(0);
-                expected.add(controller.angles((t.handCxPx() - t0.handCxPx()) / h, (t.handCyPx() - t0.handCyPx()) / h,
-                        (t.z() - t0.z()) / h));
-                // One command per frame reaches the arm: wait for each to be answered before the
-                // next frame, so latest-value-wins never drops one and frames pair up with commands.
-                awaitSettled(serial, r.frame() + 1);
-                awaitSettled(remoteSerial, r.frame() + 1);
-            });
-            assertEquals(truth.size(), frames);
+            ClientPipeline pipeline = new ClientPipeline(detector, controller, List.of(serial, toServer));
+            FrameTruth t0 = truth.get(0);
+            long[] frames = {0};
+            // The client's own run loop (the paper's Fig. 9 state machine), on the recording as
+            // fast as it decodes.
+            ClientStateMachine client = new ClientStateMachine(
+                    VideoFileSource.factory(TestVideos.video(VIDEO), false, Clock.SYSTEM), pipeline, Clock.SYSTEM,
+                    new Backoff(10, 100), (from, to, why) -> { }, (gray, r, frameTiming) -> {
+                        frames[0]++;
+                        if (r.command() == null) {
+                            return; // the reference frame: nothing is sent
+                        }
+                        FrameTruth t = truth.get((int) r.frame());
+                        double h = gray.rows();
+                        expected.add(controller.angles((t.handCxPx() - t0.handCxPx()) / h,
+                                (t.handCyPx() - t0.handCyPx()) / h, (t.z() - t0.z()) / h));
+                        // Wait for each command to be answered before the next frame, so
+                        // latest-value-wins never drops one and commands pair up with frames.
+                        awaitSettled(serial, expected.size());
+                        awaitSettled(remoteSerial, expected.size());
+                    });
+            assertTrue(client.run(), client.failure());
+            assertEquals(truth.size(), frames[0]);
+            assertEquals(truth.size() - 1, expected.size(), "a command on every frame but the reference");
         }
         assertMatchesTruth(expected, device.arm());
         assertMatchesTruth(expected, remoteDevice.arm());
