@@ -10,11 +10,6 @@ public record Blob(int x0Px, int y0Px, int widthPx, int heightPx, int areaPx) {
         return Math.sqrt(areaPx / Math.PI);
     }
 
-    /** Part of the bounding box the region fills: pi/4 for a disc, small for a thin diagonal streak. */
-    public double fillRatio() {
-        return areaPx / (double) (widthPx * heightPx);
-    }
-
     /** Longer side of the bounding box over the shorter one (1 for a disc). */
     public double aspectRatio() {
         return Math.max(widthPx, heightPx) / (double) Math.min(widthPx, heightPx);

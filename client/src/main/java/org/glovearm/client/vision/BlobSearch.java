@@ -11,15 +11,18 @@ import org.opencv.imgproc.Imgproc;
  * The default detector's circle search: connected components of the binary image instead of the
  * Hough transform. On a sparse binary frame one labelling pass is about ten times cheaper than
  * HoughCircles, gives every region exactly once (no duplicate or grid-snapped circles) and finds
- * LEDs of any size, down to a single pixel. Regions that cannot be the image of a round LED
- * (long or ragged shapes) are dropped here; which of the rest are the glove is decided later.
+ * LEDs of any size, down to a single pixel. Only regions far too long to be a LED, even a
+ * motion-blurred one, are dropped here: blur draws a LED as a streak of any direction, so a
+ * stricter shape test would lose LEDs exactly when the hand moves fast. Which of the rest are the
+ * glove is decided later, by size and by the hand's shape.
  * Owns its native buffers: reuse one instance per camera and close it.
  */
 public final class BlobSearch implements AutoCloseable {
-    /** A disc fills pi/4 = 0.79 of its box, a blurred disc about as much; a ragged flare much less. */
-    static final double MIN_FILL_RATIO = 0.4;
-    /** Motion blur stretches a disc into a capsule; longer than this it is a line, not a LED. */
-    static final double MAX_ASPECT_RATIO = 4.0;
+    /**
+     * Motion blur stretches a disc into a capsule (at 30 fps a fast hand smears a small LED over
+     * five diameters); longer than this it is an edge or a line, not a LED.
+     */
+    static final double MAX_ASPECT_RATIO = 10.0;
 
     private final Mat labels = new Mat();
     private final Mat stats = new Mat();
@@ -60,10 +63,9 @@ public final class BlobSearch implements AutoCloseable {
         return found;
     }
 
-    /** True for regions a round light (sharp or motion-blurred) can make. */
+    /** True for regions a round light, sharp or motion-blurred, can make. */
     static boolean isRound(Blob b) {
-        // Regions of up to 3 pixels have no shape to judge: tiny LEDs look like this.
-        return b.areaPx() <= 3 || (b.fillRatio() >= MIN_FILL_RATIO && b.aspectRatio() <= MAX_ASPECT_RATIO);
+        return b.aspectRatio() <= MAX_ASPECT_RATIO;
     }
 
     @Override

@@ -78,7 +78,7 @@ public final class RobustDetector implements HandDetector {
             List<Blob> found = blobs.find(binary, area.x, area.y, MAX_CANDIDATES);
             List<LedSpot> spots = new ArrayList<>(found.size());
             for (Blob b : found) {
-                LedSpot s = centres.refine(gray, b);
+                LedSpot s = centres.refine(gray, b, halfGapPx(b, found));
                 if (s != null) {
                     spots.add(s);
                 }
@@ -87,6 +87,23 @@ public final class RobustDetector implements HandDetector {
         } finally {
             roi.release();
         }
+    }
+
+    /**
+     * Half the gap between {@code b}'s box and the nearest other box: the refinement window's
+     * margin, so two close LEDs (big ones, or a small hand far away) never share pixels.
+     */
+    static int halfGapPx(Blob b, List<Blob> all) {
+        int gap = Integer.MAX_VALUE;
+        for (Blob o : all) {
+            if (o == b) {
+                continue;
+            }
+            int dx = Math.max(o.x0Px() - (b.x0Px() + b.widthPx()), b.x0Px() - (o.x0Px() + o.widthPx()));
+            int dy = Math.max(o.y0Px() - (b.y0Px() + b.heightPx()), b.y0Px() - (o.y0Px() + o.heightPx()));
+            gap = Math.min(gap, Math.max(dx, dy));
+        }
+        return gap == Integer.MAX_VALUE ? gap : Math.max(1, gap / 2);
     }
 
     private HandDetection result(HandChooser.Choice choice) {

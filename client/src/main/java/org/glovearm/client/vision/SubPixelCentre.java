@@ -46,24 +46,40 @@ public final class SubPixelCentre {
      *         sigmas above the background)
      */
     public LedSpot refine(Mat gray, Blob blob) {
+        return refine(gray, blob, Integer.MAX_VALUE);
+    }
+
+    /**
+     * As {@link #refine(Mat, Blob)}, with the weighted pixels kept within {@code maxMarginPx}
+     * (at least 1) of the blob, so that they stay clear of a neighbouring spot's light. The
+     * background is still read on the full-margin ring, its bright (neighbour-lit) pixels left out.
+     */
+    public LedSpot refine(Mat gray, Blob blob, int maxMarginPx) {
         int marginPx = 2 + (int) Math.ceil(0.3 * Math.max(blob.widthPx(), blob.heightPx()));
+        int innerPx = Math.max(1, Math.min(maxMarginPx, marginPx));
+        int bx1 = blob.x0Px() + blob.widthPx();
+        int by1 = blob.y0Px() + blob.heightPx();
         int x0 = Math.max(0, blob.x0Px() - marginPx);
         int y0 = Math.max(0, blob.y0Px() - marginPx);
-        int x1 = Math.min(gray.cols(), blob.x0Px() + blob.widthPx() + marginPx);
-        int y1 = Math.min(gray.rows(), blob.y0Px() + blob.heightPx() + marginPx);
+        int x1 = Math.min(gray.cols(), bx1 + marginPx);
+        int y1 = Math.min(gray.rows(), by1 + marginPx);
         int w = x1 - x0;
         int h = y1 - y0;
         read(gray, x0, y0, w, h);
-        fitBackground(w, h, x0 == 0 && blob.x0Px() - marginPx < 0, x1 == gray.cols() && x1 < blob.x0Px() + blob.widthPx() + marginPx,
-                y0 == 0 && blob.y0Px() - marginPx < 0, y1 == gray.rows() && y1 < blob.y0Px() + blob.heightPx() + marginPx);
+        fitBackground(w, h, blob.x0Px() - marginPx < 0, bx1 + marginPx > gray.cols(), blob.y0Px() - marginPx < 0,
+                by1 + marginPx > gray.rows());
+        int c0 = Math.max(0, blob.x0Px() - innerPx) - x0;
+        int c1 = Math.min(gray.cols(), bx1 + innerPx) - x0;
+        int r0 = Math.max(0, blob.y0Px() - innerPx) - y0;
+        int r1 = Math.min(gray.rows(), by1 + innerPx) - y0;
         double sum = 0;
         double peakAboveDn = 0;
         double sumX = 0;
         double sumY = 0;
-        for (int row = 0; row < h; row++) {
+        for (int row = r0; row < r1; row++) {
             int base = row * w;
             double rowThresholdDn = planeA + planeC * row + marginDn;
-            for (int col = 0; col < w; col++) {
+            for (int col = c0; col < c1; col++) {
                 double weight = (pixels[base + col] & 0xff) - (rowThresholdDn + planeB * col);
                 peakAboveDn = Math.max(peakAboveDn, weight);
                 if (weight > 0) {
@@ -132,6 +148,7 @@ public final class SubPixelCentre {
                 n = addRing(n, w - 1, row, w);
             }
         }
+        n = dropBrightOutliers(n);
         solvePlane(n);
         double[] residual = residuals.length >= n ? residuals : (residuals = new double[ringSize]);
         for (int i = 0; i < n; i++) {
@@ -140,6 +157,34 @@ public final class SubPixelCentre {
         java.util.Arrays.sort(residual, 0, n);
         double mad = n % 2 == 1 ? residual[n / 2] : (residual[n / 2 - 1] + residual[n / 2]) / 2;
         marginDn = Math.max(MIN_STEP_DN, NOISE_SIGMAS * MAD_TO_SIGMA * mad);
+    }
+
+    /**
+     * Leaves out ring pixels lit by a neighbouring spot: those above the ring's median by more
+     * than four MAD-sigmas (plus 2 DN for a flat, noiseless ring). Keeps the ring order compact.
+     */
+    private int dropBrightOutliers(int n) {
+        double[] sorted = residuals.length >= n ? residuals : (residuals = new double[ring.length]);
+        for (int i = 0; i < n; i++) {
+            sorted[i] = ring[i];
+        }
+        java.util.Arrays.sort(sorted, 0, n);
+        double median = sorted[n / 2];
+        for (int i = 0; i < n; i++) {
+            sorted[i] = Math.abs(ring[i] - median);
+        }
+        java.util.Arrays.sort(sorted, 0, n);
+        double limit = median + 2 + 4 * MAD_TO_SIGMA * sorted[n / 2];
+        int kept = 0;
+        for (int i = 0; i < n; i++) {
+            if (ring[i] <= limit) {
+                ring[kept] = ring[i];
+                ringCol[kept] = ringCol[i];
+                ringRow[kept] = ringRow[i];
+                kept++;
+            }
+        }
+        return kept;
     }
 
     private int addRing(int n, int col, int row, int w) {

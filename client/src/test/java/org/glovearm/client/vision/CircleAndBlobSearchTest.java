@@ -63,14 +63,15 @@ class CircleAndBlobSearchTest {
     }
 
     @Test
-    void longAndRaggedRegionsAreNotLeds() {
+    void longLinesAreNotLedsButBlurStreaksAre() {
         Mat bin = new Mat(100, 100, CvType.CV_8UC1, new Scalar(0));
         try (BlobSearch search = new BlobSearch()) {
             Imgproc.line(bin, new Point(5, 5), new Point(90, 8), new Scalar(255), 2);
-            Imgproc.line(bin, new Point(10, 90), new Point(90, 20), new Scalar(255), 1);
+            Imgproc.line(bin, new Point(20, 50), new Point(38, 68), new Scalar(255), 4); // a diagonal streak
             Imgproc.circle(bin, new Point(75, 85), 5, new Scalar(255), -1);
             List<Blob> found = search.find(bin, 0, 0, 9);
-            assertEquals(1, found.size(), found.toString());
+            assertEquals(2, found.size(), found.toString());
+            assertTrue(found.stream().noneMatch(b -> b.widthPx() > 60), "the long line is dropped: " + found);
             assertFalse(BlobSearch.isRound(new Blob(0, 0, 40, 3, 100)));
         } finally {
             bin.release();

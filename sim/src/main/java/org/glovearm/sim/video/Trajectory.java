@@ -31,7 +31,8 @@ public enum Trajectory {
                 return new HandPose(cx, cy, span, 0);
             case STEPS: {
                 double[][] targets = {{0, 0}, {0.22, -0.05}, {0.1, 0.12}, {-0.2, 0.04}};
-                int k = (int) Math.floor(tSec);
+                // Before t = 0 (the first frame's blur sub-exposures) the hand already rests at the first target.
+                int k = (int) Math.floor(Math.max(0, tSec));
                 double[] from = targets[Math.floorMod(k - 1, targets.length)];
                 double[] to = targets[Math.floorMod(k, targets.length)];
                 double s = minimumJerk((tSec - k) / 0.2);

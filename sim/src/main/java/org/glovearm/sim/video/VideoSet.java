@@ -46,7 +46,11 @@ public final class VideoSet {
                 SceneSpec.of("x_circle_1280x720_all_faults", Trajectory.CIRCLE, 1280, 720, 40, 106)
                         .withAmbient(45, 80, 0.15).withNoise(3.5).withBlur(0.4).withStraySpot().withOccludedLed(1),
                 SceneSpec.of("x_rotation_640x480_occluded_thumb", Trajectory.ROTATION, 640, 480, FRAMES, 107)
-                        .withOccludedLed(0));
+                        .withOccludedLed(0),
+                SceneSpec.of("x_steps_320x240_fast_blur", Trajectory.STEPS, 320, 240, FRAMES, 108).withBlur(0.8)
+                        .withAmbient(60, 100, 0.2),
+                SceneSpec.of("x_steps_320x240_huge_leds", Trajectory.STEPS, 320, 240, FRAMES, 109).withLedRadius(0.025),
+                SceneSpec.of("x_rotation_640x480_noise10", Trajectory.ROTATION, 640, 480, FRAMES, 110).withNoise(10));
     }
 
     /** The committed spec of that name. */
