@@ -6,6 +6,7 @@ import org.glovearm.client.vision.Detectors;
 import org.glovearm.client.vision.HandDetection;
 import org.glovearm.client.vision.HandDetector;
 import org.glovearm.client.vision.OpenCv;
+import org.opencv.core.Core;
 import org.openjdk.jmh.annotations.Benchmark;
 import org.openjdk.jmh.annotations.BenchmarkMode;
 import org.openjdk.jmh.annotations.Fork;
@@ -26,7 +27,8 @@ import org.openjdk.jmh.annotations.Warmup;
  * search, choice of five, Fig. 4 centre), for the default and the paper detector, at 640x480 and
  * 1280x720, in one run (scripts/benchmark.sh). Frames are a circling hand in memory, replayed in
  * order, so the default detector runs as it does on a live camera: tracking, with its search
- * window. One thread: the goal is per core. SampleTime mode reports the median (p0.50).
+ * window. One thread, and OpenCV held to one thread: the goal is per core. SampleTime mode
+ * reports the median (p0.50).
  */
 @State(Scope.Thread)
 @BenchmarkMode(Mode.SampleTime)
@@ -49,6 +51,8 @@ public class VisionBenchmark {
     @Setup(Level.Trial)
     public void setUp() {
         OpenCv.load();
+        // The goal is per core: OpenCV's own worker threads would spread a frame over both.
+        Core.setNumThreads(1);
         String[] wh = size.split("x");
         frames = SyntheticFrames.circle(Integer.parseInt(wh[0]), Integer.parseInt(wh[1]), SyntheticFrames.LOOP_FRAMES);
         hands = Detectors.create(detector);

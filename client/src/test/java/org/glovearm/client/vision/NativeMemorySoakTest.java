@@ -18,7 +18,8 @@ import org.junit.jupiter.api.Test;
 
 /**
  * No per-frame growth of native memory: {@link SoakMain} replays 6,000 frames through the default
- * detector (after a 3,000-frame warm-up, its Fig. 2 image drawn every 100th frame) in a JVM of its
+ * detector (after a 10,000-frame warm-up that lets the JIT finish compiling; its Fig. 2 image
+ * drawn every 100th frame) in a JVM of its
  * own with a fixed, pre-touched 96 MB heap, reading VmRSS every 500 frames. The resident set may
  * grow by at most {@link #BOUND_KB} between the first and the last reading: one leaked 640x480 Mat
  * a frame would add 1.8 GB. Measured here: +0.5 MB, the JIT's last compilations, flat by the end.
@@ -33,7 +34,7 @@ class NativeMemorySoakTest {
         Path java = Path.of(System.getProperty("java.home"), "bin", "java");
         ProcessBuilder pb = new ProcessBuilder(java.toString(), "-Xms96m", "-Xmx96m", "-XX:+AlwaysPreTouch",
                 "-Djava.library.path=" + System.getProperty("java.library.path"), "-cp",
-                System.getProperty("java.class.path"), SoakMain.class.getName(), Detectors.DEFAULT, "3000", "6000",
+                System.getProperty("java.class.path"), SoakMain.class.getName(), Detectors.DEFAULT, "10000", "6000",
                 "500");
         pb.redirectErrorStream(true);
         Process p = pb.start();
@@ -52,7 +53,7 @@ class NativeMemorySoakTest {
             }
         }
         assertEquals(0, p.exitValue(), String.join("\n", output));
-        assertTrue(output.contains("ok 9000 of 9000"), "every frame shows the whole hand: " + output);
+        assertTrue(output.contains("ok 16000 of 16000"), "every frame shows the whole hand: " + output);
         assertEquals(12, samplesKb.size(), String.join("\n", output));
         long growthKb = samplesKb.get(samplesKb.size() - 1) - samplesKb.get(0);
         System.out.printf("soak: VmRSS every 500 frames %s kB: %+d kB over 6000 frames (bound %d kB)%n", samplesKb,
