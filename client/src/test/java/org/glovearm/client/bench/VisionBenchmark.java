@@ -7,6 +7,9 @@ import org.glovearm.client.vision.HandDetection;
 import org.glovearm.client.vision.HandDetector;
 import org.glovearm.client.vision.OpenCv;
 import org.opencv.core.Core;
+import org.opencv.core.CvType;
+import org.opencv.core.Mat;
+import org.opencv.core.Scalar;
 import org.openjdk.jmh.annotations.Benchmark;
 import org.openjdk.jmh.annotations.BenchmarkMode;
 import org.openjdk.jmh.annotations.Fork;
@@ -44,8 +47,9 @@ public class VisionBenchmark {
     @Param({Detectors.ROBUST, Detectors.PAPER})
     public String detector;
 
-    private List<org.opencv.core.Mat> frames;
+    private List<Mat> frames;
     private HandDetector hands;
+    private Mat dark;
     private int next;
 
     @Setup(Level.Trial)
@@ -56,6 +60,7 @@ public class VisionBenchmark {
         String[] wh = size.split("x");
         frames = SyntheticFrames.circle(Integer.parseInt(wh[0]), Integer.parseInt(wh[1]), SyntheticFrames.LOOP_FRAMES);
         hands = Detectors.create(detector);
+        dark = new Mat(frames.get(0).size(), CvType.CV_8UC1, new Scalar(25));
     }
 
     @Benchmark
@@ -65,8 +70,20 @@ public class VisionBenchmark {
         return d;
     }
 
+    /**
+     * Re-acquiring: a frame without the hand (dark, the detector reports lost), then a frame with
+     * it, which the default detector must search in full. The pair's time is the cost of one
+     * full-frame search plus one dark frame.
+     */
+    @Benchmark
+    public HandDetection lostThenFullSearch() {
+        hands.detect(dark);
+        return detectOneFrame();
+    }
+
     @TearDown(Level.Trial)
     public void tearDown() {
+        dark.release();
         hands.close();
         SyntheticFrames.release(frames);
     }
