@@ -34,6 +34,7 @@ public final class HandChooser {
     /** Bound of the roll change from the template. */
     static final double MAX_ROLL_CHANGE_RAD = Math.toRadians(60);
 
+    private static final int[] IDENTITY_5 = {0, 1, 2, 3, 4};
     private static final int[][] PERMUTATIONS_5 = permutations(5);
     private static final int[][] PERMUTATIONS_4 = permutations(4);
 
@@ -65,9 +66,7 @@ public final class HandChooser {
         hasTemplate = false;
     }
 
-    /**
-     * The full policy over {@code candidates} (at most a dozen: the search bounds them).
-     */
+    /** The full policy over {@code candidates} (at most {@link RobustDetector#MAX_CANDIDATES}: the search bounds them). */
     public Choice choose(List<LedSpot> candidates) {
         Choice c = chooseByTemplate(candidates);
         if (c != null) {
@@ -232,10 +231,9 @@ public final class HandChooser {
     }
 
     private double tolerancePx() {
-        int[] all = IDENTITY_5;
         double extent = 0;
-        for (int i : all) {
-            for (int j : all) {
+        for (int i = 0; i < LEDS; i++) {
+            for (int j = i + 1; j < LEDS; j++) {
                 extent = Math.max(extent, Math.hypot(templateX[i] - templateX[j], templateY[i] - templateY[j]));
             }
         }
@@ -295,8 +293,6 @@ public final class HandChooser {
         }
         return v;
     }
-
-    private static final int[] IDENTITY_5 = {0, 1, 2, 3, 4};
 
     /** All k-element subsets of 0..n-1, each ascending. */
     static List<int[]> subsets(int n, int k) {

@@ -3,6 +3,7 @@ package org.glovearm.client.vision;
 import java.util.ArrayList;
 import java.util.List;
 import org.glovearm.client.control.TrackingStatus;
+import org.opencv.core.CvType;
 import org.opencv.core.Mat;
 import org.opencv.core.Rect;
 import org.opencv.core.Scalar;
@@ -166,7 +167,7 @@ public final class RobustDetector implements HandDetector {
      */
     @Override
     public Mat lastBinary() {
-        fullBinary.create(frameHeightPx, frameWidthPx, org.opencv.core.CvType.CV_8U);
+        fullBinary.create(frameHeightPx, frameWidthPx, CvType.CV_8U);
         fullBinary.setTo(new Scalar(0));
         if (!binary.empty() && lastSearch.width == binary.cols() && lastSearch.height == binary.rows()) {
             Mat target = fullBinary.submat(lastSearch);
