@@ -2,7 +2,7 @@
 MVN ?= mvn -B --no-transfer-progress
 JAVA_LIB_PATH := /usr/lib/jni
 
-.PHONY: all deps build test demo videos benchmark clean
+.PHONY: all deps build test demo videos benchmark vision-accuracy clean
 
 all: build
 
@@ -20,6 +20,12 @@ demo: build
 
 videos: build
 	scripts/generate-videos.sh
+
+benchmark: deps
+	scripts/benchmark.sh
+
+vision-accuracy: deps
+	scripts/vision-accuracy.sh
 
 clean:
 	$(MVN) clean
