@@ -40,6 +40,52 @@ class RobustDetectorTest {
         }
     }
 
+    /** Fingertips of an open hand as offsets from the palm, in units of its span (thumb..little). */
+    private static final double[][] HAND = {{-0.95, -0.18}, {-0.42, -0.88}, {0.0, -1.0}, {0.38, -0.90}, {0.72, -0.66}};
+
+    private static Mat handAt(double cx, double cy, boolean withStray) {
+        TestImages img = new TestImages(640, 480).background(30, 40).noise(2, (long) cx);
+        for (double[] o : HAND) {
+            img.led(cx + 80 * o[0], cy + 80 * o[1], 4.5, 420);
+        }
+        if (withStray) {
+            img.led(cx + 30, cy - 40, 4.5, 420);
+        }
+        return img.toMat();
+    }
+
+    @Test
+    void aHandThatJumpsOutOfTheSearchWindowIsFoundInTheSameFrame() {
+        Mat left = handAt(150, 300, false);
+        Mat right = handAt(500, 200, false);
+        try (HandDetector d = Detectors.create(Detectors.DEFAULT)) {
+            assertEquals(TrackingStatus.OK, d.detect(left).status());
+            assertEquals(TrackingStatus.OK, d.detect(left).status());
+            HandDetection h = d.detect(right);
+            assertEquals(TrackingStatus.OK, h.status());
+            assertEquals(500 - 80 * 0.115, h.cxPx(), 0.1, "centre = middle of the LEDs' x extent");
+        } finally {
+            left.release();
+            right.release();
+        }
+    }
+
+    @Test
+    void aStrayLightAmongTheFingersOfATrackedHandIsNotTakenForOne() {
+        Mat clean = handAt(320, 300, false);
+        Mat stray = handAt(320, 300, true);
+        try (HandDetector d = Detectors.create(Detectors.DEFAULT)) {
+            HandDetection before = d.detect(clean);
+            HandDetection with = d.detect(stray);
+            assertEquals(TrackingStatus.OK, with.status());
+            assertEquals(before.cxPx(), with.cxPx(), 0.1);
+            assertEquals(before.cyPx(), with.cyPx(), 0.1);
+        } finally {
+            clean.release();
+            stray.release();
+        }
+    }
+
     @Test
     void aHandThatLeavesIsLostAndFoundAgain() {
         List<Mat> frames = SyntheticFrames.circle(320, 240, 3);
