@@ -74,6 +74,10 @@ public final class ClientMain implements Callable<Integer> {
     @Override
     public Integer call() throws IOException, InterruptedException {
         OpenCv.load();
+        if (!Detectors.NAMES.contains(detectorName)) {
+            throw new CommandLine.ParameterException(new CommandLine(this),
+                    "--detector wants one of " + Detectors.NAMES + ", got " + detectorName);
+        }
         if (serialPath != null) {
             links.put("serial " + serialPath, SerialArmLink.open(serialPath, baud));
         }
