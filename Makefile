@@ -2,7 +2,7 @@
 MVN ?= mvn -B --no-transfer-progress
 JAVA_LIB_PATH := /usr/lib/jni
 
-.PHONY: all deps build test demo videos benchmark vision-accuracy clean
+.PHONY: all deps build test demo videos benchmark vision-accuracy clean firmware firmware-check benchmark-serial
 
 all: build
 
@@ -12,8 +12,21 @@ deps:
 build: deps
 	$(MVN) -DskipTests install
 
-test: deps
+test: deps firmware-check
 	$(MVN) install
+
+# The ATmega328p firmware (both ELFs, size budget) and its simavr harness build/sim/glovearm_sim,
+# which the Java link tests run; firmware-check adds the firmware's host unit tests and fuzzer.
+firmware:
+	$(MAKE) -C firmware elf size
+	$(MAKE) -C sim/src/main/c
+
+firmware-check: firmware
+	$(MAKE) -C firmware test
+
+# Commands/s and reply latency over the emulated 9600-bps link (docs/benchmarks.md).
+benchmark-serial: firmware
+	scripts/bench-serial.sh
 
 demo: build
 	scripts/demo.sh
@@ -29,4 +42,5 @@ vision-accuracy: deps
 
 clean:
 	$(MVN) clean
+	$(MAKE) -C firmware clean
 	rm -rf build
