@@ -72,11 +72,9 @@ public final class HandChooser {
         if (c != null) {
             return c;
         }
-        if (hasTemplate) {
-            c = chooseFourByTemplate(candidates);
-            if (c != null) {
-                return c;
-            }
+        c = chooseFourByTemplate(candidates);
+        if (c != null) {
+            return c;
         }
         c = chooseBySizeAndCompactness(candidates);
         return c != null ? c : Choice.lost(candidates);
@@ -123,8 +121,8 @@ public final class HandChooser {
     }
 
     /** Four spots the template fits, the fifth LED estimated through the fit; or null. */
-    private Choice chooseFourByTemplate(List<LedSpot> candidates) {
-        if (candidates.size() < LEDS - 1) {
+    public Choice chooseFourByTemplate(List<LedSpot> candidates) {
+        if (!hasTemplate || candidates.size() < LEDS - 1) {
             return null;
         }
         double[] qx = xs(candidates);

@@ -22,9 +22,11 @@ import org.opencv.core.Scalar;
  *   <li>the hand centre and z of Fig. 4 by {@link HandGeometry}.</li>
  * </ol>
  * When the last frame showed the hand, the search runs first in a window around where the hand
- * can be now (last position plus its last motion, widened by the hand's size); only five LEDs that
- * fit the last pose are trusted there. Anything else (fewer LEDs, a poor fit, no last pose) falls
- * back to a full-frame search in the same frame, so a window never loses a hand nor invents one.
+ * can be now (last position plus its last motion, widened by the hand's size); only LEDs that fit
+ * the last pose are trusted there: five, or four when the fifth's estimated place lies well inside
+ * the window (it was searched there and is hidden). Anything else (fewer LEDs, a poor fit, a hidden
+ * LED near the window's edge, no last pose) falls back to a full-frame search in the same frame, so
+ * a window never loses a hand nor invents one.
  */
 public final class RobustDetector implements HandDetector {
     /**
@@ -61,12 +63,36 @@ public final class RobustDetector implements HandDetector {
         HandChooser.Choice choice = null;
         Rect window = predictedWindow();
         if (window != null) {
-            choice = chooser.chooseByTemplate(candidates(gray, window));
+            List<LedSpot> inWindow = candidates(gray, window);
+            choice = chooser.chooseByTemplate(inWindow);
+            if (choice == null) {
+                choice = hiddenInside(chooser.chooseFourByTemplate(inWindow), window);
+            }
         }
         if (choice == null) {
             choice = chooser.choose(candidates(gray, new Rect(0, 0, frameWidthPx, frameHeightPx)));
         }
         return result(choice);
+    }
+
+    /**
+     * A partial hand found in the window, if the missing LED's estimated place lies well inside
+     * the window: the window was searched there and nothing LED-like was found, so the full frame
+     * cannot add it either. Otherwise null (search the full frame).
+     */
+    private static HandChooser.Choice hiddenInside(HandChooser.Choice partial, Rect window) {
+        if (partial == null) {
+            return null;
+        }
+        double x = partial.ledsX()[partial.estimatedLed()];
+        double y = partial.ledsY()[partial.estimatedLed()];
+        double insetPx = 4;
+        for (LedSpot s : partial.seen()) {
+            insetPx = Math.max(insetPx, 3 * s.radiusPx());
+        }
+        boolean inside = x >= window.x + insetPx && x <= window.x + window.width - insetPx
+                && y >= window.y + insetPx && y <= window.y + window.height - insetPx;
+        return inside ? partial : null;
     }
 
     /** Stages 1-3 over {@code area} of the frame: the refined round bright spots in it. */
