@@ -17,8 +17,9 @@ import org.junit.jupiter.api.io.TempDir;
 
 /**
  * The issue's accuracy goals for the default detector on every generated video, the committed
- * ones and the extended set rendered here: hand-centre RMS <= 0.25 px, max <= 1 px, no miss where
- * five LEDs are visible, no false hand.
+ * ones and the extended set rendered here (larger frames at half length): hand-centre RMS
+ * <= 0.25 px, max <= 1 px, no miss where five LEDs are visible, no false hand. About 10 s, most of
+ * it rendering and JPEG-encoding the extended videos.
  */
 class VideoAccuracyTest {
     @TempDir
@@ -36,8 +37,10 @@ class VideoAccuracyTest {
             videos.add(TestVideos.video(spec.name()));
         }
         for (SceneSpec spec : VideoSet.extended()) {
-            // Half length keeps the test quick; the accuracy command runs them whole.
-            videos.add(GenerateVideos.write(spec.withFrames(spec.frames() / 2), generated));
+            // Larger frames at half length keep the test quick (the accuracy command runs them
+            // whole); 320x240 ones stay whole, since STEPS only starts moving after one second.
+            boolean small = spec.widthPx() * spec.heightPx() <= 320 * 240;
+            videos.add(GenerateVideos.write(small ? spec : spec.withFrames(spec.frames() / 2), generated));
         }
         List<String> failures = new ArrayList<>();
         for (Path avi : videos) {
