@@ -2,7 +2,7 @@
 MVN ?= mvn -B --no-transfer-progress
 JAVA_LIB_PATH := /usr/lib/jni
 
-.PHONY: all deps build test demo videos benchmark clean firmware firmware-check benchmark-serial
+.PHONY: all deps build test demo videos benchmark vision-accuracy clean firmware firmware-check benchmark-serial
 
 all: build
 
@@ -33,6 +33,12 @@ demo: build firmware
 
 videos: build
 	scripts/generate-videos.sh
+
+benchmark: deps
+	scripts/benchmark.sh
+
+vision-accuracy: deps
+	scripts/vision-accuracy.sh
 
 clean:
 	$(MVN) clean
