@@ -20,5 +20,10 @@
          command's latency columns, and the benchmark's latency against intended send time;
          a hand-written histogram would be coarser and no smaller. No dependencies of its own. -->
     <dependency><groupId>org.hdrhistogram</groupId><artifactId>HdrHistogram</artifactId><version>2.2.2</version></dependency>
+    <!-- HiveMQ MQTT client for the broker bridge: maintained (unlike Paho mqttv3, last released
+         2020), asynchronous with automatic reconnect, and one Netty event loop shared by all
+         clients, so the benchmark's load generator can hold a thousand subscribers in one JVM.
+         Writing MQTT framing, keep-alive and reconnect by hand would be worse at all of it. -->
+    <dependency><groupId>com.hivemq</groupId><artifactId>hivemq-mqtt-client</artifactId><version>1.4.2</version></dependency>
   </dependencies>
 </project>

@@ -43,6 +43,7 @@ public final class GloveServer implements AutoCloseable {
     private final AtomicLong nextId = new AtomicLong();
     private final AtomicLong refused = new AtomicLong();
     private final Thread acceptor;
+    private final MqttBridge bridge;
     private volatile boolean closing;
 
     private GloveServer(ServerConfig config, Tokens tokens, ServerSocket listener, Hub hub) {
@@ -55,6 +56,10 @@ public final class GloveServer implements AutoCloseable {
         this.replayer = new Replayer(replayThread, config.nanoClock, hub::deliverToArm);
         hub.replayer(replayer);
         this.acceptor = new Thread(this::acceptLoop, "glovearm-accept");
+        this.bridge = config.mqtt == null ? null : new MqttBridge(config.mqtt, hub::deliverToArm);
+        if (bridge != null) {
+            hub.addTap(bridge);
+        }
     }
 
     /** Loads or creates the tokens, binds, and starts accepting. */
@@ -64,6 +69,9 @@ public final class GloveServer implements AutoCloseable {
         ServerSocket listener = bind(config);
         GloveServer server = new GloveServer(config, tokens, listener, new Hub(config, tokens, recordings));
         server.acceptor.start();
+        if (server.bridge != null) {
+            server.bridge.start();
+        }
         LOG.info("glovearm server listening on {}{}", listener.getLocalSocketAddress(), config.tls != null ? " (TLS)" : "");
         return server;
     }
@@ -111,13 +119,9 @@ public final class GloveServer implements AutoCloseable {
         return refused.get();
     }
 
-    /** Adds a listener to every source's stream (the MQTT bridge). */
-    void addTap(Hub.StreamTap tap) {
-        hub.addTap(tap);
-    }
-
-    Hub hub() {
-        return hub;
+    /** The MQTT bridge, or null when none is configured. */
+    MqttBridge bridge() {
+        return bridge;
     }
 
     private void acceptLoop() {
@@ -201,6 +205,9 @@ public final class GloveServer implements AutoCloseable {
         }
         timer.shutdownNow();
         replayThread.shutdownNow();
+        if (bridge != null) {
+            bridge.close();
+        }
         try {
             acceptor.join(1000);
         } catch (InterruptedException e) {

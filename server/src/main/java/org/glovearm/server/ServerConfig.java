@@ -29,6 +29,7 @@ public final class ServerConfig {
     final double strikesLeakPerSecond;
     final long closeGraceMs;
     final TlsConfig tls;
+    final MqttConfig mqtt;
     final LongSupplier nanoClock;
     final Clock wallClock;
     final PrintStream announce;
@@ -47,6 +48,7 @@ public final class ServerConfig {
         strikesLeakPerSecond = b.strikesLeakPerSecond;
         closeGraceMs = b.closeGraceMs;
         tls = b.tls;
+        mqtt = b.mqtt;
         nanoClock = b.nanoClock;
         wallClock = b.wallClock;
         announce = b.announce;
@@ -76,6 +78,7 @@ public final class ServerConfig {
         private double strikesLeakPerSecond = 1.0;
         private long closeGraceMs = 2_000;
         private TlsConfig tls;
+        private MqttConfig mqtt;
         private LongSupplier nanoClock = System::nanoTime;
         private Clock wallClock = Clock.systemUTC();
         private PrintStream announce = System.out;
@@ -148,6 +151,12 @@ public final class ServerConfig {
 
         public Builder tls(TlsConfig tls) {
             this.tls = tls;
+            return this;
+        }
+
+        /** Bridges every source stream to this broker and takes arm commands from it. */
+        public Builder mqtt(MqttConfig mqtt) {
+            this.mqtt = mqtt;
             return this;
         }
 

@@ -40,6 +40,13 @@ public final class ServerMain implements Callable<Integer> {
     @Option(names = "--tls-password-file", description = "File whose first line is the key store password.")
     private Path tlsPasswordFile;
 
+    @Option(names = "--mqtt-broker", paramLabel = "HOST:PORT",
+            description = "Bridge every source stream to this MQTT broker and take arm commands from it.")
+    private String mqttBroker;
+
+    @Option(names = "--mqtt-prefix", defaultValue = "glovearm", description = "Topic prefix (default ${DEFAULT-VALUE}).")
+    private String mqttPrefix;
+
     @Override
     public Integer call() throws Exception {
         ServerConfig.Builder b = ServerConfig.builder(dataDir)
@@ -54,6 +61,14 @@ public final class ServerMain implements Callable<Integer> {
             }
             String password = Files.readAllLines(tlsPasswordFile).get(0).trim();
             b.tls(new TlsConfig(tlsKeyStore, password.toCharArray()));
+        }
+        if (mqttBroker != null) {
+            int colon = mqttBroker.lastIndexOf(':');
+            if (colon <= 0) {
+                throw new CommandLine.ParameterException(new CommandLine(this), "--mqtt-broker wants HOST:PORT");
+            }
+            b.mqtt(new MqttConfig(mqttBroker.substring(0, colon), Integer.parseInt(mqttBroker.substring(colon + 1)),
+                    mqttPrefix, "glovearm-server-" + ProcessHandle.current().pid()));
         }
         CountDownLatch stopped = new CountDownLatch(1);
         GloveServer server = GloveServer.start(b.build());

@@ -1,0 +1,117 @@
+package org.glovearm.server;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import com.hivemq.client.mqtt.MqttClient;
+import com.hivemq.client.mqtt.datatypes.MqttQos;
+import com.hivemq.client.mqtt.mqtt3.Mqtt3BlockingClient;
+import com.hivemq.client.mqtt.mqtt3.message.publish.Mqtt3Publish;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Path;
+import java.util.Optional;
+import java.util.concurrent.TimeUnit;
+import java.util.function.BooleanSupplier;
+import org.glovearm.protocol.net.Role;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.Timeout;
+import org.junit.jupiter.api.io.TempDir;
+
+/** The bridge against a real Mosquitto on loopback, started and stopped by the test. */
+@Timeout(90)
+class MqttBridgeTest {
+    @TempDir
+    Path dir;
+
+    private static Mqtt3BlockingClient mqttClient(int port, String id) {
+        Mqtt3BlockingClient c = MqttClient.builder().useMqttVersion3().identifier(id)
+                .serverHost("127.0.0.1").serverPort(port).buildBlocking();
+        c.connect();
+        return c;
+    }
+
+    private static void await(BooleanSupplier condition, String what) throws InterruptedException {
+        long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(20);
+        while (!condition.getAsBoolean()) {
+            if (System.nanoTime() > deadline) {
+                throw new AssertionError("timed out waiting for " + what);
+            }
+            Thread.sleep(10);
+        }
+    }
+
+    private GloveServer startServer(int brokerPort) throws Exception {
+        return GloveServer.start(ServerTestSupport.config(dir)
+                .mqtt(new MqttConfig("127.0.0.1", brokerPort, "glovearm", "bridge-under-test")).build());
+    }
+
+    @Test
+    void sourcesGoOutPerTopicAndArmCommandsComeIn() throws Exception {
+        assertTrue(MosquittoProcess.installed(), "mosquitto missing: run scripts/setup.sh");
+        try (MosquittoProcess broker = MosquittoProcess.start(dir.resolve("mqtt"), 80);
+             GloveServer server = startServer(broker.port());
+             LineClient glove = LineClient.hello(server, Role.SOURCE, "glove-1", null);
+             LineClient arm = LineClient.hello(server, Role.ARM, "arm-1", null)) {
+            await(() -> server.bridge().isConnected(), "bridge connected");
+            Mqtt3BlockingClient sub = mqttClient(broker.port(), "test-sub");
+            try (Mqtt3BlockingClient.Mqtt3Publishes publishes = sub.publishes(com.hivemq.client.mqtt.MqttGlobalPublishFilter.ALL)) {
+                sub.subscribeWith().topicFilter("glovearm/source/#").qos(MqttQos.AT_MOST_ONCE).send();
+                glove.send("(12,34,56)");
+                Optional<Mqtt3Publish> got = publishes.receive(10, TimeUnit.SECONDS);
+                assertTrue(got.isPresent(), "the source's command reached the broker");
+                assertEquals("glovearm/source/glove-1", got.get().getTopic().toString());
+                assertEquals("(12,34,56)", new String(got.get().getPayloadAsBytes(), StandardCharsets.US_ASCII));
+            }
+
+            Mqtt3BlockingClient pub = mqttClient(broker.port(), "test-pub");
+            pub.publishWith().topic("glovearm/arm/arm-1/cmd").payload("(1,2,3)".getBytes(StandardCharsets.US_ASCII)).send();
+            assertEquals("cmd mqtt (1,2,3)", arm.read());
+
+            long rejectedBefore = server.bridge().rejected();
+            pub.publishWith().topic("glovearm/arm/arm-1/cmd").payload("(1,2,999)".getBytes(StandardCharsets.US_ASCII)).send();
+            pub.publishWith().topic("glovearm/arm/arm-1/cmd").payload(new byte[100_000]).send();
+            pub.publishWith().topic("glovearm/arm/nobody/cmd").payload("(1,2,3)".getBytes(StandardCharsets.US_ASCII)).send();
+            await(() -> server.bridge().rejected() >= rejectedBefore + 3, "bad broker messages counted");
+            assertNull(arm.poll(200), "bad broker messages reach no arm");
+            pub.disconnect();
+            sub.disconnect();
+        }
+    }
+
+    @Test
+    void theServerOutlivesTheBrokerAndTheBridgeComesBackWithIt() throws Exception {
+        assertTrue(MosquittoProcess.installed(), "mosquitto missing: run scripts/setup.sh");
+        int port = MosquittoProcess.freePort();
+        MosquittoProcess broker = MosquittoProcess.start(dir.resolve("mqtt"), port, 80);
+        try (GloveServer server = startServer(port);
+             LineClient glove = LineClient.hello(server, Role.SOURCE, "glove-1", null);
+             LineClient arm = LineClient.hello(server, Role.ARM, "arm-1", "glove-1")) {
+            await(() -> server.bridge().isConnected(), "bridge connected");
+            broker.close();
+            await(() -> !server.bridge().isConnected(), "bridge notices the broker is gone");
+            for (int i = 0; i < 100; i++) {
+                glove.send("(" + i + ",0,0)");
+            }
+            glove.send("(180,0,0)");
+            String line;
+            do {
+                line = arm.read();
+            } while (!line.equals("cmd glove-1 (180,0,0)"));
+            broker = MosquittoProcess.start(dir.resolve("mqtt"), port, 80);
+            await(() -> server.bridge().isConnected(), "bridge reconnected");
+            Mqtt3BlockingClient pub = mqttClient(port, "test-pub-2");
+            // The subscription is renewed on reconnect; retry until it is in place.
+            long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(10);
+            String got = null;
+            while (got == null && System.nanoTime() < deadline) {
+                pub.publishWith().topic("glovearm/arm/arm-1/cmd").payload("(4,5,6)".getBytes(StandardCharsets.US_ASCII)).send();
+                got = arm.poll(200);
+            }
+            assertEquals("cmd mqtt (4,5,6)", got);
+            pub.disconnect();
+        } finally {
+            broker.close();
+        }
+    }
+}
