@@ -51,7 +51,7 @@ final class Connection implements Peer {
         this.onClosed = onClosed;
         this.label = "glovearm-conn-" + id;
         this.nanoClock = config.nanoClock;
-        this.outbox = new Outbox(config.replyQueueCapacity);
+        this.outbox = new Outbox(config.replyQueueCapacity, 1);
     }
 
     void start() {

@@ -83,6 +83,7 @@ final class Hub {
                 throw new NetProtocolException(NetError.NAME_IN_USE,
                         "'" + hello.name() + "' is connected as " + existing.role.wireName());
             }
+            outbox.streamDepth(granted == Role.OBSERVER ? config.observerStreamDepth : 1);
             session.reply(new ServerMessage.Welcome(NetCodec.VERSION, session.name, granted, config.idleTimeoutMs));
             replaced = byName.put(session.name, session);
             if (replaced != null) {

@@ -8,8 +8,10 @@ import java.util.List;
 
 /**
  * What waits to be written to one client, bounded whatever the client does. Stream lines
- * ({@code cmd ...}) are kept latest-value-wins per sender: a newer command from the same sender
- * replaces the unsent one and counts a drop, so a slow reader costs at most one line per sender.
+ * ({@code cmd ...}) are kept per sender, at most {@code streamDepth} of them: when a newer
+ * command arrives on a full slot the oldest unsent one is dropped and counted (latest value
+ * wins). An arm has depth 1, so it only ever gets the newest pose; an observer keeps a few so a
+ * drawn trace survives a scheduling hiccup. A slow reader costs at most depth lines per sender.
  * Replies go to a small FIFO; when it is full the client is not reading and {@link #offerReply}
  * says so. Producers never block; one writer thread takes with {@link #take}.
  */
@@ -19,24 +21,42 @@ final class Outbox {
     }
 
     private final int replyCapacity;
-    private final LinkedHashMap<String, Item> latestBySender = new LinkedHashMap<>();
+    private int streamDepth;
+    private final LinkedHashMap<String, ArrayDeque<Item>> streamBySender = new LinkedHashMap<>();
+    private int streamCount;
     private final ArrayDeque<Item> replies = new ArrayDeque<>();
     private long drops;
     private boolean finishing;
 
-    Outbox(int replyCapacity) {
+    Outbox(int replyCapacity, int streamDepth) {
         this.replyCapacity = replyCapacity;
+        streamDepth(streamDepth);
     }
 
-    /** Queues a sender's newest stream line; replaces (and counts) an unsent older one. */
+    /** Sets how many lines per sender are kept; the hub sets it once the client's role is known. */
+    synchronized void streamDepth(int depth) {
+        if (depth < 1) {
+            throw new IllegalArgumentException("stream depth must be at least 1: " + depth);
+        }
+        this.streamDepth = depth;
+    }
+
+    /** Queues a sender's newest stream line; on a full slot drops (and counts) the oldest unsent one. */
     synchronized void offerStream(String sender, String text, long queuedNanos) {
         if (finishing) {
             return;
         }
-        if (latestBySender.put(sender, new Item(text, queuedNanos, true)) != null) {
+        ArrayDeque<Item> slot = streamBySender.computeIfAbsent(sender, k -> new ArrayDeque<>(Math.min(streamDepth, 4)));
+        if (slot.size() == streamDepth) {
+            slot.removeFirst();
             drops++;
+        } else {
+            streamCount++;
         }
-        notifyAll();
+        slot.addLast(new Item(text, queuedNanos, true));
+        if (streamCount == 1 && replies.isEmpty()) {
+            notifyAll(); // the box was empty: the writer may be waiting
+        }
     }
 
     /** Queues a reply; false when the reply queue is full (the client does not read). */
@@ -57,7 +77,8 @@ final class Outbox {
         if (finishing) {
             return;
         }
-        latestBySender.clear();
+        streamBySender.clear();
+        streamCount = 0;
         if (lastText != null) {
             replies.add(new Item(lastText, 0, false));
         }
@@ -70,16 +91,17 @@ final class Outbox {
      * once {@link #finish} was called and everything before it was taken.
      */
     synchronized List<Item> take() throws InterruptedException {
-        while (replies.isEmpty() && latestBySender.isEmpty() && !finishing) {
+        while (replies.isEmpty() && streamCount == 0 && !finishing) {
             wait();
         }
-        List<Item> out = new ArrayList<>(replies.size() + latestBySender.size());
+        List<Item> out = new ArrayList<>(replies.size() + streamCount);
         out.addAll(replies);
         replies.clear();
-        for (Iterator<Item> it = latestBySender.values().iterator(); it.hasNext(); ) {
-            out.add(it.next());
+        for (Iterator<ArrayDeque<Item>> it = streamBySender.values().iterator(); it.hasNext(); ) {
+            out.addAll(it.next());
             it.remove();
         }
+        streamCount = 0;
         return out;
     }
 

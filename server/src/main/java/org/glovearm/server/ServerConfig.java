@@ -25,6 +25,7 @@ public final class ServerConfig {
     final long idleTimeoutMs;
     final long handshakeTimeoutMs;
     final int replyQueueCapacity;
+    final int observerStreamDepth;
     final int strikeBurst;
     final double strikesLeakPerSecond;
     final long closeGraceMs;
@@ -44,6 +45,7 @@ public final class ServerConfig {
         idleTimeoutMs = b.idleTimeoutMs;
         handshakeTimeoutMs = b.handshakeTimeoutMs;
         replyQueueCapacity = b.replyQueueCapacity;
+        observerStreamDepth = b.observerStreamDepth;
         strikeBurst = b.strikeBurst;
         strikesLeakPerSecond = b.strikesLeakPerSecond;
         closeGraceMs = b.closeGraceMs;
@@ -74,6 +76,7 @@ public final class ServerConfig {
         private long idleTimeoutMs = 60_000;
         private long handshakeTimeoutMs = 5_000;
         private int replyQueueCapacity = 64;
+        private int observerStreamDepth = 8;
         private int strikeBurst = 10;
         private double strikesLeakPerSecond = 1.0;
         private long closeGraceMs = 2_000;
@@ -133,6 +136,15 @@ public final class ServerConfig {
         /** Replies (not stream lines) queued for a client before it counts as not reading. */
         public Builder replyQueueCapacity(int capacity) {
             this.replyQueueCapacity = (int) positive(capacity, "replyQueueCapacity");
+            return this;
+        }
+
+        /**
+         * Unsent commands kept per source for an observer before the oldest is dropped (arms
+         * always keep only the newest). Eight at 30 Hz rides out a 250 ms stall of the reader.
+         */
+        public Builder observerStreamDepth(int depth) {
+            this.observerStreamDepth = (int) positive(depth, "observerStreamDepth");
             return this;
         }
 

@@ -17,7 +17,7 @@ class OutboxTest {
 
     @Test
     void latestValueWinsPerSenderAndDropsAreCounted() throws Exception {
-        Outbox box = new Outbox(4);
+        Outbox box = new Outbox(4, 1);
         for (int i = 0; i < 1000; i++) {
             box.offerStream("a", "a" + i, i);
             box.offerStream("b", "b" + i, i);
@@ -27,8 +27,19 @@ class OutboxTest {
     }
 
     @Test
+    void aDeeperSlotKeepsTheNewestFewInOrder() throws Exception {
+        Outbox box = new Outbox(4, 3);
+        for (int i = 0; i < 10; i++) {
+            box.offerStream("a", "a" + i, i);
+        }
+        box.offerStream("b", "b0", 0);
+        assertEquals(List.of("a7", "a8", "a9", "b0"), texts(box.take()));
+        assertEquals(7, box.drops());
+    }
+
+    @Test
     void repliesComeFirstAndTheirQueueIsBounded() throws Exception {
-        Outbox box = new Outbox(2);
+        Outbox box = new Outbox(2, 1);
         box.offerStream("a", "cmd", 0);
         assertTrue(box.offerReply("r1"));
         assertTrue(box.offerReply("r2"));
@@ -38,7 +49,7 @@ class OutboxTest {
 
     @Test
     void finishDrainsTheLastLineThenEnds() throws Exception {
-        Outbox box = new Outbox(1);
+        Outbox box = new Outbox(1, 1);
         box.offerReply("r1");
         box.offerStream("a", "dropped on finish", 0);
         box.finish("bye");
@@ -49,7 +60,7 @@ class OutboxTest {
 
     @Test
     void takeWaitsForAProducer() throws Exception {
-        Outbox box = new Outbox(1);
+        Outbox box = new Outbox(1, 1);
         Thread producer = new Thread(() -> {
             try {
                 Thread.sleep(50);
