@@ -13,9 +13,10 @@ import org.glovearm.client.control.LinearArmController;
 import org.glovearm.client.link.ArmLink;
 import org.glovearm.client.link.LinkStats;
 import org.glovearm.client.link.SerialArmLink;
+import org.glovearm.client.link.server.ServerLink;
+import org.glovearm.client.vision.Detectors;
 import org.glovearm.client.vision.HandDetector;
 import org.glovearm.client.vision.OpenCv;
-import org.glovearm.client.vision.PaperDetector;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -39,6 +40,15 @@ public final class ClientMain implements Callable<Integer> {
     @Option(names = "--baud", defaultValue = "9600", description = "Serial speed, bps (default: ${DEFAULT-VALUE}).")
     int baud;
 
+    @Option(names = "--server", description = "The glovearm server, HOST:PORT, to publish the commands to.")
+    String server;
+
+    @Option(names = "--name", defaultValue = "glove", description = "This client's name on the server (default: ${DEFAULT-VALUE}).")
+    String name;
+
+    @Option(names = "--token", description = "The server's source token (printed once by the server at first start).")
+    String token;
+
     @Option(names = "--trace", description = "Write one CSV row per frame to this file.")
     Path trace;
 
@@ -47,6 +57,10 @@ public final class ClientMain implements Callable<Integer> {
 
     @Option(names = "--figure-frame", defaultValue = "30", description = "Frame drawn in the figures (default: ${DEFAULT-VALUE}).")
     long figureFrame;
+
+    @Option(names = "--detector", defaultValue = Detectors.DEFAULT,
+            description = "Vision pipeline: robust or paper (the paper's literal stages) (default: ${DEFAULT-VALUE}).")
+    String detectorName;
 
     @Option(names = "--quiet", description = "Do not print each command.")
     boolean quiet;
@@ -63,9 +77,17 @@ public final class ClientMain implements Callable<Integer> {
         if (serialPath != null) {
             links.put("serial " + serialPath, SerialArmLink.open(serialPath, baud));
         }
+        if (server != null) {
+            int colon = server.lastIndexOf(':');
+            if (colon < 1) {
+                throw new CommandLine.ParameterException(new CommandLine(this), "--server wants HOST:PORT, got " + server);
+            }
+            links.put("server " + server, ServerLink.connect(server.substring(0, colon),
+                    Integer.parseInt(server.substring(colon + 1)), name, token));
+        }
         RunSummary summary = new RunSummary();
         try (FrameSource source = new VideoFileSource(video);
-             HandDetector detector = new PaperDetector();
+             HandDetector detector = Detectors.create(detectorName);
              FigureWriter figureWriter = new FigureWriter();
              TraceWriter traceWriter = trace == null ? null : new TraceWriter(trace)) {
             ClientPipeline pipeline = new ClientPipeline(detector,
@@ -100,7 +122,7 @@ public final class ClientMain implements Callable<Integer> {
         long deadlineNs = System.nanoTime() + 2_000_000_000L;
         for (Map.Entry<String, ArmLink> e : links.entrySet()) {
             ArmLink link = e.getValue();
-            while (System.nanoTime() < deadlineNs && !settled(link.stats())) {
+            while (System.nanoTime() < deadlineNs && !link.isIdle()) {
                 Thread.sleep(10);
             }
             link.close();
@@ -111,9 +133,5 @@ public final class ClientMain implements Callable<Integer> {
         }
     }
 
-    private static boolean settled(LinkStats s) {
-        return s.sent() + s.superseded() == s.submitted()
-                && s.acknowledged() + s.rejected() + s.timeouts() == s.sent();
-    }
 
 }
