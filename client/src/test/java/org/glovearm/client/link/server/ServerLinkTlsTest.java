@@ -1,0 +1,90 @@
+package org.glovearm.client.link.server;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+
+import java.io.ByteArrayOutputStream;
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.PrintStream;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.security.KeyStore;
+import java.security.SecureRandom;
+import java.util.List;
+import java.util.concurrent.CopyOnWriteArrayList;
+import java.util.concurrent.TimeUnit;
+import javax.net.SocketFactory;
+import javax.net.ssl.SSLContext;
+import javax.net.ssl.TrustManagerFactory;
+import org.glovearm.protocol.ArmCommand;
+import org.glovearm.protocol.net.Role;
+import org.glovearm.server.GloveServer;
+import org.glovearm.server.ServerConfig;
+import org.glovearm.server.TlsConfig;
+import org.glovearm.server.Tokens;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.Timeout;
+import org.junit.jupiter.api.io.TempDir;
+
+/** The client classes over TLS, trusting the server's self-signed certificate (docs/protocol.md). */
+@Timeout(60)
+class ServerLinkTlsTest {
+    private static final char[] PASSWORD = "changeit-test".toCharArray();
+    private static final ClientTiming FAST = new ClientTiming(3_000, 20, 200);
+
+    @TempDir
+    Path dir;
+
+    private Path keyStore() throws Exception {
+        Path ks = dir.resolve("server.p12");
+        Process p = new ProcessBuilder(Path.of(System.getProperty("java.home"), "bin", "keytool").toString(),
+                "-genkeypair", "-alias", "glovearm", "-keyalg", "EC", "-groupname", "secp256r1", "-validity", "30",
+                "-dname", "CN=localhost", "-ext", "SAN=ip:127.0.0.1", "-storetype", "PKCS12",
+                "-keystore", ks.toString(), "-storepass", new String(PASSWORD)).redirectErrorStream(true).start();
+        String out = new String(p.getInputStream().readAllBytes(), StandardCharsets.UTF_8);
+        if (!p.waitFor(30, TimeUnit.SECONDS) || p.exitValue() != 0) {
+            throw new IOException("keytool failed: " + out);
+        }
+        return ks;
+    }
+
+    private static SSLContext trusting(Path ks) throws Exception {
+        KeyStore trust = KeyStore.getInstance("PKCS12");
+        try (InputStream in = Files.newInputStream(ks)) {
+            trust.load(in, PASSWORD);
+        }
+        TrustManagerFactory tmf = TrustManagerFactory.getInstance(TrustManagerFactory.getDefaultAlgorithm());
+        tmf.init(trust);
+        SSLContext ctx = SSLContext.getInstance("TLS");
+        ctx.init(null, tmf.getTrustManagers(), null);
+        return ctx;
+    }
+
+    @Test
+    void gloveAndArmTalkOverTlsAndAPlainClientGetsNowhere() throws Exception {
+        Path ks = keyStore();
+        Tokens tokens = Tokens.generate(new SecureRandom());
+        SocketFactory tls = trusting(ks).getSocketFactory();
+        List<ArmCommand> got = new CopyOnWriteArrayList<>();
+        try (GloveServer server = GloveServer.start(ServerConfig.builder(dir).tokens(tokens)
+                .tls(new TlsConfig(ks, PASSWORD)).handshakeTimeoutMs(1_000)
+                .announce(new PrintStream(new ByteArrayOutputStream())).build());
+             ServerFeed arm = ServerFeed.observer(new ServerEndpoint("127.0.0.1", server.port(), "phone",
+                     tokens.of(Role.OBSERVER), tls), (from, c) -> got.add(c), FAST);
+             ServerLink glove = new ServerLink(new ServerEndpoint("127.0.0.1", server.port(), "glove-1",
+                     tokens.of(Role.SOURCE), tls), FAST);
+             ServerLink plain = new ServerLink(ServerEndpoint.plain("127.0.0.1", server.port(), "glove-2",
+                     tokens.of(Role.SOURCE)), FAST)) {
+            long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(20);
+            while (!got.contains(new ArmCommand(7, 8, 9)) && System.nanoTime() < deadline) {
+                glove.submit(new ArmCommand(7, 8, 9));
+                Thread.sleep(50);
+            }
+            assertEquals(new ArmCommand(7, 8, 9), got.get(got.size() - 1));
+            assertFalse(plain.isConnected(), "plain TCP never gets a session on a TLS port");
+            assertEquals(0, plain.stats().sent());
+        }
+    }
+}
