@@ -6,7 +6,6 @@ import java.io.InputStream;
 import java.io.OutputStream;
 import java.net.Socket;
 import java.net.SocketTimeoutException;
-import java.nio.charset.StandardCharsets;
 import java.util.List;
 import java.util.concurrent.RejectedExecutionException;
 import java.util.concurrent.ScheduledExecutorService;
@@ -204,7 +203,7 @@ final class Connection implements Peer {
                     break;
                 }
                 for (Outbox.Item item : items) {
-                    out.write(item.text().getBytes(StandardCharsets.ISO_8859_1));
+                    out.write(item.bytes());
                     if (item.stream()) {
                         countStream(item);
                     }

@@ -1,6 +1,7 @@
 package org.glovearm.server;
 
 import java.io.IOException;
+import java.nio.charset.StandardCharsets;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
@@ -44,7 +45,7 @@ final class Hub {
     private final Map<String, Set<Session>> followers = new ConcurrentHashMap<>();
     private final Set<Session> observers = ConcurrentHashMap.newKeySet();
     /** Each connected source's last routed line, so that an arm or observer joining late is current at once. */
-    private final Map<String, String> latestBySource = new ConcurrentHashMap<>();
+    private final Map<String, byte[]> latestBySource = new ConcurrentHashMap<>();
     private final Map<String, RecordingStore.Recorder> recorders = new ConcurrentHashMap<>();
     private final List<StreamTap> taps = new CopyOnWriteArrayList<>();
 
@@ -198,7 +199,7 @@ final class Hub {
             latestBySource.forEach((source, line) -> s.outbox.offerStream(source, line, now));
         } else if (s.role == Role.ARM && s.follow() != null) {
             followers.computeIfAbsent(s.follow(), k -> ConcurrentHashMap.newKeySet()).add(s);
-            String line = latestBySource.get(s.follow());
+            byte[] line = latestBySource.get(s.follow());
             if (line != null) {
                 s.outbox.offerStream(s.follow(), line, now);
             }
@@ -222,7 +223,7 @@ final class Hub {
             return;
         }
         long now = nanoClock.getAsLong();
-        String line = deliverLine(s.name, command);
+        byte[] line = deliverLine(s.name, command);
         latestBySource.put(s.name, line);
         Set<Session> arms = followers.get(s.name);
         if (arms != null) {
@@ -387,7 +388,8 @@ final class Hub {
         s.reply(new ServerMessage.Error(error, detail));
     }
 
-    private static String deliverLine(String from, ArmCommand command) {
-        return "cmd " + from + " " + ArmCommandCodec.format(command) + "\n";
+    /** Encoded once per routed command; every receiving outbox shares the array. */
+    private static byte[] deliverLine(String from, ArmCommand command) {
+        return ("cmd " + from + " " + ArmCommandCodec.format(command) + "\n").getBytes(StandardCharsets.US_ASCII);
     }
 }

@@ -1,5 +1,6 @@
 package org.glovearm.server;
 
+import java.nio.charset.StandardCharsets;
 import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.Iterator;
@@ -16,8 +17,14 @@ import java.util.List;
  * says so. Producers never block; one writer thread takes with {@link #take}.
  */
 final class Outbox {
-    /** A line (or block of lines) with its LF, and when it was queued for latency. */
-    record Item(String text, long queuedNanos, boolean stream) {
+    /**
+     * A line (or block of lines) with its LF, as bytes, and when it was queued for latency. A
+     * routed line is encoded once and the same array shared by every client's outbox.
+     */
+    record Item(byte[] bytes, long queuedNanos, boolean stream) {
+        String text() {
+            return new String(bytes, StandardCharsets.ISO_8859_1);
+        }
     }
 
     private final int replyCapacity;
@@ -42,7 +49,7 @@ final class Outbox {
     }
 
     /** Queues a sender's newest stream line; on a full slot drops (and counts) the oldest unsent one. */
-    synchronized void offerStream(String sender, String text, long queuedNanos) {
+    synchronized void offerStream(String sender, byte[] line, long queuedNanos) {
         if (finishing) {
             return;
         }
@@ -53,7 +60,7 @@ final class Outbox {
         } else {
             streamCount++;
         }
-        slot.addLast(new Item(text, queuedNanos, true));
+        slot.addLast(new Item(line, queuedNanos, true));
         if (streamCount == 1 && replies.isEmpty()) {
             notifyAll(); // the box was empty: the writer may be waiting
         }
@@ -67,7 +74,7 @@ final class Outbox {
         if (replies.size() >= replyCapacity) {
             return false;
         }
-        replies.add(new Item(text, 0, false));
+        replies.add(new Item(text.getBytes(StandardCharsets.ISO_8859_1), 0, false));
         notifyAll();
         return true;
     }
@@ -80,7 +87,7 @@ final class Outbox {
         streamBySender.clear();
         streamCount = 0;
         if (lastText != null) {
-            replies.add(new Item(lastText, 0, false));
+            replies.add(new Item(lastText.getBytes(StandardCharsets.ISO_8859_1), 0, false));
         }
         finishing = true;
         notifyAll();

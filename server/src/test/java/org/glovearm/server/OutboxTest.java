@@ -11,6 +11,10 @@ import org.junit.jupiter.api.Timeout;
 
 @Timeout(10)
 class OutboxTest {
+    private static byte[] bytes(String s) {
+        return s.getBytes(java.nio.charset.StandardCharsets.US_ASCII);
+    }
+
     private static List<String> texts(List<Outbox.Item> items) {
         return items.stream().map(Outbox.Item::text).collect(Collectors.toList());
     }
@@ -19,8 +23,8 @@ class OutboxTest {
     void latestValueWinsPerSenderAndDropsAreCounted() throws Exception {
         Outbox box = new Outbox(4, 1);
         for (int i = 0; i < 1000; i++) {
-            box.offerStream("a", "a" + i, i);
-            box.offerStream("b", "b" + i, i);
+            box.offerStream("a", bytes("a" + i), i);
+            box.offerStream("b", bytes("b" + i), i);
         }
         assertEquals(List.of("a999", "b999"), texts(box.take()));
         assertEquals(2 * 999, box.drops());
@@ -30,9 +34,9 @@ class OutboxTest {
     void aDeeperSlotKeepsTheNewestFewInOrder() throws Exception {
         Outbox box = new Outbox(4, 3);
         for (int i = 0; i < 10; i++) {
-            box.offerStream("a", "a" + i, i);
+            box.offerStream("a", bytes("a" + i), i);
         }
-        box.offerStream("b", "b0", 0);
+        box.offerStream("b", bytes("b0"), 0);
         assertEquals(List.of("a7", "a8", "a9", "b0"), texts(box.take()));
         assertEquals(7, box.drops());
     }
@@ -40,7 +44,7 @@ class OutboxTest {
     @Test
     void repliesComeFirstAndTheirQueueIsBounded() throws Exception {
         Outbox box = new Outbox(2, 1);
-        box.offerStream("a", "cmd", 0);
+        box.offerStream("a", bytes("cmd"), 0);
         assertTrue(box.offerReply("r1"));
         assertTrue(box.offerReply("r2"));
         assertFalse(box.offerReply("r3"), "a full reply queue reports the client as not reading");
@@ -51,9 +55,9 @@ class OutboxTest {
     void finishDrainsTheLastLineThenEnds() throws Exception {
         Outbox box = new Outbox(1, 1);
         box.offerReply("r1");
-        box.offerStream("a", "dropped on finish", 0);
+        box.offerStream("a", bytes("dropped on finish"), 0);
         box.finish("bye");
-        box.offerStream("a", "too late", 0);
+        box.offerStream("a", bytes("too late"), 0);
         assertEquals(List.of("r1", "bye"), texts(box.take()));
         assertTrue(box.take().isEmpty());
     }
@@ -67,7 +71,7 @@ class OutboxTest {
             } catch (InterruptedException e) {
                 return;
             }
-            box.offerStream("a", "late", 0);
+            box.offerStream("a", bytes("late"), 0);
         }, "outbox-test-producer");
         producer.start();
         assertEquals(List.of("late"), texts(box.take()));
