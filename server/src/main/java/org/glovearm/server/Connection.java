@@ -13,44 +13,37 @@ import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicBoolean;
 import java.util.function.LongSupplier;
 import org.glovearm.protocol.LineFramer;
-import org.glovearm.protocol.net.ClientMessage;
 import org.glovearm.protocol.net.NetCodec;
-import org.glovearm.protocol.net.NetError;
-import org.glovearm.protocol.net.NetProtocolException;
-import org.glovearm.protocol.net.ServerMessage;
 
 /**
- * One TCP (or TLS) connection: a reader thread that frames and decodes lines and hands them to
- * the {@link Hub}, and a writer thread that drains the connection's {@link Outbox}. The reader
- * enforces the handshake and idle deadlines on complete lines, so a peer that trickles bytes
- * without ever finishing a line is cut off like a silent one.
+ * One blocking (TLS) connection of the {@link ThreadedTransport}: a reader thread that frames
+ * lines into a {@link ClientProtocol}, and a writer thread that drains the connection's
+ * {@link Outbox}. The reader wakes at least every deadline period to check the deadlines.
  */
 final class Connection implements Peer {
     private static final int THREAD_STACK_BYTES = 256 * 1024;
 
     private final Socket socket;
-    private final Hub hub;
     private final ServerConfig config;
     private final ScheduledExecutorService timer;
     private final Runnable onClosed;
     private final String label;
     private final LongSupplier nanoClock;
     private final Outbox outbox;
+    private final ClientProtocol protocol;
     private final AtomicBoolean closed = new AtomicBoolean();
     private volatile boolean finishing;
-    private volatile Session session;
-    private long lastLineNanos;
 
     Connection(Socket socket, long id, Hub hub, ServerConfig config, ScheduledExecutorService timer,
             Runnable onClosed) {
         this.socket = socket;
-        this.hub = hub;
         this.config = config;
         this.timer = timer;
         this.onClosed = onClosed;
         this.label = "glovearm-conn-" + id;
         this.nanoClock = config.nanoClock;
         this.outbox = new Outbox(config.replyQueueCapacity, 1);
+        this.protocol = new ClientProtocol(hub, outbox, this, config);
     }
 
     void start() {
@@ -67,6 +60,11 @@ final class Connection implements Peer {
         } catch (RejectedExecutionException timerStopped) {
             closeNow();
         }
+    }
+
+    @Override
+    public boolean isClosing() {
+        return finishing;
     }
 
     @Override
@@ -90,20 +88,7 @@ final class Connection implements Peer {
 
     private void readLoop() {
         LineFramer framer = new LineFramer(NetCodec.MAX_CLIENT_LINE_BYTES);
-        LineFramer.Sink sink = new LineFramer.Sink() {
-            @Override
-            public void onLine(String line) {
-                lastLineNanos = nanoClock.getAsLong();
-                onClientLine(line);
-            }
-
-            @Override
-            public void onOverflow(long droppedBytes) {
-                onBadLine(NetError.LINE_TOO_LONG, droppedBytes + " bytes, at most " + NetCodec.MAX_CLIENT_LINE_BYTES);
-            }
-        };
         byte[] buffer = new byte[4096];
-        lastLineNanos = nanoClock.getAsLong();
         try {
             socket.setSoTimeout((int) Math.min(config.handshakeTimeoutMs, config.idleTimeoutMs));
             InputStream in = socket.getInputStream();
@@ -117,81 +102,18 @@ final class Connection implements Peer {
                 if (n < 0) {
                     break;
                 }
-                framer.feed(buffer, 0, n, sink);
-                checkDeadline();
+                framer.feed(buffer, 0, n, protocol);
+                protocol.checkDeadline();
             }
         } catch (IOException peerGone) {
             // A reset or a broken TLS record ends the connection like a close.
         } finally {
-            Session s = session;
-            if (s != null) {
-                hub.leave(s);
-            }
+            protocol.ended();
             if (!finishing) {
                 // The peer may have half-closed after its last request: let the writer drain.
                 closeAfter(null);
             }
         }
-    }
-
-    private void checkDeadline() {
-        if (finishing) {
-            return;
-        }
-        long limitMs = session == null ? config.handshakeTimeoutMs : config.idleTimeoutMs;
-        if (nanoClock.getAsLong() - lastLineNanos > TimeUnit.MILLISECONDS.toNanos(limitMs)) {
-            NetError e = session == null ? NetError.HANDSHAKE_REQUIRED : NetError.IDLE_TIMEOUT;
-            kick(e, "no complete line for " + limitMs + " ms");
-        }
-    }
-
-    private void onClientLine(String line) {
-        if (finishing) {
-            return;
-        }
-        Session s = session;
-        ClientMessage message;
-        try {
-            message = NetCodec.parseClient(line);
-        } catch (NetProtocolException e) {
-            if (s == null) {
-                kick(e.error(), e.getMessage());
-            } else {
-                hub.badLine(s, e.error(), e.getMessage());
-            }
-            return;
-        }
-        if (s != null) {
-            hub.handle(s, message);
-        } else if (message instanceof ClientMessage.Hello) {
-            admit((ClientMessage.Hello) message);
-        } else {
-            kick(NetError.HANDSHAKE_REQUIRED, "first line must be 'hello v=" + NetCodec.VERSION + " role=R name=N token=T'");
-        }
-    }
-
-    private void admit(ClientMessage.Hello hello) {
-        try {
-            session = hub.admit(hello, outbox, this);
-            socket.setSoTimeout((int) Math.min(config.idleTimeoutMs, Integer.MAX_VALUE));
-        } catch (NetProtocolException e) {
-            kick(e.error(), e.getMessage());
-        } catch (IOException e) {
-            closeNow();
-        }
-    }
-
-    private void onBadLine(NetError error, String detail) {
-        Session s = session;
-        if (s == null) {
-            kick(error, detail);
-        } else {
-            hub.badLine(s, error, detail);
-        }
-    }
-
-    private void kick(NetError error, String detail) {
-        closeAfter(new ServerMessage.Error(error, detail).line() + "\n");
     }
 
     private void writeLoop() {
@@ -218,7 +140,7 @@ final class Connection implements Peer {
     }
 
     private void countStream(Outbox.Item item) {
-        Session s = session;
+        Session s = protocol.session();
         if (s != null) {
             s.countOut(nanoClock.getAsLong() - item.queuedNanos());
         }

@@ -14,7 +14,8 @@ import java.util.List;
  * wins). An arm has depth 1, so it only ever gets the newest pose; an observer keeps a few so a
  * drawn trace survives a scheduling hiccup. A slow reader costs at most depth lines per sender.
  * Replies go to a small FIFO; when it is full the client is not reading and {@link #offerReply}
- * says so. Producers never block; one writer thread takes with {@link #take}.
+ * says so. Producers never block. A writer thread waits in {@link #take}; a selector loop instead
+ * gets {@code onReady} when the box turns non-empty and takes with {@link #poll}.
  */
 final class Outbox {
     /**
@@ -34,10 +35,18 @@ final class Outbox {
     private final ArrayDeque<Item> replies = new ArrayDeque<>();
     private long drops;
     private boolean finishing;
+    private boolean signalled;
+    private final Runnable onReady;
+
+    /** @param onReady called (under this box's lock, so it must only enqueue) when the box turns non-empty or finishes */
+    Outbox(int replyCapacity, int streamDepth, Runnable onReady) {
+        this.replyCapacity = replyCapacity;
+        this.onReady = onReady;
+        streamDepth(streamDepth);
+    }
 
     Outbox(int replyCapacity, int streamDepth) {
-        this.replyCapacity = replyCapacity;
-        streamDepth(streamDepth);
+        this(replyCapacity, streamDepth, null);
     }
 
     /** Sets how many lines per sender are kept; the hub sets it once the client's role is known. */
@@ -61,9 +70,7 @@ final class Outbox {
             streamCount++;
         }
         slot.addLast(new Item(line, queuedNanos, true));
-        if (streamCount == 1 && replies.isEmpty()) {
-            notifyAll(); // the box was empty: the writer may be waiting
-        }
+        signal();
     }
 
     /** Queues a reply; false when the reply queue is full (the client does not read). */
@@ -75,7 +82,7 @@ final class Outbox {
             return false;
         }
         replies.add(new Item(text.getBytes(StandardCharsets.ISO_8859_1), 0, false));
-        notifyAll();
+        signal();
         return true;
     }
 
@@ -90,7 +97,20 @@ final class Outbox {
             replies.add(new Item(lastText.getBytes(StandardCharsets.ISO_8859_1), 0, false));
         }
         finishing = true;
+        signalled = false;
+        signal();
+    }
+
+    /** Wakes the consumer once per empty-to-non-empty turn, not once per line. */
+    private void signal() {
+        if (signalled) {
+            return;
+        }
+        signalled = true;
         notifyAll();
+        if (onReady != null) {
+            onReady.run();
+        }
     }
 
     /**
@@ -101,6 +121,15 @@ final class Outbox {
         while (replies.isEmpty() && streamCount == 0 && !finishing) {
             wait();
         }
+        return poll();
+    }
+
+    /** Takes everything queued without waiting, replies first; empty when nothing is queued. */
+    synchronized List<Item> poll() {
+        signalled = false;
+        if (replies.isEmpty() && streamCount == 0) {
+            return List.of();
+        }
         List<Item> out = new ArrayList<>(replies.size() + streamCount);
         out.addAll(replies);
         replies.clear();
@@ -110,6 +139,11 @@ final class Outbox {
         }
         streamCount = 0;
         return out;
+    }
+
+    /** True once {@link #finish} was called and everything was taken. */
+    synchronized boolean drained() {
+        return finishing && replies.isEmpty() && streamCount == 0;
     }
 
     synchronized long drops() {

@@ -63,6 +63,25 @@ class OutboxTest {
     }
 
     @Test
+    void aSelectorIsToldOncePerEmptyToNonEmptyTurnAndPollsWithoutWaiting() {
+        int[] signals = new int[1];
+        Outbox box = new Outbox(4, 2, () -> signals[0]++);
+        assertEquals(List.of(), box.poll());
+        box.offerStream("a", bytes("1"), 0);
+        box.offerStream("a", bytes("2"), 0);
+        box.offerReply("r");
+        assertEquals(1, signals[0], "one wake-up for a burst");
+        assertEquals(List.of("r", "1", "2"), texts(box.poll()));
+        box.offerStream("b", bytes("3"), 0);
+        assertEquals(2, signals[0]);
+        assertFalse(box.drained());
+        box.finish("bye");
+        assertEquals(3, signals[0], "finishing always wakes the consumer");
+        assertEquals(List.of("bye"), texts(box.poll()));
+        assertTrue(box.drained());
+    }
+
+    @Test
     void takeWaitsForAProducer() throws Exception {
         Outbox box = new Outbox(1, 1);
         Thread producer = new Thread(() -> {

@@ -1,0 +1,111 @@
+package org.glovearm.server;
+
+import java.util.concurrent.TimeUnit;
+import java.util.function.LongSupplier;
+import org.glovearm.protocol.LineFramer;
+import org.glovearm.protocol.net.ClientMessage;
+import org.glovearm.protocol.net.NetCodec;
+import org.glovearm.protocol.net.NetError;
+import org.glovearm.protocol.net.NetProtocolException;
+import org.glovearm.protocol.net.ServerMessage;
+
+/**
+ * What every transport does with a client's lines, in one place: the hello first, then decoded
+ * lines to the {@link Hub}, bad lines answered, and the handshake and idle deadlines counted on
+ * complete lines, so a peer that trickles bytes without finishing a line is cut off like a
+ * silent one. Fed by one thread per connection (a reader thread, or the selector loop).
+ */
+final class ClientProtocol implements LineFramer.Sink {
+    private final Hub hub;
+    private final Outbox outbox;
+    private final Peer peer;
+    private final ServerConfig config;
+    private final LongSupplier nanoClock;
+    private volatile Session session;
+    private long lastLineNanos;
+
+    ClientProtocol(Hub hub, Outbox outbox, Peer peer, ServerConfig config) {
+        this.hub = hub;
+        this.outbox = outbox;
+        this.peer = peer;
+        this.config = config;
+        this.nanoClock = config.nanoClock;
+        this.lastLineNanos = nanoClock.getAsLong();
+    }
+
+    /** The admitted session, or null before the welcome. */
+    Session session() {
+        return session;
+    }
+
+    @Override
+    public void onLine(String line) {
+        lastLineNanos = nanoClock.getAsLong();
+        if (peer.isClosing()) {
+            return;
+        }
+        ClientMessage message;
+        try {
+            message = NetCodec.parseClient(line);
+        } catch (NetProtocolException e) {
+            bad(e.error(), e.getMessage());
+            return;
+        }
+        if (session != null) {
+            hub.handle(session, message);
+        } else if (message instanceof ClientMessage.Hello) {
+            admit((ClientMessage.Hello) message);
+        } else {
+            kick(NetError.HANDSHAKE_REQUIRED, "first line must be 'hello v=" + NetCodec.VERSION + " role=R name=N token=T'");
+        }
+    }
+
+    @Override
+    public void onOverflow(long droppedBytes) {
+        lastLineNanos = nanoClock.getAsLong();
+        if (!peer.isClosing()) {
+            bad(NetError.LINE_TOO_LONG, droppedBytes + " bytes, at most " + NetCodec.MAX_CLIENT_LINE_BYTES);
+        }
+    }
+
+    /** Kicks the client when no complete line came within its deadline; true if it did. */
+    boolean checkDeadline() {
+        if (peer.isClosing()) {
+            return false;
+        }
+        long limitMs = session == null ? config.handshakeTimeoutMs : config.idleTimeoutMs;
+        if (nanoClock.getAsLong() - lastLineNanos <= TimeUnit.MILLISECONDS.toNanos(limitMs)) {
+            return false;
+        }
+        kick(session == null ? NetError.HANDSHAKE_REQUIRED : NetError.IDLE_TIMEOUT, "no complete line for " + limitMs + " ms");
+        return true;
+    }
+
+    /** Tells the hub the connection is gone; the transport calls it once, when the link ends. */
+    void ended() {
+        if (session != null) {
+            hub.leave(session);
+        }
+    }
+
+    private void admit(ClientMessage.Hello hello) {
+        try {
+            session = hub.admit(hello, outbox, peer);
+        } catch (NetProtocolException e) {
+            kick(e.error(), e.getMessage());
+        }
+    }
+
+    /** Before the welcome a bad line ends the connection; after it the hub answers and counts it. */
+    private void bad(NetError error, String detail) {
+        if (session == null) {
+            kick(error, detail);
+        } else {
+            hub.badLine(session, error, detail);
+        }
+    }
+
+    private void kick(NetError error, String detail) {
+        peer.closeAfter(new ServerMessage.Error(error, detail).line() + "\n");
+    }
+}

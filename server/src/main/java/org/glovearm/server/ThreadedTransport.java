@@ -1,0 +1,126 @@
+package org.glovearm.server;
+
+import java.io.IOException;
+import java.net.ServerSocket;
+import java.net.Socket;
+import java.util.Set;
+import java.util.concurrent.ConcurrentHashMap;
+import java.util.concurrent.ScheduledExecutorService;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.atomic.AtomicInteger;
+import java.util.concurrent.atomic.AtomicLong;
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
+
+/**
+ * Blocking sockets, used for TLS: the thread {@code glovearm-accept} admits connections up to the
+ * cap, each served by a {@link Connection} (reader and writer thread). Over the cap a socket is
+ * closed at once, since telling it why would mean a TLS handshake on the accept thread.
+ */
+final class ThreadedTransport implements Transport {
+    private static final Logger LOG = LoggerFactory.getLogger(ThreadedTransport.class);
+
+    private final ServerSocket listener;
+    private final Hub hub;
+    private final ServerConfig config;
+    private final ScheduledExecutorService timer;
+    private final Set<Connection> connections = ConcurrentHashMap.newKeySet();
+    private final AtomicInteger open = new AtomicInteger();
+    private final AtomicLong nextId = new AtomicLong();
+    private final AtomicLong refused = new AtomicLong();
+    private final Thread acceptor;
+    private volatile boolean closing;
+
+    ThreadedTransport(ServerSocket listener, Hub hub, ServerConfig config, ScheduledExecutorService timer) {
+        this.listener = listener;
+        this.hub = hub;
+        this.config = config;
+        this.timer = timer;
+        this.acceptor = new Thread(this::acceptLoop, "glovearm-accept");
+        acceptor.start();
+    }
+
+    @Override
+    public int port() {
+        return listener.getLocalPort();
+    }
+
+    @Override
+    public int openConnections() {
+        return open.get();
+    }
+
+    @Override
+    public long refusedConnections() {
+        return refused.get();
+    }
+
+    private void acceptLoop() {
+        while (!closing) {
+            try {
+                admit(listener.accept());
+            } catch (IOException e) {
+                if (!closing) {
+                    LOG.warn("accept failed: {}", e.toString());
+                }
+            }
+        }
+    }
+
+    private void admit(Socket socket) {
+        if (open.incrementAndGet() > config.maxConnections) {
+            open.decrementAndGet();
+            refused.incrementAndGet();
+            closeQuietly(socket);
+            return;
+        }
+        try {
+            socket.setTcpNoDelay(true);
+        } catch (IOException e) {
+            closeQuietly(socket);
+            open.decrementAndGet();
+            return;
+        }
+        Connection[] self = new Connection[1];
+        self[0] = new Connection(socket, nextId.incrementAndGet(), hub, config, timer, () -> {
+            connections.remove(self[0]);
+            open.decrementAndGet();
+        });
+        connections.add(self[0]);
+        self[0].start();
+    }
+
+    @Override
+    public void close() {
+        closing = true;
+        closeQuietly(listener);
+        for (Connection c : connections) {
+            c.closeAfter(null);
+        }
+        long deadline = System.nanoTime() + TimeUnit.MILLISECONDS.toNanos(config.closeGraceMs);
+        while (open.get() > 0 && System.nanoTime() < deadline) {
+            try {
+                Thread.sleep(10);
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+                break;
+            }
+        }
+        for (Connection c : connections) {
+            c.closeNow();
+        }
+        try {
+            acceptor.join(1000);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+    }
+
+    private static void closeQuietly(AutoCloseable c) {
+        try {
+            c.close();
+        } catch (Exception ignored) {
+            // Nothing useful to do when closing an already broken socket fails.
+        }
+    }
+}

@@ -1,0 +1,21 @@
+package org.glovearm.server;
+
+/**
+ * How clients reach the {@link Hub}. Plain TCP runs on {@link NioTransport} (one selector thread
+ * for every connection, so a thousand observers cost no thousand threads); TLS runs on
+ * {@link ThreadedTransport} (the JDK's {@code SSLSocket}, two threads per connection), which
+ * keeps TLS the JDK's own code instead of a hand-driven {@code SSLEngine}.
+ */
+interface Transport extends AutoCloseable {
+    int port();
+
+    /** Connections open right now, greeted or not. */
+    int openConnections();
+
+    /** Connections refused at the cap. */
+    long refusedConnections();
+
+    /** Stops accepting, lets every connection drain its last line within the grace period, cuts the rest. */
+    @Override
+    void close();
+}
