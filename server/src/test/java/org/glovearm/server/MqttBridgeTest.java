@@ -90,6 +90,7 @@ class MqttBridgeTest {
             await(() -> server.bridge().isConnected(), "bridge connected");
             broker.close();
             await(() -> !server.bridge().isConnected(), "bridge notices the broker is gone");
+            long droppedBefore = server.bridge().dropped();
             for (int i = 0; i < 100; i++) {
                 glove.send("(" + i + ",0,0)");
             }
@@ -98,6 +99,8 @@ class MqttBridgeTest {
             do {
                 line = arm.read();
             } while (!line.equals("cmd glove-1 (180,0,0)"));
+            assertTrue(server.bridge().dropped() >= droppedBefore + 100,
+                    "with the broker away commands are dropped, not queued: " + server.bridge().dropped());
             broker = MosquittoProcess.start(dir.resolve("mqtt"), port, 80);
             await(() -> server.bridge().isConnected(), "bridge reconnected");
             Mqtt3BlockingClient pub = mqttClient(port, "test-pub-2");
