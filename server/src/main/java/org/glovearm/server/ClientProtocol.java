@@ -1,6 +1,7 @@
 package org.glovearm.server;
 
 import java.util.concurrent.TimeUnit;
+import java.util.function.BooleanSupplier;
 import java.util.function.LongSupplier;
 import org.glovearm.protocol.LineFramer;
 import org.glovearm.protocol.net.ClientMessage;
@@ -19,15 +20,18 @@ final class ClientProtocol implements LineFramer.Sink {
     private final Hub hub;
     private final Outbox outbox;
     private final Peer peer;
+    private final BooleanSupplier closing;
     private final ServerConfig config;
     private final LongSupplier nanoClock;
     private volatile Session session;
     private long lastLineNanos;
 
-    ClientProtocol(Hub hub, Outbox outbox, Peer peer, ServerConfig config) {
+    /** @param closing true once the transport is closing this client: further input is ignored */
+    ClientProtocol(Hub hub, Outbox outbox, Peer peer, BooleanSupplier closing, ServerConfig config) {
         this.hub = hub;
         this.outbox = outbox;
         this.peer = peer;
+        this.closing = closing;
         this.config = config;
         this.nanoClock = config.nanoClock;
         this.lastLineNanos = nanoClock.getAsLong();
@@ -41,7 +45,7 @@ final class ClientProtocol implements LineFramer.Sink {
     @Override
     public void onLine(String line) {
         lastLineNanos = nanoClock.getAsLong();
-        if (peer.isClosing()) {
+        if (closing.getAsBoolean()) {
             return;
         }
         ClientMessage message;
@@ -63,14 +67,14 @@ final class ClientProtocol implements LineFramer.Sink {
     @Override
     public void onOverflow(long droppedBytes) {
         lastLineNanos = nanoClock.getAsLong();
-        if (!peer.isClosing()) {
+        if (!closing.getAsBoolean()) {
             bad(NetError.LINE_TOO_LONG, droppedBytes + " bytes, at most " + NetCodec.MAX_CLIENT_LINE_BYTES);
         }
     }
 
     /** Kicks the client when no complete line came within its deadline; true if it did. */
     boolean checkDeadline() {
-        if (peer.isClosing()) {
+        if (closing.getAsBoolean()) {
             return false;
         }
         long limitMs = session == null ? config.handshakeTimeoutMs : config.idleTimeoutMs;

@@ -43,7 +43,7 @@ final class Connection implements Peer {
         this.label = "glovearm-conn-" + id;
         this.nanoClock = config.nanoClock;
         this.outbox = new Outbox(config.replyQueueCapacity, 1);
-        this.protocol = new ClientProtocol(hub, outbox, this, config);
+        this.protocol = new ClientProtocol(hub, outbox, this, this::isClosing, config);
     }
 
     void start() {
@@ -62,8 +62,7 @@ final class Connection implements Peer {
         }
     }
 
-    @Override
-    public boolean isClosing() {
+    boolean isClosing() {
         return finishing;
     }
 

@@ -238,7 +238,7 @@ final class NioTransport implements Transport {
             this.ch = ch;
             this.remote = String.valueOf(ch.socket().getRemoteSocketAddress());
             this.outbox = new Outbox(config.replyQueueCapacity, 1, this::markReady);
-            this.protocol = new ClientProtocol(hub, outbox, this, config);
+            this.protocol = new ClientProtocol(hub, outbox, this, this::isClosing, config);
         }
 
         /** Called under the outbox's lock: only enqueue, and wake the selector if another thread queued. */
@@ -256,8 +256,7 @@ final class NioTransport implements Transport {
             outbox.finish(lastLine);
         }
 
-        @Override
-        public boolean isClosing() {
+        boolean isClosing() {
             return finishing;
         }
 

@@ -5,9 +5,6 @@ interface Peer {
     /** Sends {@code lastLine} after what is queued, then closes; cuts the link if it does not drain in time. */
     void closeAfter(String lastLine);
 
-    /** True once {@link #closeAfter} was called: further input is ignored. */
-    boolean isClosing();
-
     /** Where the client connects from, for logs. */
     String remoteAddress();
 }
