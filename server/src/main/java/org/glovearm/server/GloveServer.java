@@ -7,6 +7,7 @@ import java.nio.file.Path;
 import java.util.List;
 import java.util.concurrent.Executors;
 import java.util.concurrent.ScheduledExecutorService;
+import javax.net.ssl.SSLContext;
 import org.glovearm.protocol.net.ClientStatus;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
@@ -50,9 +51,12 @@ public final class GloveServer implements AutoCloseable {
         RecordingStore recordings = new RecordingStore(config.dataDir);
         GloveServer server = new GloveServer(config, tokens, new Hub(config, tokens, recordings));
         try {
-            server.transport = config.tls != null
-                    ? new ThreadedTransport(bindTls(config), server.hub, config, server.timer)
-                    : new NioTransport(config, server.hub);
+            if (config.tls != null) {
+                SSLContext context = config.tls.serverContext(); // fails on a bad key store before binding
+                server.transport = new ThreadedTransport(bindPlain(config), context, server.hub, config, server.timer);
+            } else {
+                server.transport = new NioTransport(config, server.hub);
+            }
         } catch (IOException | RuntimeException e) {
             server.stopThreads();
             throw e;
@@ -65,8 +69,9 @@ public final class GloveServer implements AutoCloseable {
         return server;
     }
 
-    private static ServerSocket bindTls(ServerConfig config) throws IOException {
-        ServerSocket s = config.tls.serverContext().getServerSocketFactory().createServerSocket();
+    /** The TLS listener accepts plain TCP; {@link ThreadedTransport} layers TLS over each socket. */
+    private static ServerSocket bindPlain(ServerConfig config) throws IOException {
+        ServerSocket s = new ServerSocket();
         try {
             s.setReuseAddress(true);
             s.bind(new InetSocketAddress(config.bindAddress, config.port), 512);

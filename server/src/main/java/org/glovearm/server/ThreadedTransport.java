@@ -9,18 +9,23 @@ import java.util.concurrent.ScheduledExecutorService;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicInteger;
 import java.util.concurrent.atomic.AtomicLong;
+import javax.net.ssl.SSLContext;
+import javax.net.ssl.SSLSocket;
+import javax.net.ssl.SSLSocketFactory;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 
 /**
- * Blocking sockets, used for TLS: the thread {@code glovearm-accept} admits connections up to the
- * cap, each served by a {@link Connection} (reader and writer thread). Over the cap a socket is
- * closed at once, since telling it why would mean a TLS handshake on the accept thread.
+ * Blocking sockets, used for TLS: the thread {@code glovearm-accept} accepts plain TCP and, under
+ * the cap, layers the JDK's TLS over it (the handshake then runs on the connection's own reader
+ * thread, bounded by the handshake deadline), each served by a {@link Connection}. Over the cap
+ * the plain socket is closed at once, with no TLS work on the accept thread.
  */
 final class ThreadedTransport implements Transport {
     private static final Logger LOG = LoggerFactory.getLogger(ThreadedTransport.class);
 
     private final ServerSocket listener;
+    private final SSLSocketFactory tls;
     private final Hub hub;
     private final ServerConfig config;
     private final ScheduledExecutorService timer;
@@ -31,8 +36,10 @@ final class ThreadedTransport implements Transport {
     private final Thread acceptor;
     private volatile boolean closing;
 
-    ThreadedTransport(ServerSocket listener, Hub hub, ServerConfig config, ScheduledExecutorService timer) {
+    ThreadedTransport(ServerSocket listener, SSLContext tls, Hub hub, ServerConfig config,
+            ScheduledExecutorService timer) {
         this.listener = listener;
+        this.tls = tls.getSocketFactory();
         this.hub = hub;
         this.config = config;
         this.timer = timer;
@@ -67,17 +74,20 @@ final class ThreadedTransport implements Transport {
         }
     }
 
-    private void admit(Socket socket) {
+    private void admit(Socket plain) {
         if (open.incrementAndGet() > config.maxConnections) {
             open.decrementAndGet();
             refused.incrementAndGet();
-            closeQuietly(socket);
+            closeQuietly(plain);
             return;
         }
+        SSLSocket socket;
         try {
-            socket.setTcpNoDelay(true);
+            plain.setTcpNoDelay(true);
+            socket = (SSLSocket) tls.createSocket(plain, null, plain.getPort(), true);
+            socket.setUseClientMode(false);
         } catch (IOException e) {
-            closeQuietly(socket);
+            closeQuietly(plain);
             open.decrementAndGet();
             return;
         }

@@ -1,0 +1,155 @@
+package org.glovearm.server;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.BufferedReader;
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.InputStreamReader;
+import java.io.OutputStream;
+import java.net.InetAddress;
+import java.net.Socket;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Random;
+import javax.net.ssl.SSLContext;
+import javax.net.ssl.SSLSocket;
+import org.glovearm.protocol.net.Role;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.Timeout;
+import org.junit.jupiter.api.io.TempDir;
+
+/** The TLS transport (threads per connection) under the same kinds of abuse as plain TCP. */
+@Timeout(value = 90, threadMode = Timeout.ThreadMode.SEPARATE_THREAD)
+class TlsRobustnessTest {
+    @TempDir
+    Path dir;
+
+    /** A greeted TLS client with line reads bounded by a timeout. */
+    private static final class TlsClient implements AutoCloseable {
+        final SSLSocket socket;
+        final BufferedReader in;
+        final OutputStream out;
+
+        TlsClient(SSLContext ctx, GloveServer server, Role role, String name) throws IOException {
+            socket = (SSLSocket) ctx.getSocketFactory().createSocket(InetAddress.getLoopbackAddress(), server.port());
+            socket.setSoTimeout(5_000);
+            in = new BufferedReader(new InputStreamReader(socket.getInputStream(), StandardCharsets.US_ASCII));
+            out = socket.getOutputStream();
+            send("hello v=1 role=" + role.wireName() + " name=" + name + " token=" + server.tokens().of(role));
+            String welcome = in.readLine();
+            if (welcome == null || !welcome.startsWith("welcome")) {
+                throw new IOException("not welcomed: " + welcome);
+            }
+        }
+
+        void send(String line) throws IOException {
+            out.write((line + "\n").getBytes(StandardCharsets.US_ASCII));
+            out.flush();
+        }
+
+        @Override
+        public void close() throws IOException {
+            socket.close();
+        }
+    }
+
+    /** The watched clients ping, so that only the client under test goes idle. */
+    private static void keepAlive(TlsClient c) throws IOException {
+        c.send("ping");
+        assertEquals("pong", c.in.readLine());
+    }
+
+    /** Reads until the peer closes or resets; true when it did so before the read timeout. */
+    private static boolean closedByServer(Socket s) throws IOException {
+        s.setSoTimeout(5_000);
+        InputStream in = s.getInputStream();
+        byte[] buf = new byte[512];
+        try {
+            while (in.read(buf) >= 0) {
+                // Whatever the server says (a TLS alert), it must end.
+            }
+            return true;
+        } catch (java.net.SocketTimeoutException stillOpen) {
+            return false;
+        } catch (IOException reset) {
+            return true;
+        }
+    }
+
+    @Test
+    void garbageSilenceIdleAndTheCapAreHandledWhileTlsClientsKeepReceiving() throws Exception {
+        Path ks = TlsTest.selfSigned(dir);
+        SSLContext ctx = TlsTest.trusting(ks);
+        try (GloveServer server = GloveServer.start(ServerTestSupport.config(dir).tls(new TlsConfig(ks, TlsTest.PASSWORD))
+                .handshakeTimeoutMs(1_000).idleTimeoutMs(3_000).maxConnections(8).build());
+             TlsClient glove = new TlsClient(ctx, server, Role.SOURCE, "glove-1");
+             TlsClient watcher = new TlsClient(ctx, server, Role.OBSERVER, "watcher")) {
+            Random random = new Random(7);
+            for (int i = 0; i < 10; i++) {
+                try (Socket raw = new Socket(InetAddress.getLoopbackAddress(), server.port())) {
+                    byte[] junk = new byte[1 + random.nextInt(3000)];
+                    random.nextBytes(junk);
+                    try {
+                        raw.getOutputStream().write(junk);
+                    } catch (IOException cutEarly) {
+                        // The TLS layer may reset a garbage sender mid-write.
+                    }
+                    assertTrue(closedByServer(raw), "garbage on the TLS port is cut off");
+                }
+                glove.send("(" + i + ",1,1)");
+                assertEquals("cmd glove-1 (" + i + ",1,1)", watcher.in.readLine());
+            }
+            try (Socket silent = new Socket(InetAddress.getLoopbackAddress(), server.port())) {
+                assertTrue(closedByServer(silent), "a connection that never starts TLS is cut at the deadline");
+            }
+            try (TlsClient idle = new TlsClient(ctx, server, Role.OBSERVER, "idle")) {
+                idle.socket.setSoTimeout(300);
+                String last = null;
+                for (int i = 0; i < 40; i++) {
+                    try {
+                        String line = idle.in.readLine();
+                        if (line == null) {
+                            break;
+                        }
+                        last = line;
+                    } catch (java.net.SocketTimeoutException quiet) {
+                        keepAlive(glove);
+                        keepAlive(watcher);
+                    }
+                }
+                assertEquals("error:17 no complete line for 3000 ms", last);
+            }
+            keepAlive(glove);
+            keepAlive(watcher);
+            List<Socket> held = new ArrayList<>();
+            try {
+                for (int i = 0; i < 6; i++) {
+                    held.add(new Socket(InetAddress.getLoopbackAddress(), server.port()));
+                }
+                for (int i = 0; i < 200 && server.openConnections() < 8; i++) {
+                    Thread.sleep(10);
+                }
+                try (Socket extra = new Socket(InetAddress.getLoopbackAddress(), server.port())) {
+                    int openBefore = server.openConnections();
+                    assertTrue(closedByServer(extra), "over the cap a TLS connection is closed at once; open "
+                            + openBefore + ", refused " + server.refusedConnections());
+                }
+                assertTrue(server.refusedConnections() >= 1);
+            } finally {
+                for (Socket s : held) {
+                    s.close();
+                }
+            }
+            glove.send("ping");
+            assertEquals("pong", glove.in.readLine());
+            watcher.send("ping");
+            glove.send("(99,99,99)");
+            String line = watcher.in.readLine();
+            assertTrue(line.equals("pong") || line.equals("cmd glove-1 (99,99,99)"), line);
+        }
+    }
+}
