@@ -2,7 +2,7 @@
 MVN ?= mvn -B --no-transfer-progress
 JAVA_LIB_PATH := /usr/lib/jni
 
-.PHONY: all deps build test demo videos benchmark clean firmware firmware-check benchmark-serial
+.PHONY: all deps build test demo videos benchmark vision-accuracy clean firmware firmware-check benchmark-serial
 
 all: build
 
@@ -28,11 +28,17 @@ firmware-check: firmware
 benchmark-serial: firmware
 	scripts/bench-serial.sh
 
-demo: build
+demo: build firmware
 	scripts/demo.sh
 
 videos: build
 	scripts/generate-videos.sh
+
+benchmark: deps
+	scripts/benchmark.sh
+
+vision-accuracy: deps
+	scripts/vision-accuracy.sh
 
 clean:
 	$(MVN) clean
