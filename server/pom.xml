@@ -20,6 +20,15 @@
          command's latency columns, and the benchmark's latency against intended send time;
          a hand-written histogram would be coarser and no smaller. No dependencies of its own. -->
     <dependency><groupId>org.hdrhistogram</groupId><artifactId>HdrHistogram</artifactId><version>2.2.2</version></dependency>
+    <!-- Web app (org.glovearm.server.web): Jetty 12 serves the page and its WebSocket on one port
+         (a phone needs one address), with an RFC 6455 implementation checked against the Autobahn
+         suite, frame/message size caps and idle timeouts; the JDK has no WebSocket server and a
+         hand-written one would be the riskiest code in the server. Java 17, SLF4J only. -->
+    <dependency><groupId>org.eclipse.jetty.websocket</groupId><artifactId>jetty-websocket-jetty-server</artifactId><version>12.1.15</version></dependency>
+    <!-- The web app's real-browser test drives Debian's headless Chromium through its chromedriver,
+         both named by path so that Selenium Manager never downloads anything. Test scope only. -->
+    <dependency><groupId>org.seleniumhq.selenium</groupId><artifactId>selenium-chrome-driver</artifactId><version>4.53.0</version><scope>test</scope></dependency>
+    <dependency><groupId>org.seleniumhq.selenium</groupId><artifactId>selenium-support</artifactId><version>4.53.0</version><scope>test</scope></dependency>
   </dependencies>
   <build>
     <plugins>

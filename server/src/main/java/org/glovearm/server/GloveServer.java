@@ -120,6 +120,11 @@ public final class GloveServer implements AutoCloseable {
         return hub;
     }
 
+    /** For {@link TransportGate}: transports other than TCP apply the same limits and clocks. */
+    ServerConfig config() {
+        return config;
+    }
+
     private void acceptLoop() {
         while (!closing) {
             Socket socket;

@@ -5,6 +5,8 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
 import java.util.concurrent.CountDownLatch;
+import org.glovearm.server.web.WebConfig;
+import org.glovearm.server.web.WebServer;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -40,6 +42,10 @@ public final class ServerMain implements Callable<Integer> {
     @Option(names = "--tls-password-file", description = "File whose first line is the key store password.")
     private Path tlsPasswordFile;
 
+    @Option(names = "--web-port", defaultValue = "-1", description = "Also serve the web app (page and WebSocket,"
+            + " docs/protocol.md) on this port of the same address; 0 for any free one, -1 (default) for none.")
+    private int webPort;
+
     @Override
     public Integer call() throws Exception {
         ServerConfig.Builder b = ServerConfig.builder(dataDir)
@@ -57,11 +63,18 @@ public final class ServerMain implements Callable<Integer> {
         }
         CountDownLatch stopped = new CountDownLatch(1);
         GloveServer server = GloveServer.start(b.build());
+        WebServer web = webPort < 0 ? null : WebServer.start(server, WebConfig.of(InetAddress.getByName(bind), webPort));
         Runtime.getRuntime().addShutdownHook(new Thread(() -> {
             server.close();
+            if (web != null) {
+                web.close();
+            }
             stopped.countDown();
         }, "glovearm-shutdown"));
         System.out.println("glovearm server on port " + server.port() + ", data in " + dataDir);
+        if (web != null) {
+            System.out.println("glovearm web app on port " + web.port());
+        }
         stopped.await();
         return 0;
     }

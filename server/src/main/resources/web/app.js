@@ -1,0 +1,576 @@
+// The glovearm web app. Two WebSockets to /ws, each speaking the TCP protocol's lines
+// (docs/protocol.md): an observer that receives every source's stream and polls the status
+// table, and, when a controller token is set, a controller that sends the control commands.
+// Both reconnect on their own and say so.
+'use strict';
+
+const PROTOCOL_VERSION = 1;
+const RECONNECT_MIN_MS = 500;
+const RECONNECT_MAX_MS = 5000;
+const STATUS_PERIOD_MS = 2000;
+const SEND_PERIOD_MS = 50;          // slider commands: at most 20 per second, latest value wins
+const SLIDER_IDLE_MS = 1500;        // after this long untouched, the sliders follow the arm again
+const TRACE_WINDOW_MS = 10000;
+const NAME_RE = /^[A-Za-z0-9_-][A-Za-z0-9._-]{0,47}$/;
+const CMD_RE = /^cmd ([A-Za-z0-9._-]+) \((\d{1,3}),(\d{1,3}),(\d{1,3})\)$/;
+// Refusals that a retry cannot cure: version, token, name taken (or replaced by a newer tab).
+const FATAL_ERRORS = new Set([10, 12, 13]);
+
+const $ = (id) => document.getElementById(id);
+
+// ---- settings: a link's fragment fills them in once, then they live in this browser ----
+
+function loadSettings() {
+  const fragment = new URLSearchParams(location.hash.slice(1));
+  for (const key of ['observer', 'controller', 'name']) {
+    if (fragment.has(key)) {
+      localStorage.setItem('glovearm.' + key, fragment.get(key));
+    }
+  }
+  if (location.hash) {
+    history.replaceState(null, '', location.pathname);   // keep tokens off the screen
+  }
+  const saved = localStorage.getItem('glovearm.name') || '';
+  return {
+    name: NAME_RE.test(saved) && saved.length <= 44 ? saved : 'web-' + Math.random().toString(16).slice(2, 8),
+    observerToken: localStorage.getItem('glovearm.observer') || '',
+    controllerToken: localStorage.getItem('glovearm.controller') || '',
+  };
+}
+
+// ---- one reconnecting WebSocket for one role ----
+
+class Link {
+  constructor(role, name, token, handlers) {
+    this.role = role;
+    this.name = name;
+    this.token = token;
+    this.handlers = handlers;
+    this.ws = null;
+    this.retryMs = RECONNECT_MIN_MS;
+    this.retryTimer = null;
+    this.fatal = null;
+    this.welcome = null;
+    this.stopped = false;
+  }
+
+  start() {
+    const url = (location.protocol === 'https:' ? 'wss://' : 'ws://') + location.host + '/ws';
+    const ws = new WebSocket(url);
+    this.ws = ws;
+    this.welcome = null;
+    ws.onopen = () => {
+      let hello = `hello v=${PROTOCOL_VERSION} role=${this.role} name=${this.name}`;
+      if (this.token) {
+        hello += ` token=${this.token}`;
+      }
+      ws.send(hello);
+    };
+    ws.onmessage = (event) => this.receive(String(event.data));
+    ws.onclose = (event) => this.closed(ws, event);
+  }
+
+  receive(text) {
+    const lines = text.split('\n');
+    const first = lines[0];
+    if (!this.welcome && first.startsWith('welcome ')) {
+      this.welcome = parseKeyValues(first);
+      this.retryMs = RECONNECT_MIN_MS;
+      this.handlers.onWelcome(this.welcome);
+      return;
+    }
+    const error = /^error:(\d+) ?(.*)$/.exec(first);
+    if (error && FATAL_ERRORS.has(Number(error[1]))) {
+      this.fatal = `${this.role}: ${first}`;
+    }
+    this.handlers.onMessage(lines);
+  }
+
+  closed(ws, event) {
+    if (ws !== this.ws || this.stopped) {
+      return;
+    }
+    this.ws = null;
+    this.welcome = null;
+    if (this.fatal) {
+      this.handlers.onDown(this.fatal, null);
+      return;
+    }
+    const retryMs = this.retryMs;
+    this.retryMs = Math.min(RECONNECT_MAX_MS, this.retryMs * 2);
+    this.handlers.onDown(`${this.role} link lost (code ${event.code})`, retryMs);
+    this.retryTimer = setTimeout(() => this.start(), retryMs);
+  }
+
+  send(line) {
+    if (this.ws && this.ws.readyState === WebSocket.OPEN && this.welcome) {
+      this.ws.send(line);
+      return true;
+    }
+    return false;
+  }
+
+  up() {
+    return this.welcome !== null;
+  }
+
+  stop() {
+    this.stopped = true;
+    clearTimeout(this.retryTimer);
+    if (this.ws) {
+      this.ws.close(1000, 'settings changed');
+    }
+  }
+}
+
+function parseKeyValues(line) {
+  const out = {};
+  for (const field of line.split(' ').slice(1)) {
+    const eq = field.indexOf('=');
+    if (eq > 0) {
+      out[field.slice(0, eq)] = field.slice(eq + 1);
+    }
+  }
+  return out;
+}
+
+function formatCmd(c) {
+  return `(${c.x},${c.y},${c.z})`;
+}
+
+// ---- what the page knows ----
+
+const model = {
+  sources: new Map(),   // name -> { cmd, atMs }
+  arms: new Map(),      // name -> { follow, sent: { cmd, atMs } | null, replay: { name, untilMs } | null }
+  traces: new Map(),    // source -> [{ x, y, atMs }]
+  recordings: [],
+};
+
+function noteCommand(source, cmd) {
+  const now = performance.now();
+  model.sources.set(source, { cmd, atMs: now });
+  const trace = model.traces.get(source) || [];
+  trace.push({ x: cmd.x, y: cmd.y, atMs: now });
+  while (trace.length && now - trace[0].atMs > TRACE_WINDOW_MS) {
+    trace.shift();
+  }
+  model.traces.set(source, trace);
+}
+
+// What an arm was last told, as far as this page can see: its source's stream or our own command.
+function armCommand(name) {
+  const arm = model.arms.get(name);
+  if (!arm) {
+    return null;
+  }
+  const fromSource = arm.follow ? model.sources.get(arm.follow) : null;
+  if (arm.sent && (!fromSource || arm.sent.atMs >= fromSource.atMs)) {
+    return arm.sent.cmd;
+  }
+  return fromSource ? fromSource.cmd : null;
+}
+
+function applyStatus(lines) {
+  const seenSources = new Set();
+  const seenArms = new Set();
+  for (const line of lines) {
+    if (!line.startsWith('client ')) {
+      continue;
+    }
+    const row = parseKeyValues(line);
+    if (row.role === 'source') {
+      seenSources.add(row.name);
+      if (!model.sources.has(row.name)) {
+        model.sources.set(row.name, { cmd: null, atMs: 0 });
+      }
+    } else if (row.role === 'arm') {
+      seenArms.add(row.name);
+      const arm = model.arms.get(row.name) || { sent: null, replay: null };
+      arm.follow = row.follow === '-' ? null : row.follow;
+      model.arms.set(row.name, arm);
+    }
+  }
+  for (const name of [...model.sources.keys()]) {
+    if (!seenSources.has(name)) {
+      model.sources.delete(name);
+      model.traces.delete(name);
+    }
+  }
+  for (const name of [...model.arms.keys()]) {
+    if (!seenArms.has(name)) {
+      model.arms.delete(name);
+    }
+  }
+}
+
+function applyRecordings(lines) {
+  model.recordings = lines.filter((l) => l.startsWith('recording ')).map(parseKeyValues);
+}
+
+// ---- rendering, at most once per frame ----
+
+let renderQueued = false;
+function render() {
+  if (!renderQueued) {
+    renderQueued = true;
+    requestAnimationFrame(() => {
+      renderQueued = false;
+      renderNow();
+    });
+  }
+}
+
+function renderNow() {
+  renderClients();
+  syncSelect($('focus'), focusOptions());
+  syncSelect($('target-arm'), [...model.arms.keys()].map((n) => [n, n]));
+  syncSelect($('record-source'), [...model.sources.keys()].map((n) => [n, n]));
+  syncSelect($('recording'), model.recordings.map((r) => [r.name, `${r.name} (${r.lines} lines, ${(r.duration_ms / 1000).toFixed(1)} s)`]));
+  const focus = $('focus').value;
+  let cmd = null;
+  let traceSource = null;
+  if (focus.startsWith('arm:')) {
+    const name = focus.slice(4);
+    cmd = armCommand(name);
+    traceSource = model.arms.get(name)?.follow;
+  } else if (focus.startsWith('source:')) {
+    traceSource = focus.slice(7);
+    cmd = model.sources.get(traceSource)?.cmd || null;
+  }
+  $('focus-angles').textContent = cmd ? formatCmd(cmd) : '–';
+  ArmView.drawSide($('side-view'), cmd);
+  ArmView.drawTop($('top-view'), cmd);
+  ArmView.drawTrace($('trace'), (traceSource && model.traces.get(traceSource)) || []);
+  followArmWithSliders();
+}
+
+function focusOptions() {
+  return [...[...model.arms.keys()].map((n) => ['arm:' + n, 'arm ' + n]),
+    ...[...model.sources.keys()].map((n) => ['source:' + n, 'source ' + n])];
+}
+
+function renderClients() {
+  const now = performance.now();
+  fillList($('sources'), [...model.sources.entries()].map(([name, s]) =>
+    clientItem(name, '', s.cmd)));
+  fillList($('arms'), [...model.arms.entries()].map(([name, arm]) => {
+    const replaying = arm.replay && arm.replay.untilMs > now ? `, replaying ${arm.replay.name}` : '';
+    return clientItem(name, (arm.follow ? `follows ${arm.follow}` : 'follows nobody') + replaying, armCommand(name));
+  }));
+}
+
+function clientItem(name, meta, cmd) {
+  const li = document.createElement('li');
+  li.dataset.name = name;
+  const who = document.createElement('span');
+  who.className = 'name';
+  who.textContent = name + ' ';
+  if (meta) {
+    const m = document.createElement('span');
+    m.className = 'meta';
+    m.textContent = meta;
+    who.append(m);
+  }
+  const angles = document.createElement('span');
+  angles.className = 'angles';
+  angles.textContent = cmd ? formatCmd(cmd) : 'no command yet';
+  li.append(who, angles);
+  return li;
+}
+
+function fillList(ul, items) {
+  if (items.length === 0) {
+    const li = document.createElement('li');
+    li.className = 'empty';
+    li.textContent = 'none';
+    items = [li];
+  }
+  ul.replaceChildren(...items);
+}
+
+// Keeps a <select>'s options equal to `options` ([value, text]) and its choice where possible.
+function syncSelect(select, options) {
+  const want = options.map(([v, t]) => v + '\u0000' + t).join('\u0001');
+  if (select.dataset.options === want) {
+    return;
+  }
+  const chosen = select.value;
+  select.replaceChildren(...options.map(([v, t]) => new Option(t, v)));
+  select.dataset.options = want;
+  if (options.some(([v]) => v === chosen)) {
+    select.value = chosen;
+  }
+}
+
+// ---- connection state shown to the user ----
+
+const linkState = { observer: null, controller: null };
+
+function showLinks() {
+  const problems = Object.values(linkState).filter((s) => s && !s.up);
+  const banner = $('banner');
+  if (problems.length) {
+    banner.textContent = problems.map((p) => p.text).join(' · ');
+    banner.hidden = false;
+  } else {
+    banner.hidden = true;
+  }
+  const observerUp = linkState.observer && linkState.observer.up;
+  $('link-state').textContent = observerUp ? 'live' : 'offline';
+  $('link-state').className = 'state ' + (observerUp ? 'up' : 'down');
+}
+
+function downHandler(role) {
+  return (text, retryMs) => {
+    const more = retryMs === null ? ' — not retrying; check the token under Connection'
+      : ` — reconnecting in ${(retryMs / 1000).toFixed(1)} s`;
+    linkState[role] = { up: false, text: text + more };
+    showLinks();
+    if (role === 'controller') {
+      setControls(false, 'Control unavailable: ' + text + '.');
+    }
+  };
+}
+
+// ---- the observer link: live view ----
+
+let statusTimer = null;
+
+function startObserver(settings) {
+  const link = new Link('observer', settings.name, settings.observerToken, {
+    onWelcome: () => {
+      linkState.observer = { up: true };
+      showLinks();
+      link.send('status');
+      link.send('recordings');
+      clearInterval(statusTimer);
+      statusTimer = setInterval(() => {
+        link.send('status');
+      }, STATUS_PERIOD_MS);
+    },
+    onMessage: (lines) => {
+      const first = lines[0];
+      const m = CMD_RE.exec(first);
+      if (m) {
+        noteCommand(m[1], { x: Number(m[2]), y: Number(m[3]), z: Number(m[4]) });
+      } else if (first.startsWith('begin status ')) {
+        applyStatus(lines);
+      } else if (first.startsWith('begin recordings ')) {
+        applyRecordings(lines);
+      } else if (first.startsWith('error:')) {
+        showReply(first, true);
+      }
+      render();
+    },
+    onDown: downHandler('observer'),
+  });
+  link.start();
+  return link;
+}
+
+// ---- the controller link: sliders, stop, re-centre, record, replay ----
+
+let controller = null;
+let pendingCmd = null;
+let sendTimer = null;
+let lastTouchMs = -Infinity;
+
+function startController(settings) {
+  if (!settings.controllerToken) {
+    setControls(false, 'Read-only: add a controller token under Connection to drive an arm.');
+    return null;
+  }
+  const link = new Link('controller', settings.name + '-ctl', settings.controllerToken, {
+    onWelcome: (welcome) => {
+      linkState.controller = { up: true };
+      showLinks();
+      if (welcome.role === 'controller') {
+        setControls(true, `Controlling as ${welcome.name}.`);
+        link.send('recordings');
+        keepAlive(link, Number(welcome.idle_ms));
+      } else {
+        setControls(false, `Controller token refused: admitted as ${welcome.role}, read-only.`);
+      }
+    },
+    onMessage: (lines) => {
+      const first = lines[0];
+      if (first.startsWith('begin recordings ')) {
+        applyRecordings(lines);
+        render();
+        return;
+      }
+      if (first.startsWith('ok record-stop ')) {
+        link.send('recordings');
+      }
+      const replay = /^ok replay (\S+) (\S+) lines=\d+ duration_ms=(\d+)$/.exec(first);
+      if (replay && model.arms.has(replay[2])) {
+        model.arms.get(replay[2]).replay = { name: replay[1], untilMs: performance.now() + Number(replay[3]) };
+        render();
+      }
+      if (first !== 'pong') {
+        showReply(first, first.startsWith('error:'));
+      }
+    },
+    onDown: downHandler('controller'),
+  });
+  link.start();
+  return link;
+}
+
+let keepAliveTimer = null;
+
+function keepAlive(link, idleMs) {
+  clearInterval(keepAliveTimer);
+  const periodMs = Math.max(1000, Math.min(15000, idleMs / 3));
+  keepAliveTimer = setInterval(() => link.send('ping'), periodMs);
+}
+
+function setControls(enabled, text) {
+  $('controls').disabled = !enabled;
+  $('control-state').textContent = text;
+}
+
+function showReply(text, isError) {
+  $('reply').textContent = text;
+  $('reply').className = 'reply' + (isError ? ' error' : '');
+}
+
+function sliderCmd() {
+  return { x: Number($('slider-x').value), y: Number($('slider-y').value), z: Number($('slider-z').value) };
+}
+
+function setSliders(cmd) {
+  for (const axis of ['x', 'y', 'z']) {
+    $('slider-' + axis).value = cmd[axis];
+    $('out-' + axis).textContent = cmd[axis] + '°';
+  }
+}
+
+function sendToArm(cmd) {
+  const arm = $('target-arm').value;
+  if (!arm || !controller) {
+    showReply('no arm connected', true);
+    return;
+  }
+  if (controller.send(`send ${arm} ${formatCmd(cmd)}`)) {
+    const known = model.arms.get(arm);
+    if (known) {
+      known.sent = { cmd, atMs: performance.now() };
+      known.replay = null;
+    }
+    render();
+  }
+}
+
+// Slider moves are coalesced: one command per SEND_PERIOD_MS carrying the newest position.
+function onSliderInput() {
+  lastTouchMs = performance.now();
+  pendingCmd = sliderCmd();
+  setSliders(pendingCmd);
+  if (!sendTimer) {
+    sendTimer = setTimeout(flushSlider, 0);
+  }
+}
+
+function flushSlider() {
+  sendTimer = null;
+  if (pendingCmd) {
+    const cmd = pendingCmd;
+    pendingCmd = null;
+    sendToArm(cmd);
+    sendTimer = setTimeout(flushSlider, SEND_PERIOD_MS);
+  }
+}
+
+function followArmWithSliders() {
+  if (performance.now() - lastTouchMs < SLIDER_IDLE_MS || pendingCmd) {
+    return;
+  }
+  const cmd = armCommand($('target-arm').value);
+  if (cmd) {
+    setSliders(cmd);
+  }
+}
+
+function wireControls() {
+  for (const axis of ['x', 'y', 'z']) {
+    $('slider-' + axis).addEventListener('input', onSliderInput);
+  }
+  // Stop: drop what the sliders still had to send and hold the arm where it was last commanded.
+  $('stop').addEventListener('click', () => {
+    pendingCmd = null;
+    lastTouchMs = performance.now();
+    const cmd = armCommand($('target-arm').value) || sliderCmd();
+    setSliders(cmd);
+    sendToArm(cmd);
+  });
+  $('recentre').addEventListener('click', () => {
+    pendingCmd = null;
+    lastTouchMs = performance.now();
+    const centre = { x: 90, y: 90, z: 90 };
+    setSliders(centre);
+    sendToArm(centre);
+  });
+  $('target-arm').addEventListener('change', () => {
+    lastTouchMs = -Infinity;
+    render();
+  });
+  $('focus').addEventListener('change', render);
+  $('record-start').addEventListener('click', () => {
+    const source = $('record-source').value;
+    if (source) {
+      controller?.send(`record start ${source}`);
+    }
+  });
+  $('record-stop').addEventListener('click', () => {
+    const source = $('record-source').value;
+    if (source) {
+      controller?.send(`record stop ${source}`);
+    }
+  });
+  $('replay').addEventListener('click', () => {
+    const recording = $('recording').value;
+    const arm = $('target-arm').value;
+    if (recording && arm) {
+      controller?.send(`replay ${recording} ${arm}`);
+    }
+  });
+}
+
+// ---- start ----
+
+let observer = null;
+
+function connect(settings) {
+  observer?.stop();
+  controller?.stop();
+  linkState.observer = null;
+  linkState.controller = null;
+  observer = startObserver(settings);
+  controller = startController(settings);
+}
+
+function wireSettings(settings) {
+  $('set-name').value = settings.name;
+  $('set-observer').value = settings.observerToken;
+  $('set-controller').value = settings.controllerToken;
+  $('settings-form').addEventListener('submit', (event) => {
+    event.preventDefault();
+    const name = $('set-name').value.trim();
+    if (name && !NAME_RE.test(name)) {
+      showReply('a name is 1..44 characters of A-Z a-z 0-9 . _ - (not starting with .)', true);
+      return;
+    }
+    localStorage.setItem('glovearm.name', name);
+    localStorage.setItem('glovearm.observer', $('set-observer').value.trim());
+    localStorage.setItem('glovearm.controller', $('set-controller').value.trim());
+    connect(loadSettings());
+  });
+}
+
+const initial = loadSettings();
+wireControls();
+wireSettings(initial);
+connect(initial);
+render();
