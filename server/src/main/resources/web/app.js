@@ -211,6 +211,7 @@ function applyRecordings(lines) {
 // ---- rendering, at most once per frame ----
 
 let renderQueued = false;
+let focusChosen = false;
 function render() {
   if (!renderQueued) {
     renderQueued = true;
@@ -224,6 +225,9 @@ function render() {
 function renderNow() {
   renderClients();
   syncSelect($('focus'), focusOptions());
+  if (!focusChosen && $('focus').options.length) {
+    $('focus').selectedIndex = 0;     // arms first: until the user picks, draw the first arm
+  }
   syncSelect($('target-arm'), [...model.arms.keys()].map((n) => [n, n]));
   syncSelect($('record-source'), [...model.sources.keys()].map((n) => [n, n]));
   syncSelect($('recording'), model.recordings.map((r) => [r.name, `${r.name} (${r.lines} lines, ${(r.duration_ms / 1000).toFixed(1)} s)`]));
@@ -516,7 +520,10 @@ function wireControls() {
     lastTouchMs = -Infinity;
     render();
   });
-  $('focus').addEventListener('change', render);
+  $('focus').addEventListener('change', () => {
+    focusChosen = true;
+    render();
+  });
   $('record-start').addEventListener('click', () => {
     const source = $('record-source').value;
     if (source) {

@@ -8,6 +8,7 @@ import java.net.InetAddress;
 import java.net.Socket;
 import java.net.SocketTimeoutException;
 import java.nio.charset.StandardCharsets;
+import java.util.function.Predicate;
 import org.glovearm.protocol.net.Role;
 import org.glovearm.server.GloveServer;
 
@@ -54,17 +55,22 @@ final class TcpClient implements AutoCloseable {
 
     /** Reads lines until one equals {@code wanted}; false when {@code ms} pass first. */
     boolean awaitLine(String wanted, long ms) throws IOException {
+        return awaitMatch(wanted::equals, ms) != null;
+    }
+
+    /** Reads lines until one matches; null when {@code ms} pass first or the stream ends. */
+    String awaitMatch(Predicate<String> wanted, long ms) throws IOException {
         long deadline = System.nanoTime() + ms * 1_000_000;
         while (System.nanoTime() < deadline) {
             String line = poll((int) Math.max(1, (deadline - System.nanoTime()) / 1_000_000));
-            if (wanted.equals(line)) {
-                return true;
-            }
             if (line == null) {
-                return false;
+                return null;
+            }
+            if (wanted.test(line)) {
+                return line;
             }
         }
-        return false;
+        return null;
     }
 
     @Override

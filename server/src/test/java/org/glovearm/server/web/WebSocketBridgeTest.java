@@ -12,6 +12,7 @@ import java.net.http.HttpRequest;
 import java.net.http.HttpResponse;
 import java.net.http.WebSocketHandshakeException;
 import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.concurrent.ExecutionException;
 import org.glovearm.protocol.net.Role;
@@ -94,6 +95,30 @@ class WebSocketBridgeTest {
                 WsClient glove = admitted(s, Role.SOURCE, "webglove")) {
             glove.send("(1,2,3)");
             assertTrue(arm.awaitLine("cmd webglove (1,2,3)", 5_000));
+        }
+    }
+
+    @Test
+    void aControllerOnTheWebSocketRecordsAndReplaysToATcpArm() throws Exception {
+        try (WebTestServers s = WebTestServers.start(dir);
+                TcpClient arm = TcpClient.hello(s.glove, Role.ARM, "arm1", "glove");
+                TcpClient glove = TcpClient.hello(s.glove, Role.SOURCE, "glove", null);
+                WsClient phone = admitted(s, Role.CONTROLLER, "phone")) {
+            phone.send("record start glove take1");
+            assertEquals("ok record take1", phone.next());
+            glove.send("(1,2,3)");
+            glove.send("(4,5,6)");
+            assertTrue(arm.awaitLine("cmd glove (4,5,6)", 5_000));
+            // The hub routes before it records: wait for the file, not the arm, before stopping.
+            assertTrue(waitUntil(() -> recordedLines(s, "take1") == 2, 5_000));
+            phone.send("record stop glove");
+            assertEquals("ok record-stop take1 lines=2", phone.next());
+            phone.send("recordings");
+            assertTrue(phone.next().startsWith("begin recordings 1\nrecording name=take1 lines=2 duration_ms="));
+            phone.send("replay take1 arm1");
+            assertTrue(phone.next().startsWith("ok replay take1 arm1 lines=2 duration_ms="));
+            assertTrue(arm.awaitLine("cmd take1 (1,2,3)", 5_000));
+            assertTrue(arm.awaitLine("cmd take1 (4,5,6)", 5_000));
         }
     }
 
@@ -230,9 +255,21 @@ class WebSocketBridgeTest {
     @Test
     void serverShutdownSaysSoOnTheWebSocket() throws Exception {
         try (WebTestServers s = WebTestServers.start(dir); WsClient c = admitted(s, Role.OBSERVER, "phone")) {
+            // The hub queues the welcome just before it lists the session; a reply to a later line
+            // proves the session is listed, so shutdown cannot miss it.
+            c.send("ping");
+            assertEquals("pong", c.next());
             s.glove.close();
             assertEquals("error:19 server shutting down", c.next());
             assertEquals(1000, c.awaitClose());
+        }
+    }
+
+    /** Command lines in a recording file (its header not counted). */
+    private static long recordedLines(WebTestServers s, String name) throws IOException {
+        try (var files = Files.walk(s.glove.dataDir())) {
+            Path file = files.filter(p -> p.getFileName().toString().startsWith(name + ".")).findFirst().orElse(null);
+            return file == null ? -1 : Files.readAllLines(file).size() - 1;
         }
     }
 

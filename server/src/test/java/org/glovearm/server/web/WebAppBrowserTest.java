@@ -1,0 +1,205 @@
+package org.glovearm.server.web;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNotNull;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.File;
+import java.io.IOException;
+import java.net.InetAddress;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.time.Duration;
+import java.util.Base64;
+import java.util.HashSet;
+import java.util.Map;
+import java.util.Set;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
+import java.util.stream.Collectors;
+import org.glovearm.protocol.ArmCommandCodec;
+import org.glovearm.protocol.net.Role;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.Timeout;
+import org.junit.jupiter.api.io.TempDir;
+import org.openqa.selenium.By;
+import org.openqa.selenium.JavascriptExecutor;
+import org.openqa.selenium.Keys;
+import org.openqa.selenium.OutputType;
+import org.openqa.selenium.WebDriver;
+import org.openqa.selenium.WebElement;
+import org.openqa.selenium.chrome.ChromeDriver;
+import org.openqa.selenium.chrome.ChromeDriverService;
+import org.openqa.selenium.chrome.ChromeOptions;
+import org.openqa.selenium.support.ui.WebDriverWait;
+
+/**
+ * The web app in a real browser: Debian's headless Chromium, driven through its chromedriver by
+ * path (Selenium Manager never runs), against the real server and web app on loopback. A TCP
+ * source publishes the commands the client produced from a committed video; a TCP arm follows
+ * it. The page must show the angles as they flow, and its slider must reach the arm.
+ */
+@Timeout(90)
+class WebAppBrowserTest {
+    private static final Path CHROMIUM = Path.of("/usr/bin/chromium");
+    private static final Path CHROMEDRIVER = Path.of("/usr/bin/chromedriver");
+    private static final Duration WAIT = Duration.ofSeconds(15);
+    private static final Pattern CMD_FROM_PAGE = Pattern.compile("cmd phone-ctl \\(\\d{1,3},\\d{1,3},\\d{1,3}\\)");
+    private static final Pattern CMD = Pattern.compile("\\((\\d{1,3}),(\\d{1,3}),(\\d{1,3})\\)");
+
+    @TempDir
+    Path dir;
+
+    @Test
+    void showsTheLiveStreamDrivesTheArmAndSaysWhenTheLinkDrops() throws Exception {
+        Set<String> recorded = RecordedSource.load().stream()
+                .map(s -> ArmCommandCodec.format(s.command())).collect(Collectors.toSet());
+        try (WebTestServers servers = WebTestServers.start(dir);
+                TcpClient arm = TcpClient.hello(servers.glove, Role.ARM, "arm1", "glove");
+                RecordedSource source = RecordedSource.start(
+                        TcpClient.hello(servers.glove, Role.SOURCE, "glove", null), 60_000)) {
+            WebDriver browser = chromium(dir.resolve("chromium-profile"));
+            try {
+                browser.get("http://127.0.0.1:" + servers.web.port() + "/#name=phone"
+                        + "&observer=" + servers.glove.tokens().of(Role.OBSERVER)
+                        + "&controller=" + servers.glove.tokens().of(Role.CONTROLLER));
+                WebDriverWait wait = new WebDriverWait(browser, WAIT);
+                wait.until(b -> text(b, "#link-state").equals("live"));
+                assertEquals("", browser.getCurrentUrl().replaceAll("^[^#]*#?", ""), "tokens left the address bar");
+
+                Set<String> seen = anglesSeen(browser, "#sources li[data-name=glove] .angles", 4);
+                assertTrue(recorded.containsAll(seen), "page shows only recorded commands: " + seen);
+
+                wait.until(b -> text(b, "#arms li[data-name=arm1] .meta").equals("follows glove"));
+                assertTrue(recorded.containsAll(anglesSeen(browser, "#arms li[data-name=arm1] .angles", 2)));
+                wait.until(b -> text(b, "#focus-angles").matches("\\(\\d+,\\d+,\\d+\\)"));
+                wait.until(b -> b.findElement(By.id("controls")).isEnabled());
+                assertTrue(text(browser, "#control-state").startsWith("Controlling as phone-ctl"));
+
+                moveSlidersAndCheckTheArm(browser, arm);
+                stopAndRecentre(browser, arm);
+                recordAndReplay(browser, arm);
+                assertEquals(390L, ((JavascriptExecutor) browser).executeScript(
+                        "return Math.max(document.documentElement.scrollWidth, innerWidth)"), "nothing wider than the phone");
+                saveScreenshots(browser);
+
+                dropAndRestoreTheWebApp(browser, servers);
+            } finally {
+                browser.quit();
+            }
+            assertTrue(source.published() > 0);
+        }
+    }
+
+    /** HOME puts the base slider at 0, END the shoulder at 180: keys as a phone's user would. */
+    private static void moveSlidersAndCheckTheArm(WebDriver browser, TcpClient arm) throws IOException {
+        browser.findElement(By.id("slider-x")).sendKeys(Keys.HOME);
+        browser.findElement(By.id("slider-y")).sendKeys(Keys.END);
+        String z = browser.findElement(By.id("slider-z")).getAttribute("value");
+        String line = arm.awaitMatch(l -> l.startsWith("cmd phone-ctl (0,180,"), 10_000);
+        assertNotNull(line, "the arm got the slider's command");
+        assertEquals("cmd phone-ctl (0,180," + z + ")", line);
+        assertEquals("0°", text(browser, "#out-x"));
+        assertEquals("180°", text(browser, "#out-y"));
+    }
+
+    /** Stops the web app under the page, checks it says so, restarts it on the same port. */
+    private static void dropAndRestoreTheWebApp(WebDriver browser, WebTestServers servers) throws IOException {
+        int port = servers.web.port();
+        servers.web.close();
+        WebDriverWait wait = new WebDriverWait(browser, WAIT);
+        wait.until(b -> text(b, "#link-state").equals("offline"));
+        wait.until(b -> b.findElement(By.id("banner")).isDisplayed()
+                && text(b, "#banner").contains("reconnecting in"));
+        try (WebServer again = WebServer.start(servers.glove, WebConfig.of(InetAddress.getLoopbackAddress(), port))) {
+            wait.until(b -> text(b, "#link-state").equals("live"));
+            wait.until(b -> !b.findElement(By.id("banner")).isDisplayed());
+            anglesSeen(browser, "#sources li[data-name=glove] .angles", 2);
+        }
+    }
+
+    /** Waits until the element has shown {@code distinct} different commands; returns them. */
+    private static Set<String> anglesSeen(WebDriver browser, String where, int distinct) {
+        Set<String> seen = new HashSet<>();
+        new WebDriverWait(browser, WAIT).pollingEvery(Duration.ofMillis(50)).until(b -> {
+            String t = text(b, where);
+            Matcher m = CMD.matcher(t);
+            if (m.matches()) {
+                seen.add(t);
+            }
+            return seen.size() >= distinct;
+        });
+        return seen;
+    }
+
+    /** Stop holds the arm where the page last saw it; re-centre sends (90,90,90). */
+    private static void stopAndRecentre(WebDriver browser, TcpClient arm) throws IOException {
+        tap(browser, "stop");
+        assertNotNull(arm.awaitMatch(l -> CMD_FROM_PAGE.matcher(l).matches(), 10_000), "stop holds the arm");
+        tap(browser, "recentre");
+        assertTrue(arm.awaitLine("cmd phone-ctl (90,90,90)", 10_000), "re-centre reached the arm");
+    }
+
+    /** Teach and repeat from the page: record the source a second, stop, replay it to the arm. */
+    private static void recordAndReplay(WebDriver browser, TcpClient arm) throws IOException, InterruptedException {
+        WebDriverWait wait = new WebDriverWait(browser, WAIT);
+        wait.withMessage(() -> "page reply: " + text(browser, "#reply"));
+        tap(browser, "record-start");
+        wait.until(b -> text(b, "#reply").startsWith("ok record glove-"));
+        String recording = text(browser, "#reply").substring("ok record ".length());
+        Thread.sleep(1_000);
+        tap(browser, "record-stop");
+        wait.until(b -> text(b, "#reply").startsWith("ok record-stop " + recording + " lines="));
+        wait.until(b -> String.valueOf(((JavascriptExecutor) b).executeScript(
+                "return document.getElementById('recording').value")).equals(recording));
+        tap(browser, "replay");
+        wait.until(b -> text(b, "#reply").startsWith("ok replay " + recording + " arm1 lines="));
+        assertNotNull(arm.awaitMatch(l -> l.startsWith("cmd " + recording + " ("), 10_000), "the replay reached the arm");
+        wait.until(b -> text(b, "#arms li[data-name=arm1] .meta").contains("replaying " + recording));
+    }
+
+    /** The phone-sized viewport at the top of the page, and the whole page, under server/target. */
+    private static void saveScreenshots(WebDriver browser) throws IOException {
+        Path target = Path.of(System.getProperty("glovearm.repo.root", "."), "server", "target");
+        Files.createDirectories(target);
+        ChromeDriver chrome = (ChromeDriver) browser;
+        chrome.executeScript("window.scrollTo(0, 0); document.activeElement.blur();");
+        byte[] png = chrome.getScreenshotAs(OutputType.BYTES);
+        Files.write(target.resolve("web-app-390x844.png"), png);
+        assertTrue(png.length > 10_000, "a real screenshot, " + png.length + " bytes");
+        Map<String, Object> full = chrome.executeCdpCommand("Page.captureScreenshot",
+                Map.of("format", "png", "captureBeyondViewport", true));
+        Files.write(target.resolve("web-app-full-page.png"), Base64.getDecoder().decode((String) full.get("data")));
+    }
+
+    /** Scrolls the button to the middle of the phone's screen and taps it. */
+    private static void tap(WebDriver browser, String id) {
+        WebElement button = browser.findElement(By.id(id));
+        ((JavascriptExecutor) browser).executeScript("arguments[0].scrollIntoView({block: 'center'});", button);
+        button.click();
+    }
+
+    /** The element's text, read in one script call: the page rebuilds its lists as data flows. */
+    private static String text(WebDriver b, String cssSelector) {
+        Object t = ((JavascriptExecutor) b).executeScript(
+                "const e = document.querySelector(arguments[0]); return e ? e.textContent : '';", cssSelector);
+        return String.valueOf(t);
+    }
+
+    private static WebDriver chromium(Path profile) throws IOException {
+        Files.createDirectories(profile);
+        ChromeDriverService service = new ChromeDriverService.Builder()
+                .usingDriverExecutable(new File(CHROMEDRIVER.toString()))
+                .usingAnyFreePort()
+                .withLogFile(profile.resolveSibling("chromedriver.log").toFile())
+                .build();
+        ChromeOptions options = new ChromeOptions();
+        options.setBinary(CHROMIUM.toFile());
+        options.addArguments("--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
+                "--disable-component-update", "--disable-sync", "--no-first-run", "--disable-dev-shm-usage",
+                "--user-data-dir=" + profile);
+        options.setExperimentalOption("mobileEmulation", Map.of("deviceMetrics",
+                Map.of("width", 390, "height", 844, "pixelRatio", 2.0, "mobile", true, "touch", true)));
+        return new ChromeDriver(service, options);
+    }
+}
