@@ -11,6 +11,9 @@
   <artifactId>server</artifactId>
   <name>glovearm server</name>
   <description>The PC server: many clients, roles, routing, recording, the web app.</description>
+  <properties>
+    <glovearm.main.class>org.glovearm.server.ServerMain</glovearm.main.class>
+  </properties>
   <dependencies>
     <dependency><groupId>org.glovearm</groupId><artifactId>common-protocol</artifactId></dependency>
     <dependency><groupId>org.slf4j</groupId><artifactId>slf4j-api</artifactId></dependency>
@@ -20,6 +23,11 @@
          command's latency columns, and the benchmark's latency against intended send time;
          a hand-written histogram would be coarser and no smaller. No dependencies of its own. -->
     <dependency><groupId>org.hdrhistogram</groupId><artifactId>HdrHistogram</artifactId><version>2.2.2</version></dependency>
+    <!-- HiveMQ MQTT client for the broker bridge: maintained (unlike Paho mqttv3, last released
+         2020), asynchronous with automatic reconnect, and one Netty event loop shared by all
+         clients, so the benchmark's load generator can hold a thousand subscribers in one JVM.
+         Writing MQTT framing, keep-alive and reconnect by hand would be worse at all of it. -->
+    <dependency><groupId>com.hivemq</groupId><artifactId>hivemq-mqtt-client</artifactId><version>1.4.2</version></dependency>
     <!-- Web app (org.glovearm.server.web): Jetty 12 serves the page and its WebSocket on one port
          (a phone needs one address), with an RFC 6455 implementation checked against the Autobahn
          suite, frame/message size caps and idle timeouts; the JDK has no WebSocket server and a
@@ -57,6 +65,8 @@
           </execution>
         </executions>
       </plugin>
+      <plugin><groupId>org.apache.maven.plugins</groupId><artifactId>maven-jar-plugin</artifactId></plugin>
+      <plugin><groupId>org.apache.maven.plugins</groupId><artifactId>maven-dependency-plugin</artifactId></plugin>
     </plugins>
   </build>
 </project>

@@ -25,10 +25,12 @@ public final class ServerConfig {
     final long idleTimeoutMs;
     final long handshakeTimeoutMs;
     final int replyQueueCapacity;
+    final int observerStreamDepth;
     final int strikeBurst;
     final double strikesLeakPerSecond;
     final long closeGraceMs;
     final TlsConfig tls;
+    final MqttConfig mqtt;
     final LongSupplier nanoClock;
     final Clock wallClock;
     final PrintStream announce;
@@ -43,10 +45,12 @@ public final class ServerConfig {
         idleTimeoutMs = b.idleTimeoutMs;
         handshakeTimeoutMs = b.handshakeTimeoutMs;
         replyQueueCapacity = b.replyQueueCapacity;
+        observerStreamDepth = b.observerStreamDepth;
         strikeBurst = b.strikeBurst;
         strikesLeakPerSecond = b.strikesLeakPerSecond;
         closeGraceMs = b.closeGraceMs;
         tls = b.tls;
+        mqtt = b.mqtt;
         nanoClock = b.nanoClock;
         wallClock = b.wallClock;
         announce = b.announce;
@@ -72,10 +76,12 @@ public final class ServerConfig {
         private long idleTimeoutMs = 60_000;
         private long handshakeTimeoutMs = 5_000;
         private int replyQueueCapacity = 64;
+        private int observerStreamDepth = 8;
         private int strikeBurst = 10;
         private double strikesLeakPerSecond = 1.0;
         private long closeGraceMs = 2_000;
         private TlsConfig tls;
+        private MqttConfig mqtt;
         private LongSupplier nanoClock = System::nanoTime;
         private Clock wallClock = Clock.systemUTC();
         private PrintStream announce = System.out;
@@ -133,6 +139,15 @@ public final class ServerConfig {
             return this;
         }
 
+        /**
+         * Unsent commands kept per source for an observer before the oldest is dropped (arms
+         * always keep only the newest). Eight at 30 Hz rides out a 250 ms stall of the reader.
+         */
+        public Builder observerStreamDepth(int depth) {
+            this.observerStreamDepth = (int) positive(depth, "observerStreamDepth");
+            return this;
+        }
+
         /** Bad lines tolerated in a burst, and how many per second are forgiven. */
         public Builder strikes(int burst, double leakPerSecond) {
             this.strikeBurst = (int) positive(burst, "burst");
@@ -148,6 +163,12 @@ public final class ServerConfig {
 
         public Builder tls(TlsConfig tls) {
             this.tls = tls;
+            return this;
+        }
+
+        /** Bridges every source stream to this broker and takes arm commands from it. */
+        public Builder mqtt(MqttConfig mqtt) {
+            this.mqtt = mqtt;
             return this;
         }
 
