@@ -129,6 +129,11 @@ public final class GloveServer implements AutoCloseable {
         return config;
     }
 
+    /** For {@link TransportGate}: transports other than TCP route through the same hub. */
+    Hub hub() {
+        return hub;
+    }
+
     private void acceptLoop() {
         while (!closing) {
             Socket socket;

@@ -56,7 +56,7 @@ public final class TransportGate {
     /** One client of a foreign transport, from its first line to its end. Thread-safe. */
     public final class Channel implements Peer {
         private final Link link;
-        private final Outbox outbox = new Outbox(config.replyQueueCapacity);
+        private final Outbox outbox = new Outbox(config.replyQueueCapacity, 1);
         private volatile Session session;
         private volatile boolean finishing;
         private volatile long lastLineNanos = config.nanoClock.getAsLong();
