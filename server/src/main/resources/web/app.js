@@ -323,6 +323,7 @@ function showLinks() {
   const observerUp = linkState.observer && linkState.observer.up;
   $('link-state').textContent = observerUp ? 'live' : 'offline';
   $('link-state').className = 'state ' + (observerUp ? 'up' : 'down');
+  document.querySelector('main').classList.toggle('stale', !observerUp);   // last known values only
 }
 
 function downHandler(role) {

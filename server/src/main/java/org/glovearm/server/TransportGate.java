@@ -1,8 +1,10 @@
 package org.glovearm.server;
 
+import java.io.IOException;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.TimeUnit;
+import javax.net.ssl.SSLContext;
 import org.glovearm.protocol.net.ClientMessage;
 import org.glovearm.protocol.net.NetCodec;
 import org.glovearm.protocol.net.NetError;
@@ -51,6 +53,11 @@ public final class TransportGate {
 
     public long idleTimeoutMs() {
         return config.idleTimeoutMs;
+    }
+
+    /** The TCP listener's TLS context, so that the web app is served over TLS too; null when plain. */
+    public SSLContext tlsContext() throws IOException {
+        return config.tls == null ? null : config.tls.serverContext();
     }
 
     /** One client of a foreign transport, from its first line to its end. Thread-safe. */

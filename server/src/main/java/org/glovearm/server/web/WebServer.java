@@ -9,9 +9,16 @@ import java.util.concurrent.Executors;
 import java.util.concurrent.ScheduledExecutorService;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicLong;
+import javax.net.ssl.SSLContext;
 import org.eclipse.jetty.http.HttpStatus;
+import org.eclipse.jetty.server.ConnectionFactory;
+import org.eclipse.jetty.server.HttpConfiguration;
+import org.eclipse.jetty.server.HttpConnectionFactory;
+import org.eclipse.jetty.server.SecureRequestCustomizer;
 import org.eclipse.jetty.server.Server;
 import org.eclipse.jetty.server.ServerConnector;
+import org.eclipse.jetty.server.SslConnectionFactory;
+import org.eclipse.jetty.util.ssl.SslContextFactory;
 import org.eclipse.jetty.util.thread.QueuedThreadPool;
 import org.eclipse.jetty.websocket.server.ServerUpgradeRequest;
 import org.eclipse.jetty.websocket.server.ServerUpgradeResponse;
@@ -40,14 +47,16 @@ public final class WebServer implements AutoCloseable {
     private final AtomicLong nextId = new AtomicLong();
     private final TransportGate gate;
     private final WebConfig config;
+    private final boolean secure;
 
-    private WebServer(GloveServer glove, WebConfig config) {
-        this.gate = TransportGate.of(glove);
+    private WebServer(WebConfig config, TransportGate gate, SSLContext tls) {
+        this.gate = gate;
         this.config = config;
+        this.secure = tls != null;
         QueuedThreadPool threads = new QueuedThreadPool(16, 2);
         threads.setName("glovearm-web-http");
         this.jetty = new Server(threads);
-        this.connector = new ServerConnector(jetty, 1, 1);
+        this.connector = secure ? new ServerConnector(jetty, 1, 1, https(tls)) : new ServerConnector(jetty, 1, 1);
         connector.setHost(config.bindAddress.getHostAddress());
         connector.setPort(config.port);
         jetty.addConnector(connector);
@@ -57,9 +66,13 @@ public final class WebServer implements AutoCloseable {
         this.timer = Executors.newSingleThreadScheduledExecutor(r -> new Thread(r, "glovearm-web-timer"));
     }
 
-    /** Binds and serves; the page is at {@link #pageUri()}. */
+    /**
+     * Binds and serves; the page is at {@link #pageUri()}. When the GloveServer listens with TLS
+     * the web app uses the same key store (https and wss), so tokens never cross the LAN in clear.
+     */
     public static WebServer start(GloveServer glove, WebConfig config) throws IOException {
-        WebServer web = new WebServer(glove, config);
+        TransportGate gate = TransportGate.of(glove);
+        WebServer web = new WebServer(config, gate, gate.tlsContext());
         try {
             web.jetty.start();
         } catch (Exception e) {
@@ -72,6 +85,15 @@ public final class WebServer implements AutoCloseable {
         return web;
     }
 
+    /** TLS (the JDK's, from the GloveServer's context) under HTTP/1.1, which the WebSocket upgrade needs. */
+    private static ConnectionFactory[] https(SSLContext tls) {
+        SslContextFactory.Server ssl = new SslContextFactory.Server();
+        ssl.setSslContext(tls);
+        HttpConfiguration http = new HttpConfiguration();
+        http.addCustomizer(new SecureRequestCustomizer());
+        return new ConnectionFactory[] {new SslConnectionFactory(ssl, "http/1.1"), new HttpConnectionFactory(http)};
+    }
+
     public int port() {
         return connector.getLocalPort();
     }
@@ -79,7 +101,7 @@ public final class WebServer implements AutoCloseable {
     /** The page's address on the bound interface. */
     public URI pageUri() {
         String host = config.bindAddress.getHostAddress();
-        return URI.create("http://" + (host.contains(":") ? "[" + host + "]" : host) + ":" + port() + "/");
+        return URI.create((secure ? "https://" : "http://") + (host.contains(":") ? "[" + host + "]" : host) + ":" + port() + "/");
     }
 
     /** WebSockets open right now. */

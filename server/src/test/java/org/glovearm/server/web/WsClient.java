@@ -19,13 +19,18 @@ final class WsClient implements WebSocket.Listener, AutoCloseable {
     private final StringBuilder partial = new StringBuilder();
     private final WebSocket ws;
 
-    private WsClient(URI uri) throws Exception {
-        ws = HttpClient.newHttpClient().newWebSocketBuilder().connectTimeout(Duration.ofSeconds(5))
+    private WsClient(URI uri, HttpClient http) throws Exception {
+        ws = http.newWebSocketBuilder().connectTimeout(Duration.ofSeconds(5))
                 .buildAsync(uri, this).get(WAIT_MS, TimeUnit.MILLISECONDS);
     }
 
     static WsClient open(URI uri) throws Exception {
-        return new WsClient(uri);
+        return new WsClient(uri, HttpClient.newHttpClient());
+    }
+
+    /** Opens through {@code http}, e.g. one whose SSL context trusts a test certificate. */
+    static WsClient open(URI uri, HttpClient http) throws Exception {
+        return new WsClient(uri, http);
     }
 
     /** Opens, says hello and returns the first reply (the welcome or the refusal). */
