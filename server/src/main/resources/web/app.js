@@ -319,6 +319,7 @@ function showLinks() {
     banner.hidden = false;
   } else {
     banner.hidden = true;
+    banner.textContent = '';
   }
   const observerUp = linkState.observer && linkState.observer.up;
   $('link-state').textContent = observerUp ? 'live' : 'offline';
@@ -559,10 +560,13 @@ function connect(settings) {
   controller = startController(settings);
 }
 
-function wireSettings(settings) {
+function showSettings(settings) {
   $('set-name').value = settings.name;
   $('set-observer').value = settings.observerToken;
   $('set-controller').value = settings.controllerToken;
+}
+
+function wireSettings() {
   $('settings-form').addEventListener('submit', (event) => {
     event.preventDefault();
     const name = $('set-name').value.trim();
@@ -573,12 +577,23 @@ function wireSettings(settings) {
     localStorage.setItem('glovearm.name', name);
     localStorage.setItem('glovearm.observer', $('set-observer').value.trim());
     localStorage.setItem('glovearm.controller', $('set-controller').value.trim());
-    connect(loadSettings());
+    const settings = loadSettings();
+    showSettings(settings);
+    connect(settings);
   });
 }
 
 const initial = loadSettings();
 wireControls();
-wireSettings(initial);
+wireSettings();
+showSettings(initial);
 connect(initial);
 render();
+// A new link opened in the same tab changes only the fragment, which reloads nothing.
+window.addEventListener('hashchange', () => {
+  if (location.hash) {
+    const settings = loadSettings();
+    showSettings(settings);
+    connect(settings);
+  }
+});

@@ -12,6 +12,7 @@ import java.nio.file.Path;
 import java.time.Duration;
 import java.util.Base64;
 import java.util.HashSet;
+import java.util.List;
 import java.util.Map;
 import java.util.Set;
 import java.util.regex.Matcher;
@@ -73,9 +74,10 @@ class WebAppBrowserTest {
                 wait.until(b -> text(b, "#arms li[data-name=arm1] .meta").equals("follows glove"));
                 assertTrue(recorded.containsAll(anglesSeen(browser, "#arms li[data-name=arm1] .angles", 2)));
                 wait.until(b -> text(b, "#focus-angles").matches("\\(\\d+,\\d+,\\d+\\)"));
-                wait.until(b -> b.findElement(By.id("controls")).isEnabled());
+                wait.until(b -> !controlsDisabled(b));
                 assertTrue(text(browser, "#control-state").startsWith("Controlling as phone-ctl"));
 
+                checkTheDrawing(browser);
                 moveSlidersAndCheckTheArm(browser, arm);
                 stopAndRecentre(browser, arm);
                 recordAndReplay(browser, arm);
@@ -89,6 +91,38 @@ class WebAppBrowserTest {
             }
             assertTrue(source.published() > 0);
         }
+    }
+
+    /**
+     * The drawing's geometry is the Mark II's (11 cm base, 40 cm lower arm, 20 cm upper arm) and
+     * the side view is repainted as commands flow.
+     */
+    private static void checkTheDrawing(WebDriver browser) throws InterruptedException {
+        JavascriptExecutor js = (JavascriptExecutor) browser;
+        assertEquals(List.of(0L, 51L, 20L, 51L), js.executeScript("const p = ArmView.armPose(90, 90, 90);"
+                + " return [p.elbow.reachCm, p.elbow.heightCm, p.wrist.reachCm, p.wrist.heightCm].map(Math.round)"));
+        assertEquals(List.of(60L, 11L), js.executeScript("const p = ArmView.armPose(90, 0, 180);"
+                + " return [p.wrist.reachCm, p.wrist.heightCm].map(Math.round)"));
+        Set<Object> frames = new HashSet<>();
+        for (int i = 0; i < 40 && frames.size() < 3; i++) {
+            frames.add(js.executeScript("return document.getElementById('side-view').toDataURL()"));
+            Thread.sleep(100);
+        }
+        assertTrue(frames.size() >= 3, "the side view changed as commands flowed: " + frames.size() + " pictures");
+    }
+
+    /** A wrong controller token: the page says so, stops retrying it, and stays a live viewer. */
+    private static void refusedControllerTokenLeavesThePageReadOnly(WebDriver browser, WebTestServers servers,
+            int port) {
+        browser.get("http://127.0.0.1:" + port + "/#name=phone2"
+                + "&observer=" + servers.glove.tokens().of(Role.OBSERVER) + "&controller=wrong-token");
+        WebDriverWait wait = new WebDriverWait(browser, WAIT);
+        wait.withMessage(() -> "banner: " + text(browser, "#banner") + "; state: " + text(browser, "#link-state"));
+        wait.until(b -> text(b, "#link-state").equals("live"));
+        wait.until(b -> text(b, "#banner").contains("controller: error:12 wrong token for role controller")
+                && text(b, "#banner").contains("not retrying"));
+        assertTrue(controlsDisabled(browser), "controls stay disabled");
+        anglesSeen(browser, "#sources li[data-name=glove] .angles", 2);
     }
 
     /** HOME puts the base slider at 0, END the shoulder at 180: keys as a phone's user would. */
@@ -115,6 +149,7 @@ class WebAppBrowserTest {
             wait.until(b -> text(b, "#link-state").equals("live"));
             wait.until(b -> !b.findElement(By.id("banner")).isDisplayed());
             anglesSeen(browser, "#sources li[data-name=glove] .angles", 2);
+            refusedControllerTokenLeavesThePageReadOnly(browser, servers, again.port());
         }
     }
 
@@ -170,6 +205,10 @@ class WebAppBrowserTest {
         Map<String, Object> full = chrome.executeCdpCommand("Page.captureScreenshot",
                 Map.of("format", "png", "captureBeyondViewport", true));
         Files.write(target.resolve("web-app-full-page.png"), Base64.getDecoder().decode((String) full.get("data")));
+    }
+
+    private static boolean controlsDisabled(WebDriver b) {
+        return Boolean.TRUE.equals(((JavascriptExecutor) b).executeScript("return document.getElementById('controls').disabled"));
     }
 
     /** Scrolls the button to the middle of the phone's screen and taps it. */
