@@ -20,6 +20,7 @@ import org.eclipse.jetty.server.ServerConnector;
 import org.eclipse.jetty.server.SslConnectionFactory;
 import org.eclipse.jetty.util.ssl.SslContextFactory;
 import org.eclipse.jetty.util.thread.QueuedThreadPool;
+import org.eclipse.jetty.util.thread.ScheduledExecutorScheduler;
 import org.eclipse.jetty.websocket.server.ServerUpgradeRequest;
 import org.eclipse.jetty.websocket.server.ServerUpgradeResponse;
 import org.eclipse.jetty.websocket.server.ServerWebSocketContainer;
@@ -55,7 +56,7 @@ public final class WebServer implements AutoCloseable {
         this.secure = tls != null;
         QueuedThreadPool threads = new QueuedThreadPool(16, 2);
         threads.setName("glovearm-web-http");
-        this.jetty = new Server(threads);
+        this.jetty = new Server(threads, new ScheduledExecutorScheduler("glovearm-web-scheduler", false), null);
         this.connector = secure ? new ServerConnector(jetty, 1, 1, https(tls)) : new ServerConnector(jetty, 1, 1);
         connector.setHost(config.bindAddress.getHostAddress());
         connector.setPort(config.port);

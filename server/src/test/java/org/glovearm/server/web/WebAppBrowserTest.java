@@ -226,6 +226,12 @@ class WebAppBrowserTest {
     }
 
     private static WebDriver chromium(Path profile) throws IOException {
+        for (Path exe : List.of(CHROMIUM, CHROMEDRIVER)) {
+            if (!Files.isExecutable(exe)) {
+                throw new AssertionError(exe + " is missing: the web app's browser test needs Debian's chromium and"
+                        + " chromium-driver (scripts/debian-packages.txt; run scripts/setup.sh)");
+            }
+        }
         Files.createDirectories(profile);
         ChromeDriverService service = new ChromeDriverService.Builder()
                 .usingDriverExecutable(new File(CHROMEDRIVER.toString()))
