@@ -3,12 +3,8 @@ package org.glovearm.server;
 import java.io.IOException;
 import java.util.ArrayList;
 import java.util.List;
-import java.util.concurrent.TimeUnit;
 import javax.net.ssl.SSLContext;
-import org.glovearm.protocol.net.ClientMessage;
-import org.glovearm.protocol.net.NetCodec;
 import org.glovearm.protocol.net.NetError;
-import org.glovearm.protocol.net.NetProtocolException;
 import org.glovearm.protocol.net.ServerMessage;
 
 /**
@@ -16,7 +12,7 @@ import org.glovearm.protocol.net.ServerMessage;
  * {@code org.glovearm.server.web}): each of their clients gets a {@link Channel} that speaks the
  * TCP protocol's lines to the same {@link Hub}, so roles, tokens, routing, strikes and the status
  * table are the TCP server's own. The transport only frames messages into lines and writes what
- * {@link Channel#take} hands it. Mirrors {@link Connection}'s line handling, without a socket.
+ * {@link Channel#take} hands it.
  */
 public final class TransportGate {
     /** What the transport does for its channel. */
@@ -60,68 +56,50 @@ public final class TransportGate {
         return config.tls == null ? null : config.tls.serverContext();
     }
 
-    /** One client of a foreign transport, from its first line to its end. Thread-safe. */
+    /**
+     * One client of a foreign transport, from its first line to its end: {@link ClientProtocol}
+     * (the TCP transports' own line handling and deadlines) over an {@link Outbox}. Thread-safe.
+     */
     public final class Channel implements Peer {
         private final Link link;
         private final Outbox outbox = new Outbox(config.replyQueueCapacity, 1);
-        private volatile Session session;
+        private final ClientProtocol protocol;
         private volatile boolean finishing;
-        private volatile long lastLineNanos = config.nanoClock.getAsLong();
 
         private Channel(Link link) {
             this.link = link;
+            this.protocol = new ClientProtocol(hub, outbox, this, config);
         }
 
-        /** One complete line from the client, without terminator. */
-        public void onLine(String line) {
-            if (finishing) {
-                return;
-            }
-            lastLineNanos = config.nanoClock.getAsLong();
-            Session s = session;
-            ClientMessage message;
-            try {
-                message = NetCodec.parseClient(line);
-            } catch (NetProtocolException e) {
-                onBadInput(e.error(), e.getMessage());
-                return;
-            }
-            if (s != null) {
-                hub.handle(s, message);
-            } else if (message instanceof ClientMessage.Hello) {
-                admit((ClientMessage.Hello) message);
-            } else {
-                kick(NetError.HANDSHAKE_REQUIRED, "first line must be 'hello v=" + NetCodec.VERSION
-                        + " role=R name=N token=T'");
-            }
+        /**
+         * One complete line from the client, without terminator. Synchronized with
+         * {@link #checkDeadline}: ClientProtocol expects one thread at a time, and here the
+         * transport's threads and its timer take turns.
+         */
+        public synchronized void onLine(String line) {
+            protocol.onLine(line);
         }
 
         /**
          * Input the transport refused before it became a line (a binary message, a message with
-         * a line break): answered like a bad line, so it counts as a strike once admitted.
+         * a line break): like a bad line, it ends the connection before the welcome and is
+         * answered and counted as a strike after it.
          */
-        public void onBadInput(NetError error, String detail) {
+        public synchronized void onBadInput(NetError error, String detail) {
             if (finishing) {
                 return;
             }
-            Session s = session;
+            Session s = protocol.session();
             if (s == null) {
-                kick(error, detail);
+                closeAfter(new ServerMessage.Error(error, detail).line() + "\n");
             } else {
                 hub.badLine(s, error, detail);
             }
         }
 
         /** Kicks a client that sent no complete line within the handshake or idle time; call it periodically. */
-        public void checkDeadline() {
-            if (finishing) {
-                return;
-            }
-            long limitMs = session == null ? config.handshakeTimeoutMs : config.idleTimeoutMs;
-            if (config.nanoClock.getAsLong() - lastLineNanos > TimeUnit.MILLISECONDS.toNanos(limitMs)) {
-                NetError e = session == null ? NetError.HANDSHAKE_REQUIRED : NetError.IDLE_TIMEOUT;
-                kick(e, "no complete line for " + limitMs + " ms");
-            }
+        public synchronized void checkDeadline() {
+            protocol.checkDeadline();
         }
 
         /**
@@ -132,7 +110,7 @@ public final class TransportGate {
             List<Outbox.Item> items = outbox.take();
             List<String> texts = new ArrayList<>(items.size());
             long now = config.nanoClock.getAsLong();
-            Session s = session;
+            Session s = protocol.session();
             for (Outbox.Item item : items) {
                 String text = item.text();
                 texts.add(text.endsWith("\n") ? text.substring(0, text.length() - 1) : text);
@@ -143,19 +121,16 @@ public final class TransportGate {
             return texts;
         }
 
-        /** The transport ended (closed by either side or broken): the client leaves the hub. */
+        /** The transport ended (closed by either side or broken): the client leaves the hub. Idempotent. */
         public void ended() {
-            Session s = session;
-            if (s != null) {
-                hub.leave(s);
-            }
+            protocol.ended();
             finishing = true;
             outbox.finish(null);
         }
 
         /** True once the hello was accepted. */
         public boolean admitted() {
-            return session != null;
+            return protocol.session() != null;
         }
 
         @Override
@@ -166,20 +141,13 @@ public final class TransportGate {
         }
 
         @Override
+        public boolean isClosing() {
+            return finishing;
+        }
+
+        @Override
         public String remoteAddress() {
             return link.remoteAddress();
-        }
-
-        private void admit(ClientMessage.Hello hello) {
-            try {
-                session = hub.admit(hello, outbox, this);
-            } catch (NetProtocolException e) {
-                kick(e.error(), e.getMessage());
-            }
-        }
-
-        private void kick(NetError error, String detail) {
-            closeAfter(new ServerMessage.Error(error, detail).line() + "\n");
         }
     }
 }

@@ -117,7 +117,8 @@ class WebSocketBridgeTest {
             assertTrue(phone.next().startsWith("begin recordings 1\nrecording name=take1 lines=2 duration_ms="));
             phone.send("replay take1 arm1");
             assertTrue(phone.next().startsWith("ok replay take1 arm1 lines=2 duration_ms="));
-            assertTrue(arm.awaitLine("cmd take1 (1,2,3)", 5_000));
+            // An arm keeps only the newest command per sender, so the replay's last step is what
+            // it is sure to get; the first may be replaced before it is written.
             assertTrue(arm.awaitLine("cmd take1 (4,5,6)", 5_000));
         }
     }
