@@ -116,6 +116,16 @@ public final class GloveServer implements AutoCloseable {
         return bridge;
     }
 
+    /** For {@link TransportGate}: transports other than TCP apply the same limits and clocks. */
+    ServerConfig config() {
+        return config;
+    }
+
+    /** For {@link TransportGate}: transports other than TCP route through the same hub. */
+    Hub hub() {
+        return hub;
+    }
+
     /**
      * Stops accepting, tells every client {@code error:19}, gives them the grace period to drain,
      * then cuts what is left and stops the timer, replay and MQTT threads.
