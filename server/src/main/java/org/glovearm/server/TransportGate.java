@@ -68,7 +68,7 @@ public final class TransportGate {
 
         private Channel(Link link) {
             this.link = link;
-            this.protocol = new ClientProtocol(hub, outbox, this, config);
+            this.protocol = new ClientProtocol(hub, outbox, this, () -> finishing, config);
         }
 
         /**
@@ -138,11 +138,6 @@ public final class TransportGate {
             finishing = true;
             outbox.finish(lastLine);
             link.ending();
-        }
-
-        @Override
-        public boolean isClosing() {
-            return finishing;
         }
 
         @Override
