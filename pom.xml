@@ -19,7 +19,6 @@
     <module>sim</module>
     <module>server</module>
     <module>client</module>
-    <module>packaging</module>
   </modules>
 
   <properties>
@@ -42,6 +41,9 @@
     <picocli.version>4.7.7</picocli.version>
     <!-- JMH: the only sound way to measure per-frame costs of microseconds on the JVM. -->
     <jmh.version>1.37</jmh.version>
+    <!-- Debian packages (client and server, each in its own src/deb): Debian orders
+         0.1.0~SNAPSHOT before 0.1.0, as a pre-release should be. -->
+    <deb.version>0.1.0~SNAPSHOT</deb.version>
   </properties>
 
   <dependencyManagement>
@@ -191,6 +193,45 @@
           <groupId>org.apache.maven.plugins</groupId>
           <artifactId>maven-enforcer-plugin</artifactId>
           <version>3.5.0</version>
+        </plugin>
+        <plugin>
+          <!-- jdeb builds .deb files in pure Java (no dpkg-buildpackage, no debian/ tree) from a
+               module's src/deb/control and the data its pom lists. Declared after the jar and
+               dependency plugins in a module, it runs after them in `package`, so the jar and
+               lib/ it packs are in place. -->
+          <groupId>org.vafer</groupId>
+          <artifactId>jdeb</artifactId>
+          <version>1.15</version>
+          <configuration>
+            <controlDir>${project.basedir}/src/deb/control</controlDir>
+            <deb>${project.build.directory}/${deb.name}_${deb.version}_all.deb</deb>
+            <snapshotExpand>false</snapshotExpand>
+          </configuration>
+          <executions>
+            <execution>
+              <id>deb</id>
+              <phase>package</phase>
+              <goals><goal>jdeb</goal></goals>
+            </execution>
+          </executions>
+        </plugin>
+        <plugin>
+          <!-- A module's *IT tests inspect what `package` made (its .deb), so they run after it. -->
+          <groupId>org.apache.maven.plugins</groupId>
+          <artifactId>maven-failsafe-plugin</artifactId>
+          <version>3.5.2</version>
+          <configuration>
+            <trimStackTrace>false</trimStackTrace>
+            <systemPropertyVariables>
+              <glovearm.deb>${project.build.directory}/${deb.name}_${deb.version}_all.deb</glovearm.deb>
+              <glovearm.deb.version>${deb.version}</glovearm.deb.version>
+            </systemPropertyVariables>
+          </configuration>
+          <executions>
+            <execution>
+              <goals><goal>integration-test</goal><goal>verify</goal></goals>
+            </execution>
+          </executions>
         </plugin>
       </plugins>
     </pluginManagement>

@@ -13,6 +13,7 @@
   <description>The Raspberry Pi client: capture, vision, fuzzy control, serial and server links.</description>
   <properties>
     <glovearm.main.class>org.glovearm.client.app.ClientMain</glovearm.main.class>
+    <deb.name>glovearm-client</deb.name>
   </properties>
   <dependencies>
     <dependency><groupId>org.glovearm</groupId><artifactId>common-protocol</artifactId></dependency>
@@ -59,6 +60,58 @@
       </plugin>
       <plugin><groupId>org.apache.maven.plugins</groupId><artifactId>maven-jar-plugin</artifactId></plugin>
       <plugin><groupId>org.apache.maven.plugins</groupId><artifactId>maven-dependency-plugin</artifactId></plugin>
+      <plugin>
+        <!-- The Debian package (src/deb, README "Install"); after the two plugins above. -->
+        <groupId>org.vafer</groupId>
+        <artifactId>jdeb</artifactId>
+        <configuration>
+          <dataSet>
+            <data>
+              <src>${project.build.directory}/${project.build.finalName}.jar</src>
+              <dst>/usr/share/glovearm-client/glovearm-client.jar</dst>
+              <type>file</type>
+              <mapper><type>perm</type><filemode>644</filemode></mapper>
+            </data>
+            <data>
+              <!-- Every runtime jar but OpenCV's, which comes from Debian's libopencv-java. -->
+              <src>${project.build.directory}/lib</src>
+              <type>directory</type>
+              <excludes>opencv-*.jar</excludes>
+              <mapper><type>perm</type><prefix>/usr/share/glovearm-client/lib</prefix><filemode>644</filemode></mapper>
+            </data>
+            <data>
+              <!-- The manifest asks for lib/opencv-4.6.0.jar: point it at Debian's jar, which
+                   matches the JNI library in /usr/lib/jni on every architecture. -->
+              <type>link</type>
+              <symlink>true</symlink>
+              <linkName>/usr/share/glovearm-client/lib/opencv-${opencv.version}.jar</linkName>
+              <linkTarget>/usr/share/java/opencv.jar</linkTarget>
+            </data>
+            <data>
+              <src>${project.basedir}/src/deb/glovearm-client</src>
+              <type>file</type>
+              <mapper><type>perm</type><prefix>/usr/bin</prefix><filemode>755</filemode></mapper>
+            </data>
+            <data>
+              <src>${project.basedir}/src/deb/glovearm-client.service</src>
+              <type>file</type>
+              <mapper><type>perm</type><prefix>/lib/systemd/system</prefix><filemode>644</filemode></mapper>
+            </data>
+            <data>
+              <src>${project.basedir}/src/deb/client.properties</src>
+              <type>file</type>
+              <conffile>true</conffile>
+              <mapper><type>perm</type><prefix>/etc/glovearm</prefix><filemode>644</filemode></mapper>
+            </data>
+            <data>
+              <src>${project.basedir}/../README.md</src>
+              <type>file</type>
+              <mapper><type>perm</type><prefix>/usr/share/doc/glovearm-client</prefix><filemode>644</filemode></mapper>
+            </data>
+          </dataSet>
+        </configuration>
+      </plugin>
+      <plugin><groupId>org.apache.maven.plugins</groupId><artifactId>maven-failsafe-plugin</artifactId></plugin>
     </plugins>
   </build>
 </project>

@@ -4,7 +4,7 @@
 # and into the server on loopback, writes its trace (with per-frame latencies) and prints p50/p99
 # and its resident memory, sampled every second from /proc.
 # Needs `mvn -B -q -DskipTests package` first. Environment: FRAMES (default 1800 = 60 s),
-# JAVA_OPTS (default -Xmx64m; the systemd unit's lean set is in packaging/client/glovearm-client.service).
+# JAVA_OPTS (default -Xmx64m; the systemd unit's lean set is in client/src/deb/glovearm-client.service).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"

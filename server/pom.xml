@@ -13,6 +13,7 @@
   <description>The PC server: many clients, roles, routing, recording, the web app.</description>
   <properties>
     <glovearm.main.class>org.glovearm.server.ServerMain</glovearm.main.class>
+    <deb.name>glovearm-server</deb.name>
   </properties>
   <dependencies>
     <dependency><groupId>org.glovearm</groupId><artifactId>common-protocol</artifactId></dependency>
@@ -53,6 +54,49 @@
       </plugin>
       <plugin><groupId>org.apache.maven.plugins</groupId><artifactId>maven-jar-plugin</artifactId></plugin>
       <plugin><groupId>org.apache.maven.plugins</groupId><artifactId>maven-dependency-plugin</artifactId></plugin>
+      <plugin>
+        <!-- The Debian package (src/deb, README "Install"); after the two plugins above. -->
+        <groupId>org.vafer</groupId>
+        <artifactId>jdeb</artifactId>
+        <configuration>
+          <dataSet>
+            <data>
+              <src>${project.build.directory}/${project.build.finalName}.jar</src>
+              <dst>/usr/share/glovearm-server/glovearm-server.jar</dst>
+              <type>file</type>
+              <mapper><type>perm</type><filemode>644</filemode></mapper>
+            </data>
+            <data>
+              <src>${project.build.directory}/lib</src>
+              <type>directory</type>
+              <mapper><type>perm</type><prefix>/usr/share/glovearm-server/lib</prefix><filemode>644</filemode></mapper>
+            </data>
+            <data>
+              <src>${project.basedir}/src/deb/glovearm-server</src>
+              <type>file</type>
+              <mapper><type>perm</type><prefix>/usr/bin</prefix><filemode>755</filemode></mapper>
+            </data>
+            <data>
+              <src>${project.basedir}/src/deb/glovearm-server.service</src>
+              <type>file</type>
+              <mapper><type>perm</type><prefix>/lib/systemd/system</prefix><filemode>644</filemode></mapper>
+            </data>
+            <data>
+              <src>${project.basedir}/src/deb/glovearm-server.default</src>
+              <dst>/etc/default/glovearm-server</dst>
+              <type>file</type>
+              <conffile>true</conffile>
+              <mapper><type>perm</type><filemode>644</filemode></mapper>
+            </data>
+            <data>
+              <src>${project.basedir}/../README.md</src>
+              <type>file</type>
+              <mapper><type>perm</type><prefix>/usr/share/doc/glovearm-server</prefix><filemode>644</filemode></mapper>
+            </data>
+          </dataSet>
+        </configuration>
+      </plugin>
+      <plugin><groupId>org.apache.maven.plugins</groupId><artifactId>maven-failsafe-plugin</artifactId></plugin>
     </plugins>
   </build>
 </project>

@@ -1,0 +1,41 @@
+package org.glovearm.server.deb;
+
+import static org.glovearm.server.deb.DebianPackage.VERSION;
+import static org.glovearm.server.deb.DebianPackage.java;
+import static org.glovearm.server.deb.DebianPackage.run;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/** The server's Debian package, as `package` built it: metadata, files, scripts, unit, and it runs. */
+class ServerPackageIT {
+    @TempDir
+    Path tmp;
+
+    @Test
+    void theServerPackageAndUnitAreComplete() throws Exception {
+        DebianPackage deb = new DebianPackage();
+        String info = deb.info();
+        assertTrue(info.contains("Package: glovearm-server"), info);
+        assertTrue(info.contains("Version: " + VERSION), info);
+        String contents = deb.contents();
+        assertTrue(contents.contains("./usr/share/glovearm-server/glovearm-server.jar"), contents);
+        assertTrue(contents.contains("./usr/share/glovearm-server/lib/picocli-"), contents);
+        assertTrue(contents.matches("(?s).*-rwxr-xr-x [^\n]* \\./usr/bin/glovearm-server\n.*"), contents);
+        assertTrue(contents.contains("./usr/share/doc/glovearm-server/README.md"), contents);
+        Path control = deb.control(tmp.resolve("control"));
+        assertEquals("/etc/default/glovearm-server", Files.readString(control.resolve("conffiles")).trim());
+
+        Path root = deb.unpack(tmp.resolve("root"));
+        String unit = Files.readString(root.resolve("lib/systemd/system/glovearm-server.service"));
+        assertTrue(unit.contains("\nUser=glovearm-server\n") && unit.contains("StateDirectory=glovearm-server"), unit);
+        DebianPackage.verifyUnit(root, "glovearm-server.service");
+        String help = run(java(), "-jar", root.resolve("usr/share/glovearm-server/glovearm-server.jar").toString(),
+                "--help");
+        assertTrue(help.contains("--data-dir"), help);
+    }
+}
