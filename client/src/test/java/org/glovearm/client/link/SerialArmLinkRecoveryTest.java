@@ -2,7 +2,6 @@ package org.glovearm.client.link;
 
 import static org.glovearm.client.link.SerialArmLinkTest.await;
 import static org.junit.jupiter.api.Assertions.assertEquals;
-import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -21,8 +20,9 @@ class SerialArmLinkRecoveryTest {
             ArmCommand pose = new ArmCommand(12, 34, 56);
             link.submit(pose);
             await("ack", () -> link.stats().acknowledged() == 1);
+            // No check that the pose is gone after the reset: the link thread may read the banner
+            // and resend before this thread looks (SimulatedArmProtocolTest covers the reset itself).
             device.resetBoard();
-            assertNull(device.arm().pose(), "the reset board sends no pulses");
             await("resent after the banner", () -> pose.equals(device.arm().pose()));
             assertEquals(1, link.boardResets());
             assertEquals(2, link.stats().sent());
