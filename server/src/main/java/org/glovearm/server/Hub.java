@@ -153,7 +153,7 @@ final class Hub {
 
     /** Routes a command to one arm as if from {@code from}; false when no such arm is connected. */
     boolean deliverToArm(String arm, String from, ArmCommand command) {
-        Session target = byName.get(arm);
+        Session target = named(arm);
         if (target == null || target.role != Role.ARM) {
             return false;
         }
@@ -173,7 +173,11 @@ final class Hub {
     /** Tells every client the server is going away and closes them after their last line. */
     void shutdown() {
         String last = new ServerMessage.Error(NetError.SHUTTING_DOWN, "server shutting down").line() + "\n";
-        for (Session s : byName.values()) {
+        List<Session> everyone;
+        synchronized (byName) { // includes a client welcomed a moment ago (see admit)
+            everyone = new ArrayList<>(byName.values());
+        }
+        for (Session s : everyone) {
             s.peer.closeAfter(last);
         }
         for (String source : new ArrayList<>(recorders.keySet())) {
@@ -190,6 +194,17 @@ final class Hub {
         }
         throw new NetProtocolException(NetError.AUTH_FAILED,
                 (token == null ? "no token" : "wrong token") + " for role " + wanted.wireName());
+    }
+
+    /**
+     * Looks a client up under the admission lock. admit() queues the welcome before it indexes the
+     * session (so the welcome is the first line a client reads); a plain read could then miss a
+     * client that has already read its welcome and made another client act on it.
+     */
+    private Session named(String name) {
+        synchronized (byName) {
+            return byName.get(name);
+        }
     }
 
     private void index(Session s) {
@@ -225,7 +240,12 @@ final class Hub {
         long now = nanoClock.getAsLong();
         byte[] line = deliverLine(s.name, command);
         latestBySource.put(s.name, line);
-        Set<Session> arms = followers.get(s.name);
+        Set<Session> arms;
+        synchronized (byName) {
+            // Taking the admission lock orders this read after every admit() that has released
+            // it: an arm or observer that has read its welcome is indexed and gets this line.
+            arms = followers.get(s.name);
+        }
         if (arms != null) {
             for (Session arm : arms) {
                 arm.outbox.offerStream(s.name, line, now);
@@ -329,7 +349,7 @@ final class Hub {
             refuse(s, NetError.NOT_PERMITTED, "only a controller replays");
             return;
         }
-        Session arm = byName.get(m.arm());
+        Session arm = named(m.arm());
         if (arm == null || arm.role != Role.ARM) {
             refuse(s, NetError.UNKNOWN_TARGET, "no arm named " + m.arm() + " is connected");
             return;

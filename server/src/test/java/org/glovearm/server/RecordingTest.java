@@ -49,7 +49,10 @@ class RecordingTest {
             assertEquals(6, Files.readAllLines(file).size(), "nothing recorded after stop");
 
             long durationMs = Long.parseLong(whileRecording.get(5).split(" ")[0]);
-            assertTrue(durationMs >= 4 * 60, "offsets follow the sending: " + whileRecording);
+            // Offsets are arrival times at the server: the sends are at least 60 ms apart, but the
+            // first line may reach the server a little late on a loaded machine, which shortens
+            // the span; 30 ms of slack for that, far less than one 60 ms step.
+            assertTrue(durationMs >= 4 * 60 - 30, "offsets follow the sending: " + whileRecording);
             ctl.send("recordings");
             assertEquals("begin recordings 1", ctl.read());
             assertEquals("recording name=wave lines=5 duration_ms=" + durationMs, ctl.read());
