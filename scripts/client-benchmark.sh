@@ -13,13 +13,8 @@ java_opts=${JAVA_OPTS:--Xmx64m}
 out=build/client-bench
 mkdir -p "$out"
 run=$(mktemp -d /tmp/glovearm-bench.XXXXXX)
-pids=()
-cleanup() {
-  for pid in "${pids[@]}"; do kill "$pid" 2>/dev/null || true; done
-  wait 2>/dev/null || true
-  rm -rf "$run"
-}
-trap cleanup EXIT INT TERM
+# shellcheck source=scripts/stack.sh
+. scripts/stack.sh
 
 video="$out/circle_640x480_ambient.avi"
 if [ ! -f "$video" ] || [ "$(cat "$out/frames" 2>/dev/null)" != "$frames" ]; then
@@ -28,22 +23,10 @@ if [ ! -f "$video" ] || [ "$(cat "$out/frames" 2>/dev/null)" != "$frames" ]; the
   echo "$frames" >"$out/frames"
 fi
 
-socat "pty,raw,echo=0,link=$run/arm" "pty,raw,echo=0,link=$run/client" 2>"$run/socat.log" &
-pids+=($!)
-for _ in $(seq 100); do [ -e "$run/arm" ] && [ -e "$run/client" ] && break; sleep 0.05; done
-java -jar sim/target/sim-0.1.0-SNAPSHOT.jar --port "$run/arm" --quiet >"$run/arm.log" 2>&1 &
-pids+=($!)
-java -jar server/target/server-0.1.0-SNAPSHOT.jar --bind 127.0.0.1 --port 0 --data-dir "$run/server" \
-  >"$run/server.log" 2>&1 &
-pids+=($!)
-port=""
-for _ in $(seq 200); do
-  port=$(sed -n 's/^glovearm server on port \([0-9]*\),.*/\1/p' "$run/server.log")
-  [ -n "$port" ] && break
-  sleep 0.05
-done
-[ -n "$port" ] || { echo "benchmark: the server did not start" >&2; cat "$run/server.log" >&2; exit 1; }
-token=$(sed -n 's/^source=//p' "$run/server/tokens.properties")
+start_java_arm
+start_server
+port=$server_port
+token=$source_token
 
 # shellcheck disable=SC2086 # JAVA_OPTS is a list of options
 java $java_opts -Djava.library.path=/usr/lib/jni -jar client/target/client-0.1.0-SNAPSHOT.jar \

@@ -15,50 +15,29 @@ frame=${DEMO_FRAME:-30}
 out=build/demo
 mkdir -p "$out"
 run=$(mktemp -d /tmp/glovearm-demo.XXXXXX)
-pids=()
-cleanup() {
-  for pid in "${pids[@]}"; do kill "$pid" 2>/dev/null || true; done
-  wait 2>/dev/null || true
-  rm -rf "$run"
-}
-trap cleanup EXIT INT TERM
+# shellcheck source=scripts/stack.sh
+. scripts/stack.sh
 
 arm_kind=${DEMO_ARM:-firmware}
-if [ "$arm_kind" = firmware ]; then
-  # 1-2. The firmware ELF in the emulator; the harness makes the pty and links it at $run/client.
-  build/sim/glovearm_sim --link "$run/client" --ignore-stdin firmware/build/glovearm-simavr.elf \
-    >"$run/arm.log" 2>&1 &
-  arm_pid=$!
-else
-  # 1. A pty pair: the client opens one end as if it were the board's USB serial port.
-  socat "pty,raw,echo=0,link=$run/arm" "pty,raw,echo=0,link=$run/client" 2>"$run/socat.log" &
-  pids+=($!)
-  for _ in $(seq 100); do [ -e "$run/arm" ] && [ -e "$run/client" ] && break; sleep 0.05; done
-  [ -e "$run/client" ] || { echo "demo: socat made no pty pair" >&2; cat "$run/socat.log" >&2; exit 1; }
-  # 2. The simulated arm on the other end, answering ok / error:N like the firmware.
-  java -jar sim/target/sim-0.1.0-SNAPSHOT.jar --port "$run/arm" --quiet >"$run/arm.log" 2>&1 &
-  arm_pid=$!
-fi
-pids+=($arm_pid)
-for _ in $(seq 100); do [ -e "$run/client" ] && break; sleep 0.05; done
-[ -e "$run/client" ] || { echo "demo: no serial device for the arm" >&2; cat "$run/arm.log" >&2; exit 1; }
-sleep 0.3
-
-# 3. The server on loopback, any free port; it generates its role tokens on first start.
-java -jar server/target/server-0.1.0-SNAPSHOT.jar --bind 127.0.0.1 --port 0 --data-dir "$run/server" \
-  >"$run/server.log" 2>&1 &
-pids+=($!)
-port=""
-for _ in $(seq 200); do
-  port=$(sed -n 's/^glovearm server on port \([0-9]*\),.*/\1/p' "$run/server.log")
-  [ -n "$port" ] && break
+case "$arm_kind" in
+  firmware) start_firmware_arm ;; # the ATmega328p firmware in simavr; pulse widths measured
+  java) start_java_arm ;;         # the pure-Java twin on a socat pty
+  *) echo "demo: DEMO_ARM is firmware or java, not $arm_kind" >&2; exit 2 ;;
+esac
+start_server --web-port 0
+port=$server_port
+token=$source_token
+web_port=""
+for _ in $(seq 40); do # printed just after the server's own line
+  web_port=$(sed -n 's/^glovearm web app on port \([0-9]*\).*/\1/p' "$run/server.log")
+  [ -n "$web_port" ] && break
   sleep 0.05
 done
-[ -n "$port" ] || { echo "demo: the server did not start" >&2; cat "$run/server.log" >&2; exit 1; }
-token=$(sed -n 's/^source=//p' "$run/server/tokens.properties")
+observer=$(sed -n 's/^observer=//p' "$run/server/tokens.properties")
 echo "demo: server on 127.0.0.1:$port, $arm_kind arm on $run/client"
+[ -z "$web_port" ] || echo "demo: phone view at http://127.0.0.1:$web_port/#observer=$observer (while the demo runs)"
 
-# 4. The client replays the video at its own frame rate into the arm and the server.
+# The client replays the video at its own frame rate into the arm and the server.
 java -Djava.library.path=/usr/lib/jni -jar client/target/client-0.1.0-SNAPSHOT.jar \
   --video "$video" --serial "$run/client" --server "127.0.0.1:$port" --name glove --token "$token" \
   --trace "$out/trace.csv" --figures "$out" --figure-frame "$frame"
