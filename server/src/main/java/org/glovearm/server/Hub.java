@@ -35,6 +35,8 @@ final class Hub {
     }
 
     private static final Logger LOG = LoggerFactory.getLogger(Hub.class);
+    private static final String HALT_LINE = new ServerMessage.Halt(true).line() + "\n";
+    private static final String RESUME_LINE = new ServerMessage.Halt(false).line() + "\n";
 
     private final ServerConfig config;
     private final Tokens tokens;
@@ -45,8 +47,17 @@ final class Hub {
     private final Map<String, Set<Session>> followers = new ConcurrentHashMap<>();
     private final Set<Session> observers = ConcurrentHashMap.newKeySet();
     /** Each connected source's last routed line, so that an arm or observer joining late is current at once. */
-    private final Map<String, byte[]> latestBySource = new ConcurrentHashMap<>();
+    private final Map<String, Latest> latestBySource = new ConcurrentHashMap<>();
+
+    /** A source's last command and its encoded {@code cmd} line. */
+    private record Latest(ArmCommand command, byte[] line) {
+    }
     private final Map<String, RecordingStore.Recorder> recorders = new ConcurrentHashMap<>();
+    /**
+     * Arms a controller stopped, by name, connected or not: a stopped arm that reconnects (a
+     * network blip, a restarted Pi) stays stopped instead of following its source again.
+     */
+    private final Set<String> stoppedArms = ConcurrentHashMap.newKeySet();
     private final List<StreamTap> taps = new CopyOnWriteArrayList<>();
 
     Hub(ServerConfig config, Tokens tokens, RecordingStore recordings) {
@@ -86,6 +97,9 @@ final class Hub {
             }
             outbox.streamDepth(granted == Role.OBSERVER ? config.observerStreamDepth : 1);
             session.reply(new ServerMessage.Welcome(NetCodec.VERSION, session.name, granted, config.idleTimeoutMs));
+            if (granted == Role.ARM && stoppedArms.contains(session.name)) {
+                session.outbox.hold(HALT_LINE);
+            }
             replaced = byName.put(session.name, session);
             if (replaced != null) {
                 unindex(replaced);
@@ -118,6 +132,10 @@ final class Hub {
             recordStart(s, (ClientMessage.RecordStart) message);
         } else if (message instanceof ClientMessage.RecordStop) {
             recordStop(s, ((ClientMessage.RecordStop) message).source());
+        } else if (message instanceof ClientMessage.Stop) {
+            stop(s, ((ClientMessage.Stop) message).arm());
+        } else if (message instanceof ClientMessage.Resume) {
+            resume(s, ((ClientMessage.Resume) message).arm());
         } else if (message instanceof ClientMessage.Replay) {
             replay(s, (ClientMessage.Replay) message);
         } else if (message instanceof ClientMessage.Recordings) {
@@ -151,14 +169,14 @@ final class Hub {
         }
     }
 
-    /** Routes a command to one arm as if from {@code from}; false when no such arm is connected. */
+    /**
+     * Routes a command to one arm as if from {@code from} (a controller, a recording, the MQTT
+     * bridge); false when no such arm is connected or it is stopped.
+     */
     boolean deliverToArm(String arm, String from, ArmCommand command) {
         Session target = named(arm);
-        if (target == null || target.role != Role.ARM) {
-            return false;
-        }
-        target.outbox.offerStream(from, deliverLine(from, command), nanoClock.getAsLong());
-        return true;
+        return target != null && target.role == Role.ARM && offerToArm(target, from, command, deliverLine(from, command),
+                nanoClock.getAsLong());
     }
 
     List<ClientStatus> status() {
@@ -211,13 +229,22 @@ final class Hub {
         long now = nanoClock.getAsLong();
         if (s.role == Role.OBSERVER) {
             observers.add(s);
-            latestBySource.forEach((source, line) -> s.outbox.offerStream(source, line, now));
+            latestBySource.forEach((source, latest) -> s.outbox.offerStream(source, latest.line, now));
+            for (String arm : stoppedArms) {
+                s.outbox.offerStream(Session.stateKey(arm), armStateLine(arm, true), now);
+            }
         } else if (s.role == Role.ARM && s.follow() != null) {
             followers.computeIfAbsent(s.follow(), k -> ConcurrentHashMap.newKeySet()).add(s);
-            byte[] line = latestBySource.get(s.follow());
-            if (line != null) {
-                s.outbox.offerStream(s.follow(), line, now);
-            }
+            catchUp(s, now);
+        }
+    }
+
+    /** Gives an arm that starts following (joins, switches, resumes) its source's latest command. */
+    private void catchUp(Session arm, long now) {
+        String source = arm.follow();
+        Latest latest = source == null ? null : latestBySource.get(source);
+        if (latest != null) {
+            offerToArm(arm, source, latest.command, latest.line, now);
         }
     }
 
@@ -239,20 +266,20 @@ final class Hub {
         }
         long now = nanoClock.getAsLong();
         byte[] line = deliverLine(s.name, command);
-        latestBySource.put(s.name, line);
+        latestBySource.put(s.name, new Latest(command, line));
         Set<Session> arms;
         synchronized (byName) {
             // Taking the admission lock orders this read after every admit() that has released
             // it: an arm or observer that has read its welcome is indexed and gets this line.
             arms = followers.get(s.name);
         }
-        if (arms != null) {
-            for (Session arm : arms) {
-                arm.outbox.offerStream(s.name, line, now);
-            }
-        }
         for (Session o : observers) {
             o.outbox.offerStream(s.name, line, now);
+        }
+        if (arms != null) {
+            for (Session arm : arms) {
+                offerToArm(arm, s.name, command, line, now);
+            }
         }
         record(s.name, now, command);
         for (StreamTap tap : taps) {
@@ -288,12 +315,101 @@ final class Hub {
         }
     }
 
+    /**
+     * Queues a routed line for an arm and, when it was taken (the arm is not stopped), tells the
+     * observers what the arm was sent. The observer line is only built when someone watches.
+     */
+    private boolean offerToArm(Session arm, String from, ArmCommand command, byte[] line, long now) {
+        if (!arm.outbox.offerStream(from, line, now)) {
+            return false;
+        }
+        if (!observers.isEmpty()) {
+            byte[] seen = (new ServerMessage.ArmCommandSent(arm.name, from, command).line() + "\n")
+                    .getBytes(StandardCharsets.US_ASCII);
+            for (Session o : observers) {
+                o.outbox.offerStream(arm.commandKey, seen, now);
+            }
+        }
+        return true;
+    }
+
     private void send(Session s, ClientMessage.Send m) {
         if (s.role != Role.CONTROLLER) {
             refuse(s, NetError.NOT_PERMITTED, "only a controller commands an arm directly");
-        } else if (!deliverToArm(m.arm(), s.name, m.command())) {
-            refuse(s, NetError.UNKNOWN_TARGET, "no arm named " + m.arm() + " is connected");
+            return;
         }
+        Session target = named(m.arm());
+        if (target == null || target.role != Role.ARM) {
+            refuse(s, NetError.UNKNOWN_TARGET, "no arm named " + m.arm() + " is connected");
+        } else if (!offerToArm(target, s.name, m.command(), deliverLine(s.name, m.command()), nanoClock.getAsLong())) {
+            refuse(s, target.outbox.held() ? NetError.ARM_STOPPED : NetError.UNKNOWN_TARGET,
+                    m.arm() + (target.outbox.held() ? " is stopped; send 'resume " + m.arm() + "'" : " is leaving"));
+        }
+    }
+
+    /**
+     * Stops an arm: from now on nothing is routed to it (its outbox holds the stream, dropping
+     * what was queued), a replay to it is cancelled, and the arm is told {@code stop}. Done
+     * under the admission lock so an arm reconnecting at the same moment is stopped too.
+     */
+    private void stop(Session s, String arm) {
+        if (s.role != Role.CONTROLLER) {
+            refuse(s, NetError.NOT_PERMITTED, "only a controller stops an arm");
+            return;
+        }
+        synchronized (byName) {
+            Session target = byName.get(arm);
+            if (target == null || target.role != Role.ARM) {
+                refuse(s, NetError.UNKNOWN_TARGET, "no arm named " + arm + " is connected");
+                return;
+            }
+            stoppedArms.add(arm);
+            if (!target.outbox.hold(HALT_LINE)) {
+                target.kick(NetError.TOO_SLOW, "reply queue full");
+            }
+        }
+        // After the hold: a replay step racing with this cancel is refused by the held outbox.
+        replayer.cancel(arm);
+        tellState(arm, true);
+        s.reply(new ServerMessage.Ok("stop", arm));
+        LOG.info("{} stopped {}", s.name, arm);
+    }
+
+    /** Lets a stopped arm follow its source again, giving it the source's latest command at once. */
+    private void resume(Session s, String arm) {
+        if (s.role != Role.CONTROLLER) {
+            refuse(s, NetError.NOT_PERMITTED, "only a controller resumes an arm");
+            return;
+        }
+        synchronized (byName) {
+            Session target = byName.get(arm);
+            boolean connected = target != null && target.role == Role.ARM;
+            if (!stoppedArms.remove(arm) && !connected) {
+                refuse(s, NetError.UNKNOWN_TARGET, "no arm named " + arm + " is connected");
+                return;
+            }
+            tellState(arm, false); // before the catch-up line, so an observer reads them in that order
+            if (connected) {
+                if (!target.outbox.release(RESUME_LINE)) {
+                    target.kick(NetError.TOO_SLOW, "reply queue full");
+                }
+                catchUp(target, nanoClock.getAsLong());
+            }
+        }
+        s.reply(new ServerMessage.Ok("resume", arm));
+        LOG.info("{} resumed {}", s.name, arm);
+    }
+
+    private void tellState(String arm, boolean stopped) {
+        byte[] line = armStateLine(arm, stopped);
+        long now = nanoClock.getAsLong();
+        for (Session o : observers) {
+            o.outbox.offerStream(Session.stateKey(arm), line, now);
+        }
+    }
+
+    private static byte[] armStateLine(String arm, boolean stopped) {
+        return (new ServerMessage.ArmState(arm, stopped).line() + "\n").getBytes(StandardCharsets.US_ASCII);
     }
 
     private void recordStart(Session s, ClientMessage.RecordStart m) {
@@ -352,6 +468,10 @@ final class Hub {
         Session arm = named(m.arm());
         if (arm == null || arm.role != Role.ARM) {
             refuse(s, NetError.UNKNOWN_TARGET, "no arm named " + m.arm() + " is connected");
+            return;
+        }
+        if (arm.outbox.held()) {
+            refuse(s, NetError.ARM_STOPPED, m.arm() + " is stopped; send 'resume " + m.arm() + "' first");
             return;
         }
         RecordingStore.Recording rec;

@@ -35,6 +35,7 @@ final class Outbox {
     private final ArrayDeque<Item> replies = new ArrayDeque<>();
     private long drops;
     private boolean finishing;
+    private boolean held;
     private boolean signalled;
     private final Runnable onReady;
 
@@ -57,10 +58,13 @@ final class Outbox {
         this.streamDepth = depth;
     }
 
-    /** Queues a sender's newest stream line; on a full slot drops (and counts) the oldest unsent one. */
-    synchronized void offerStream(String sender, byte[] line, long queuedNanos) {
-        if (finishing) {
-            return;
+    /**
+     * Queues a sender's newest stream line; on a full slot drops (and counts) the oldest unsent one.
+     * Returns false, queuing nothing, while the stream is held or the box is finishing.
+     */
+    synchronized boolean offerStream(String sender, byte[] line, long queuedNanos) {
+        if (finishing || held) {
+            return false;
         }
         ArrayDeque<Item> slot = streamBySender.computeIfAbsent(sender, k -> new ArrayDeque<>(Math.min(streamDepth, 4)));
         if (slot.size() == streamDepth) {
@@ -71,6 +75,29 @@ final class Outbox {
         }
         slot.addLast(new Item(line, queuedNanos, true));
         signal();
+        return true;
+    }
+
+    /**
+     * Holds the stream (a stopped arm): drops every unsent stream line, uncounted, and queues
+     * {@code text} as a reply, in one step, so no stream line can be written after it until
+     * {@link #release}. False when the reply queue is full (the client does not read).
+     */
+    synchronized boolean hold(String text) {
+        held = true;
+        streamBySender.clear();
+        streamCount = 0;
+        return offerReply(text);
+    }
+
+    /** Lets stream lines in again after {@link #hold}, queuing {@code text} as a reply first. */
+    synchronized boolean release(String text) {
+        held = false;
+        return offerReply(text);
+    }
+
+    synchronized boolean held() {
+        return held;
     }
 
     /** Queues a reply; false when the reply queue is full (the client does not read). */

@@ -89,6 +89,16 @@ final class Replayer {
         run.schedule(0);
     }
 
+    /** Cancels the replay to {@code arm}, if one runs; no step of it is delivered afterwards. */
+    boolean cancel(String arm) {
+        Run run = running.remove(arm);
+        if (run == null) {
+            return false;
+        }
+        run.cancel();
+        return true;
+    }
+
     boolean isReplaying(String arm) {
         return running.containsKey(arm);
     }

@@ -18,6 +18,8 @@ final class Session {
     final Outbox outbox;
     final Peer peer;
     final StrikeBucket strikes;
+    /** This arm's slot in an observer's outbox for {@code arm NAME FROM (x,y,z)}; a space never occurs in a name. */
+    final String commandKey;
     private volatile String follow;
     private final LongAdder in = new LongAdder();
     private final LongAdder out = new LongAdder();
@@ -30,6 +32,12 @@ final class Session {
         this.outbox = outbox;
         this.peer = peer;
         this.strikes = strikes;
+        this.commandKey = "arm " + name;
+    }
+
+    /** An arm's slot in an observer's outbox for its {@code arm NAME stopped|running} line. */
+    static String stateKey(String arm) {
+        return "state " + arm;
     }
 
     String follow() {
@@ -69,6 +77,7 @@ final class Session {
     ClientStatus status() {
         String f = follow;
         return new ClientStatus(name, role, f == null ? "-" : f, in.sum(), out.sum(), outbox.drops(),
-                latencyUs.getValueAtPercentile(50), latencyUs.getValueAtPercentile(99), latencyUs.getMaxValue());
+                latencyUs.getValueAtPercentile(50), latencyUs.getValueAtPercentile(99), latencyUs.getMaxValue(),
+                outbox.held());
     }
 }

@@ -96,4 +96,23 @@ class OutboxTest {
         assertEquals(List.of("late"), texts(box.take()));
         producer.join();
     }
+
+    @Test
+    void aHeldStreamDropsWhatWaitsAndRefusesNewLinesUntilReleased() throws Exception {
+        Outbox box = new Outbox(4, 2);
+        box.offerStream("a", bytes("a1"), 0);
+        assertTrue(box.hold("stop\n"));
+        assertFalse(box.offerStream("a", bytes("a2"), 0), "nothing is queued while held");
+        assertTrue(box.held());
+        assertEquals(List.of("stop\n"), texts(box.take()), "the queued line never follows the stop");
+        assertTrue(box.release("resume\n"));
+        assertTrue(box.offerStream("a", bytes("a3"), 0));
+        assertEquals(List.of("resume\n", "a3"), texts(box.take()));
+        assertEquals(0, box.drops(), "held lines are not slow-reader drops");
+        for (int i = 0; i < 4; i++) {
+            box.offerReply("r" + i);
+        }
+        assertFalse(box.hold("stop\n"), "a full reply queue is reported");
+        assertTrue(box.held(), "yet the stream is held");
+    }
 }

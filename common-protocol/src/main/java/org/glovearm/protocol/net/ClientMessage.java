@@ -75,6 +75,25 @@ public sealed interface ClientMessage {
         }
     }
 
+    /**
+     * A controller halts one arm: {@code stop ARM}. The server cancels any replay to it and routes
+     * nothing to it until {@link Resume}; the arm client freezes its servos.
+     */
+    record Stop(String arm) implements ClientMessage {
+        @Override
+        public String line() {
+            return "stop " + arm;
+        }
+    }
+
+    /** A controller lets a stopped arm follow its source again: {@code resume ARM}. */
+    record Resume(String arm) implements ClientMessage {
+        @Override
+        public String line() {
+            return "resume " + arm;
+        }
+    }
+
     /** A keep-alive; answered {@code pong}. */
     record Ping() implements ClientMessage {
         @Override

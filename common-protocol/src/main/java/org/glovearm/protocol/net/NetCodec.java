@@ -71,6 +71,12 @@ public final class NetCodec {
                 return new ClientMessage.Send(name(f[1]), command(f[2]));
             case "record":
                 return record(f);
+            case "stop":
+                arity(f, 2, 2);
+                return new ClientMessage.Stop(name(f[1]));
+            case "resume":
+                arity(f, 2, 2);
+                return new ClientMessage.Resume(name(f[1]));
             case "replay":
                 arity(f, 3, 3);
                 return new ClientMessage.Replay(name(f[1]), name(f[2]));
@@ -99,6 +105,14 @@ public final class NetCodec {
             case "pong":
                 arity(f, 1, 1);
                 return new ServerMessage.Pong();
+            case "stop":
+                arity(f, 1, 1);
+                return new ServerMessage.Halt(true);
+            case "resume":
+                arity(f, 1, 1);
+                return new ServerMessage.Halt(false);
+            case "arm":
+                return armLine(f);
             case "ok":
                 if (f.length < 2) {
                     throw new NetProtocolException(NetError.BAD_SYNTAX, "ok without verb");
@@ -152,6 +166,18 @@ public final class NetCodec {
         throw new NetProtocolException(NetError.BAD_SYNTAX, "expected 'record start SOURCE [NAME]' or 'record stop SOURCE'");
     }
 
+    private static ServerMessage armLine(String[] f) throws NetProtocolException {
+        if (f.length == 4) {
+            return new ServerMessage.ArmCommandSent(name(f[1]), name(f[2]), command(f[3]));
+        }
+        arity(f, 3, 3);
+        if (!f[2].equals("stopped") && !f[2].equals("running")) {
+            throw new NetProtocolException(NetError.BAD_SYNTAX, "expected 'arm ARM stopped|running', found '"
+                    + printable(f[2]) + "'");
+        }
+        return new ServerMessage.ArmState(name(f[1]), f[2].equals("stopped"));
+    }
+
     private static ServerMessage error(String line) throws NetProtocolException {
         int space = line.indexOf(' ');
         String number = space < 0 ? line.substring(6) : line.substring(6, space);
@@ -159,9 +185,13 @@ public final class NetCodec {
     }
 
     private static ServerMessage clientEntry(String[] f) throws NetProtocolException {
-        arity(f, 10, 10);
+        arity(f, 11, 11);
         Map<String, String> kv = keyValues(f, 1,
-                Set.of("name", "role", "follow", "in", "out", "drops", "p50_us", "p99_us", "max_us"));
+                Set.of("name", "role", "follow", "in", "out", "drops", "p50_us", "p99_us", "max_us", "stopped"));
+        String stopped = required(kv, "stopped");
+        if (!stopped.equals("0") && !stopped.equals("1")) {
+            throw new NetProtocolException(NetError.BAD_SYNTAX, "stopped= takes 0 or 1, found '" + printable(stopped) + "'");
+        }
         String follow = required(kv, "follow");
         if (!follow.equals("-")) {
             name(follow);
@@ -169,7 +199,7 @@ public final class NetCodec {
         return new ServerMessage.ClientEntry(new ClientStatus(name(required(kv, "name")),
                 role(required(kv, "role")), follow, number(required(kv, "in")), number(required(kv, "out")),
                 number(required(kv, "drops")), number(required(kv, "p50_us")), number(required(kv, "p99_us")),
-                number(required(kv, "max_us"))));
+                number(required(kv, "max_us")), stopped.equals("1")));
     }
 
     private static ArmCommand command(String text) throws NetProtocolException {

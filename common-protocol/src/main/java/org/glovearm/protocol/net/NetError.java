@@ -23,7 +23,8 @@ public enum NetError {
     TOO_MANY_ERRORS(18, "too many bad lines"),
     SHUTTING_DOWN(19, "server shutting down"),
     RECORDING_FAILED(20, "recording or replay failed"),
-    TOO_SLOW(21, "client does not read its replies");
+    TOO_SLOW(21, "client does not read its replies"),
+    ARM_STOPPED(22, "arm is stopped; a controller sends 'resume ARM'");
 
     private final int code;
     private final String description;

@@ -31,6 +31,36 @@ public sealed interface ServerMessage {
         }
     }
 
+    /**
+     * To an arm: a controller stopped it ({@code stop}) or let it go again ({@code resume}). Between
+     * the two the server routes it nothing; the arm client holds its servos where they are.
+     */
+    record Halt(boolean stopped) implements ServerMessage {
+        @Override
+        public String line() {
+            return stopped ? "stop" : "resume";
+        }
+    }
+
+    /**
+     * To observers: a command the server queued for arm {@code arm}, from a source, controller,
+     * recording or the MQTT bridge: {@code arm ARM FROM (x,y,z)}.
+     */
+    record ArmCommandSent(String arm, String from, ArmCommand command) implements ServerMessage {
+        @Override
+        public String line() {
+            return "arm " + arm + " " + from + " " + ArmCommandCodec.format(command);
+        }
+    }
+
+    /** To observers: whether an arm is stopped: {@code arm ARM stopped} or {@code arm ARM running}. */
+    record ArmState(String arm, boolean stopped) implements ServerMessage {
+        @Override
+        public String line() {
+            return "arm " + arm + (stopped ? " stopped" : " running");
+        }
+    }
+
     /** The answer to {@code ping}. */
     record Pong() implements ServerMessage {
         @Override
@@ -91,7 +121,7 @@ public sealed interface ServerMessage {
             return "client name=" + s.name() + " role=" + s.role().wireName() + " follow=" + s.follow()
                     + " in=" + s.messagesIn() + " out=" + s.messagesOut() + " drops=" + s.drops()
                     + " p50_us=" + s.latencyP50Us() + " p99_us=" + s.latencyP99Us()
-                    + " max_us=" + s.latencyMaxUs();
+                    + " max_us=" + s.latencyMaxUs() + " stopped=" + (s.stopped() ? 1 : 0);
         }
     }
 

@@ -57,6 +57,8 @@ class NetCodecTest {
                 new ClientMessage.RecordStart("glove-1", "wave"),
                 new ClientMessage.RecordStop("glove-1"),
                 new ClientMessage.Replay("wave", "arm-1"),
+                new ClientMessage.Stop("arm-1"),
+                new ClientMessage.Resume("arm-1"),
                 new ClientMessage.Ping(),
                 new ClientMessage.Status(),
                 new ClientMessage.Recordings(),
@@ -77,8 +79,13 @@ class NetCodecTest {
                 new ServerMessage.Error(NetError.AUTH_FAILED, "token refused for role arm"),
                 new ServerMessage.Error(99, ""),
                 new ServerMessage.Begin("status", 2),
-                new ServerMessage.ClientEntry(new ClientStatus("a", Role.ARM, "glove-1", 1, 2, 3, 4, 5, 6)),
-                new ServerMessage.ClientEntry(new ClientStatus("g", Role.SOURCE, "-", 0, 0, 0, 0, 0, 0)),
+                new ServerMessage.ClientEntry(new ClientStatus("a", Role.ARM, "glove-1", 1, 2, 3, 4, 5, 6, true)),
+                new ServerMessage.ClientEntry(new ClientStatus("g", Role.SOURCE, "-", 0, 0, 0, 0, 0, 0, false)),
+                new ServerMessage.Halt(true),
+                new ServerMessage.Halt(false),
+                new ServerMessage.ArmCommandSent("arm-1", "glove-1", CMD),
+                new ServerMessage.ArmState("arm-1", true),
+                new ServerMessage.ArmState("arm-1", false),
                 new ServerMessage.RecordingEntry("wave", 300, 10000),
                 new ServerMessage.End("status"));
         for (ServerMessage m : all) {
@@ -115,10 +122,13 @@ class NetCodecTest {
                 "hello v=1 role=arm name=x colour=red",
                 "send arm-1",
                 "record pause g",
+                "stop",              // no arm
+                "stop arm-1 now",    // one argument too many
+                "resume a/b",        // not a name
                 "ping") + "\n";
         List<String> got = decodeClientStream(stream.getBytes(StandardCharsets.ISO_8859_1), new Random(1));
         assertEquals(List.of("!1", "!2", "!1", "!4", "!1", "!1", "!1", "!1", "!1", "!1", "!1", "!1", "!1", "!1", "!1",
-                "ping"), got);
+                "!1", "!1", "!1", "ping"), got);
     }
 
     @Test
@@ -155,7 +165,9 @@ class NetCodecTest {
     @Test
     void serverRepliesThatDoNotParseAreRefused() {
         for (String bad : List.of("cmd g (1,2)", "welcome v=1 name=x", "begin status x", "error:abc",
-                "client name=a", "recording name=a lines=1", "ok", "surprise")) {
+                "client name=a", "recording name=a lines=1", "ok", "surprise", "stop now", "resume x",
+                "arm a", "arm a paused", "arm a g (1,2,999)", "arm a/b running",
+                "client name=a role=arm follow=- in=0 out=0 drops=0 p50_us=0 p99_us=0 max_us=0 stopped=2")) {
             assertThrows(NetProtocolException.class, () -> NetCodec.parseServer(bad), bad);
         }
     }
