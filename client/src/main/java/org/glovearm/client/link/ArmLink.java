@@ -17,6 +17,16 @@ public interface ArmLink extends AutoCloseable {
      */
     boolean isIdle();
 
+    /**
+     * Halts the arm now, where it is, ahead of anything queued: a command not yet sent is dropped
+     * and commands submitted until {@link #resume} are dropped too. Never blocks on a busy link.
+     * A link with no arm of its own says in its documentation what it does instead.
+     */
+    void stop();
+
+    /** Lets the arm take commands again after {@link #stop}; it stays where it stopped until the next one. */
+    void resume();
+
     /** Counters since the link was created. */
     LinkStats stats();
 

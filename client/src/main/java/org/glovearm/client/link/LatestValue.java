@@ -39,6 +39,18 @@ public final class LatestValue<T> {
         }
     }
 
+    /** Drops the waiting value, if any; true when there was one. */
+    public boolean clear() {
+        lock.lock();
+        try {
+            boolean had = value != null;
+            value = null;
+            return had;
+        } finally {
+            lock.unlock();
+        }
+    }
+
     /** True when no value waits to be taken. */
     public boolean isEmpty() {
         lock.lock();

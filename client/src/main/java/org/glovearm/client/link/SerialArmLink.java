@@ -30,6 +30,14 @@ import org.slf4j.LoggerFactory;
  *   <li>A lost device is closed and opened again with a growing back-off.</li>
  * </ul>
  *
+ * <p>{@link #stop} writes the firmware's real-time stop byte {@code !} at once, from the caller's
+ * thread: the board acts on it in its receive interrupt, even in the middle of a line, so it does
+ * not wait for the command in flight or its reply (a line the board completes after it is answered
+ * {@code error:6}). The waiting command is dropped, and commands submitted while stopped are
+ * dropped and counted ({@link #droppedWhileStopped}). {@link #resume} writes {@code ~}. A stopped
+ * link resends no pose after a board reset or a reconnect; it sends {@code !} again on every
+ * reconnect (the board may not have seen it), and after a resume {@code ~} on the next one.
+ *
  * <p>Threads: {@code arm-link-io} writes and waits for replies, {@code arm-link-reader} reads the
  * device and cuts replies into lines.
  */
@@ -42,6 +50,8 @@ public final class SerialArmLink implements ArmLink {
     /** How every firmware banner starts (firmware/report.c). */
     static final String BANNER_PREFIX = "glovearm ";
     private static final byte[] STATUS_QUERY = {'?'};
+    private static final byte[] STOP = {'!'};
+    private static final byte[] RESUME = {'~'};
 
     /**
      * Timing of the link; all in milliseconds. {@code resyncTimeoutMs} is how long one status
@@ -67,6 +77,11 @@ public final class SerialArmLink implements ArmLink {
     private volatile DeviceConnection connection;
     private volatile ArmCommand lastSent;
     private volatile boolean awaitingReply;
+    private volatile boolean stopped;
+    /** Set by the first stop: from then on a reconnect tells the board the link's stop state. */
+    private volatile boolean everStopped;
+    /** Writers of the device: the io thread's lines and queries, and stop/resume from any thread. */
+    private final Object writeLock = new Object();
 
     private final AtomicLong submitted = new AtomicLong();
     private final AtomicLong sent = new AtomicLong();
@@ -76,6 +91,7 @@ public final class SerialArmLink implements ArmLink {
     private final AtomicLong timeouts = new AtomicLong();
     private final AtomicLong reconnects = new AtomicLong();
     private final AtomicLong boardResets = new AtomicLong();
+    private final AtomicLong droppedWhileStopped = new AtomicLong();
 
     public SerialArmLink(DeviceConnection.Opener opener, Timing timing) {
         this.opener = opener;
@@ -93,8 +109,60 @@ public final class SerialArmLink implements ArmLink {
     @Override
     public void submit(ArmCommand command) {
         submitted.incrementAndGet();
-        if (pending.put(command)) {
+        if (stopped) {
+            droppedWhileStopped.incrementAndGet();
+        } else if (pending.put(command)) {
             superseded.incrementAndGet();
+        }
+    }
+
+    @Override
+    public void stop() {
+        stopped = true;
+        everStopped = true;
+        if (pending.clear()) {
+            droppedWhileStopped.incrementAndGet();
+        }
+        writeRealTime(STOP);
+        log.info("arm link: stop sent");
+    }
+
+    @Override
+    public void resume() {
+        stopped = false;
+        writeRealTime(RESUME);
+        log.info("arm link: resume sent");
+    }
+
+    public boolean isStopped() {
+        return stopped;
+    }
+
+    /** Commands dropped because the link was stopped when they were submitted or waiting. */
+    public long droppedWhileStopped() {
+        return droppedWhileStopped.get();
+    }
+
+    /**
+     * Writes a real-time byte now; without a device it goes out on the next connect (see
+     * {@link #connect}). A failed write is left to the io thread, which notices the lost device.
+     */
+    private void writeRealTime(byte[] b) {
+        DeviceConnection c = connection;
+        if (c == null) {
+            return;
+        }
+        try {
+            write(c, b);
+        } catch (IOException e) {
+            log.warn("arm link: real-time byte {} not sent: {}", (char) b[0], e.getMessage());
+        }
+    }
+
+    private void write(DeviceConnection c, byte[] bytes) throws IOException {
+        synchronized (writeLock) {
+            c.output().write(bytes);
+            c.output().flush();
         }
     }
 
@@ -160,13 +228,19 @@ public final class SerialArmLink implements ArmLink {
         reader.setDaemon(true);
         reader.start();
         log.info("arm link open on {}", opener.describe());
+        if (everStopped) {
+            write(c, stopped ? STOP : RESUME);
+        }
         resendLastState();
     }
 
-    /** The board may have reset while the link was away or just now: give it its pose again. */
+    /**
+     * The board may have reset while the link was away or just now: give it its pose again; not
+     * while stopped, when a reset board without pulses is the safer state.
+     */
     private void resendLastState() {
         ArmCommand last = lastSent;
-        if (last != null) {
+        if (last != null && !stopped) {
             pending.putIfEmpty(last);
         }
     }
@@ -182,12 +256,15 @@ public final class SerialArmLink implements ArmLink {
             if (command == null) {
                 continue;
             }
+            if (stopped) { // it slipped in while stop() ran: dropped with the rest
+                droppedWhileStopped.incrementAndGet();
+                continue;
+            }
             awaitingReply = true;
             try {
                 dropStaleLines();
                 lastSent = command; // before the write: a banner read meanwhile must find it to resend
-                c.output().write(ArmCommandCodec.encodeLine(command));
-                c.output().flush();
+                write(c, ArmCommandCodec.encodeLine(command));
                 sent.incrementAndGet();
                 if (!awaitReply(command)) {
                     resynchronise(c);
@@ -243,8 +320,7 @@ public final class SerialArmLink implements ArmLink {
      */
     private void resynchronise(DeviceConnection c) throws IOException, InterruptedException {
         for (int attempt = 1; attempt <= MAX_FAILED_RESYNCS; attempt++) {
-            c.output().write(STATUS_QUERY);
-            c.output().flush();
+            write(c, STATUS_QUERY);
             long deadlineNs = System.nanoTime() + TimeUnit.MILLISECONDS.toNanos(timing.resyncTimeoutMs());
             String line;
             while ((line = replies.poll(Math.max(0, deadlineNs - System.nanoTime()), TimeUnit.NANOSECONDS)) != null) {

@@ -10,10 +10,28 @@ import org.glovearm.protocol.ArmCommand;
 public final class RecordingLink implements ArmLink {
     private final List<ArmCommand> submitted = new ArrayList<>();
     private boolean closed;
+    private boolean stopped;
 
+    /** Remembers the command, unless the link is stopped (then it is dropped, as the contract says). */
     @Override
     public synchronized void submit(ArmCommand command) {
-        submitted.add(command);
+        if (!stopped) {
+            submitted.add(command);
+        }
+    }
+
+    @Override
+    public synchronized void stop() {
+        stopped = true;
+    }
+
+    @Override
+    public synchronized void resume() {
+        stopped = false;
+    }
+
+    public synchronized boolean stopped() {
+        return stopped;
     }
 
     public synchronized List<ArmCommand> submitted() {

@@ -18,11 +18,19 @@ import org.slf4j.LoggerFactory;
  * been quiet for a ping period, treats two silent periods as a lost server, and reconnects with
  * back-off. The listener runs on that thread and must not block: an {@link ArmLink#submit}
  * returns at once by contract.
+ *
+ * <p>As an arm, the server's {@code stop} and {@code resume} lines become {@link ArmLink#stop} and
+ * {@link ArmLink#resume}, so a controller's Stop halts the board itself, ahead of any command still
+ * queued on the serial line.
  */
 public final class ServerFeed implements AutoCloseable {
     /** Called for every routed command: who sent it (source, controller or recording) and what. */
     public interface Listener {
         void onCommand(String from, ArmCommand command);
+
+        /** The server says a controller stopped ({@code true}) or resumed this arm. */
+        default void onHalt(boolean stopped) {
+        }
     }
 
     private static final Logger LOG = LoggerFactory.getLogger(ServerFeed.class);
@@ -43,7 +51,21 @@ public final class ServerFeed implements AutoCloseable {
 
     /** Connects as arm {@code endpoint.name()} following {@code source}; commands go to {@code arm}. */
     public static ServerFeed arm(ServerEndpoint endpoint, String source, ArmLink arm, ClientTiming timing) {
-        return new ServerFeed(endpoint, Role.ARM, source, (from, command) -> arm.submit(command), timing);
+        return new ServerFeed(endpoint, Role.ARM, source, new Listener() {
+            @Override
+            public void onCommand(String from, ArmCommand command) {
+                arm.submit(command);
+            }
+
+            @Override
+            public void onHalt(boolean stopped) {
+                if (stopped) {
+                    arm.stop();
+                } else {
+                    arm.resume();
+                }
+            }
+        }, timing);
     }
 
     /** Connects as an observer; every source's commands go to {@code listener}. */
@@ -124,6 +146,10 @@ public final class ServerFeed implements AutoCloseable {
             ServerMessage.Deliver d = (ServerMessage.Deliver) m;
             received.incrementAndGet();
             listener.onCommand(d.from(), d.command());
+        } else if (m instanceof ServerMessage.Halt) {
+            boolean stopped = ((ServerMessage.Halt) m).stopped();
+            LOG.info("server: {}", stopped ? "stop" : "resume");
+            listener.onHalt(stopped);
         } else if (m instanceof ServerMessage.Error) {
             errors.incrementAndGet();
             LOG.warn("server: {}", m.line());

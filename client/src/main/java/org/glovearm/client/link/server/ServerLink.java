@@ -18,6 +18,11 @@ import org.glovearm.protocol.net.ServerMessage;
  * thread {@code server-link-NAME-read} reads replies: {@code error:N} lines count as rejected,
  * and a server silent for two ping periods counts as gone (half-open connection).
  * The server does not acknowledge stream lines, so {@code acknowledged} stays 0.
+ *
+ * <p>A source drives no arm of its own, so {@link #stop} and {@link #resume} change nothing here:
+ * the glove keeps publishing. Arms are stopped one by one at the server (a controller's
+ * {@code stop ARM}), which stops routing to them and tells each arm client to halt its board;
+ * the glove's stream going on is what lets a resumed arm catch up at once.
  */
 public final class ServerLink implements ArmLink {
     /** How often the sender wakes to notice a connection the reader saw end. */
@@ -64,6 +69,16 @@ public final class ServerLink implements ArmLink {
     public LinkStats stats() {
         return new LinkStats(submitted.get(), sent.get(), 0, rejected.get(), superseded.get(),
                 reconnector.timeouts(), reconnector.reconnects());
+    }
+
+    /** Publishing goes on: see the class comment. */
+    @Override
+    public void stop() {
+    }
+
+    /** Publishing never paused: see the class comment. */
+    @Override
+    public void resume() {
     }
 
     /** True while a greeted connection is up. */

@@ -36,10 +36,22 @@ class ServerLinkTest {
     /** An arm that remembers what it was told. */
     static final class CapturingArm implements ArmLink {
         final List<ArmCommand> got = new CopyOnWriteArrayList<>();
+        /** Every stop() and resume() call, in order: true for stop. */
+        final List<Boolean> halts = new CopyOnWriteArrayList<>();
 
         @Override
         public void submit(ArmCommand command) {
             got.add(command);
+        }
+
+        @Override
+        public void stop() {
+            halts.add(true);
+        }
+
+        @Override
+        public void resume() {
+            halts.add(false);
         }
 
         @Override
