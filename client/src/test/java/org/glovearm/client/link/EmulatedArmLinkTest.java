@@ -6,11 +6,28 @@ import static org.glovearm.client.link.SerialArmLinkTest.await;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.io.BufferedReader;
+import java.io.ByteArrayOutputStream;
 import java.io.FileOutputStream;
+import java.io.InputStreamReader;
 import java.io.OutputStream;
+import java.io.PrintStream;
+import java.net.InetAddress;
+import java.net.Socket;
+import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
+import java.security.SecureRandom;
 import java.time.Duration;
+import java.util.List;
+import org.glovearm.client.link.server.ClientTiming;
+import org.glovearm.client.link.server.ServerEndpoint;
+import org.glovearm.client.link.server.ServerFeed;
+import org.glovearm.client.link.server.ServerLink;
 import org.glovearm.protocol.ArmCommand;
+import org.glovearm.protocol.net.Role;
+import org.glovearm.server.GloveServer;
+import org.glovearm.server.ServerConfig;
+import org.glovearm.server.Tokens;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -132,6 +149,62 @@ class EmulatedArmLinkTest {
             assertEquals(0, s.acknowledged(), "a late ok was taken for a later command");
             assertEquals(0, s.rejected());
             assertEquals(0, s.reconnects(), "every resynchronisation succeeded");
+        }
+    }
+
+    /** A controller's line, written and answered over a plain socket (the protocol as a panel speaks it). */
+    private static String control(BufferedReader in, OutputStream out, String line) throws Exception {
+        out.write((line + "\n").getBytes(StandardCharsets.US_ASCII));
+        out.flush();
+        return in.readLine();
+    }
+
+    @Test
+    void aControllersStopHoldsThePulsesWhileTheGloveKeepsPublishing() throws Exception {
+        configure("$0=0", "$2=1000");
+        Tokens tokens = Tokens.generate(new SecureRandom());
+        ClientTiming timing = new ClientTiming(2_000, 20, 200);
+        try (GloveServer server = GloveServer.start(ServerConfig.builder(dir.resolve("server")).tokens(tokens)
+                     .announce(new PrintStream(new ByteArrayOutputStream())).closeGraceMs(300).build());
+             EmulatedBoard board = new EmulatedBoard(dir.resolve("arm"), dir.resolve("eeprom.bin"), 10);
+             SerialArmLink link = new SerialArmLink(new SerialPortOpener(board.link().toString(), 9600), FAST);
+             ServerFeed feed = ServerFeed.arm(ServerEndpoint.plain("127.0.0.1", server.port(), "arm-1",
+                     tokens.of(Role.ARM)), "glove-1", link, timing);
+             ServerLink glove = new ServerLink(ServerEndpoint.plain("127.0.0.1", server.port(), "glove-1",
+                     tokens.of(Role.SOURCE)), timing);
+             Socket panel = new Socket(InetAddress.getLoopbackAddress(), server.port())) {
+            panel.setSoTimeout(5_000);
+            BufferedReader in = new BufferedReader(new InputStreamReader(panel.getInputStream(), StandardCharsets.US_ASCII));
+            OutputStream out = panel.getOutputStream();
+            String welcome = control(in, out, "hello v=1 role=controller name=panel token=" + tokens.of(Role.CONTROLLER));
+            assertTrue(welcome.startsWith("welcome "), welcome);
+            await("connections", () -> feed.isConnected() && glove.isConnected());
+            ArmCommand held = new ArmCommand(40, 80, 120);
+            glove.submit(held);
+            awaitPose(board, held);
+
+            assertEquals("ok stop arm-1", control(in, out, "stop arm-1"));
+            await("the arm client stopped its link", link::isStopped);
+            long mark = board.mark();
+            long publishedBefore = glove.stats().sent();
+            for (int i = 0; i < 20; i++) { // the glove goes on, far from the held pose
+                glove.submit(new ArmCommand(150 - i, 10 + i, 20));
+                Thread.sleep(20);
+            }
+            await("the glove published through the stop", () -> glove.isIdle() && glove.stats().sent() > publishedBefore + 5);
+            Thread.sleep(300); // emulated 3 s at speed 10: any routed pose would have moved a servo by now
+            List<EmulatedBoard.Pulse> moved = board.pulsesSince(mark).stream()
+                    .filter(p -> p.channel() < 3)
+                    .filter(p -> Math.abs(p.widthUs() - expectedUs(new int[] {40, 80, 120}[p.channel()])) > TOLERANCE_US)
+                    .toList();
+            assertTrue(moved.isEmpty(), "the pulses held at the stopped pose: " + moved);
+            for (int ch = 0; ch < 3; ch++) {
+                assertEquals(expectedUs(new int[] {40, 80, 120}[ch]), board.widthUs(ch), TOLERANCE_US, "channel " + ch);
+            }
+
+            assertEquals("ok resume arm-1", control(in, out, "resume arm-1"));
+            awaitPose(board, new ArmCommand(131, 29, 20)); // the resumed arm catches up with the glove
+            assertEquals(0, link.stats().rejected(), "the board refused nothing: no line reached it while stopped");
         }
     }
 }
