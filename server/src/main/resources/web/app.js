@@ -13,6 +13,9 @@ const SLIDER_IDLE_MS = 1500;        // after this long untouched, the sliders fo
 const TRACE_WINDOW_MS = 10000;
 const NAME_RE = /^[A-Za-z0-9_-][A-Za-z0-9._-]{0,47}$/;
 const CMD_RE = /^cmd ([A-Za-z0-9._-]+) \((\d{1,3}),(\d{1,3}),(\d{1,3})\)$/;
+// What the server queued for an arm (any origin), and an arm's stop state: docs/protocol.md.
+const ARM_CMD_RE = /^arm ([A-Za-z0-9._-]+) ([A-Za-z0-9._-]+) \((\d{1,3}),(\d{1,3}),(\d{1,3})\)$/;
+const ARM_STATE_RE = /^arm ([A-Za-z0-9._-]+) (stopped|running)$/;
 // Refusals that a retry cannot cure: version, token, name taken (or replaced by a newer tab).
 const FATAL_ERRORS = new Set([10, 12, 13]);
 
@@ -142,7 +145,7 @@ function formatCmd(c) {
 
 const model = {
   sources: new Map(),   // name -> { cmd, atMs }
-  arms: new Map(),      // name -> { follow, sent: { cmd, atMs } | null, replay: { name, untilMs } | null }
+  arms: new Map(),      // name -> { follow, told: { cmd, from } | null, stopped, replay: { name, untilMs } | null }
   traces: new Map(),    // source -> [{ x, y, atMs }]
   recordings: [],
 };
@@ -158,17 +161,31 @@ function noteCommand(source, cmd) {
   model.traces.set(source, trace);
 }
 
-// What an arm was last told, as far as this page can see: its source's stream or our own command.
-function armCommand(name) {
-  const arm = model.arms.get(name);
+// An arm the page learns of from a stream line before the next status poll lists it.
+function armEntry(name) {
+  let arm = model.arms.get(name);
   if (!arm) {
-    return null;
+    arm = { follow: null, told: null, stopped: false, replay: null };
+    model.arms.set(name, arm);
   }
-  const fromSource = arm.follow ? model.sources.get(arm.follow) : null;
-  if (arm.sent && (!fromSource || arm.sent.atMs >= fromSource.atMs)) {
-    return arm.sent.cmd;
+  return arm;
+}
+
+// What the server last queued for the arm, from whatever origin (its `arm NAME FROM (x,y,z)` line).
+function noteArmCommand(name, from, cmd) {
+  armEntry(name).told = { cmd, from };
+}
+
+function noteArmState(name, stopped) {
+  const arm = armEntry(name);
+  arm.stopped = stopped;
+  if (stopped) {
+    arm.replay = null;    // the server cancelled it
   }
-  return fromSource ? fromSource.cmd : null;
+}
+
+function armCommand(name) {
+  return model.arms.get(name)?.told?.cmd || null;
 }
 
 function applyStatus(lines) {
@@ -186,8 +203,9 @@ function applyStatus(lines) {
       }
     } else if (row.role === 'arm') {
       seenArms.add(row.name);
-      const arm = model.arms.get(row.name) || { sent: null, replay: null };
+      const arm = armEntry(row.name);
       arm.follow = row.follow === '-' ? null : row.follow;
+      arm.stopped = row.stopped === '1';
       model.arms.set(row.name, arm);
     }
   }
@@ -260,8 +278,15 @@ function renderClients() {
     clientItem(name, '', s.cmd)));
   fillList($('arms'), [...model.arms.entries()].map(([name, arm]) => {
     const replaying = arm.replay && arm.replay.untilMs > now ? `, replaying ${arm.replay.name}` : '';
-    return clientItem(name, (arm.follow ? `follows ${arm.follow}` : 'follows nobody') + replaying, armCommand(name));
+    const stopped = arm.stopped ? ', stopped' : '';
+    const item = clientItem(name, (arm.follow ? `follows ${arm.follow}` : 'follows nobody') + replaying + stopped,
+      armCommand(name));
+    item.classList.toggle('stopped', arm.stopped);
+    return item;
   }));
+  const target = model.arms.get($('target-arm').value);
+  $('target-state').textContent = target ? (target.stopped ? 'stopped' : 'running') : '';
+  $('target-state').className = target ? 'state ' + (target.stopped ? 'down' : 'up') : '';
 }
 
 function clientItem(name, meta, cmd) {
@@ -358,8 +383,14 @@ function startObserver(settings) {
     onMessage: (lines) => {
       const first = lines[0];
       const m = CMD_RE.exec(first);
+      const a = m ? null : ARM_CMD_RE.exec(first);
+      const st = m || a ? null : ARM_STATE_RE.exec(first);
       if (m) {
         noteCommand(m[1], { x: Number(m[2]), y: Number(m[3]), z: Number(m[4]) });
+      } else if (a) {
+        noteArmCommand(a[1], a[2], { x: Number(a[3]), y: Number(a[4]), z: Number(a[5]) });
+      } else if (st) {
+        noteArmState(st[1], st[2] === 'stopped');
       } else if (first.startsWith('begin status ')) {
         applyStatus(lines);
       } else if (first.startsWith('begin recordings ')) {
@@ -408,6 +439,11 @@ function startController(settings) {
       }
       if (first.startsWith('ok record-stop ')) {
         link.send('recordings');
+      }
+      const halt = /^ok (stop|resume) (\S+)$/.exec(first);
+      if (halt) {
+        noteArmState(halt[2], halt[1] === 'stop');   // the observer's line says so too; this is sooner
+        render();
       }
       const replay = /^ok replay (\S+) (\S+) lines=\d+ duration_ms=(\d+)$/.exec(first);
       if (replay && model.arms.has(replay[2])) {
@@ -462,11 +498,23 @@ function sendToArm(cmd) {
   if (controller.send(`send ${arm} ${formatCmd(cmd)}`)) {
     const known = model.arms.get(arm);
     if (known) {
-      known.sent = { cmd, atMs: performance.now() };
       known.replay = null;
     }
     render();
   }
+}
+
+// Stop and Resume are the server's verbs: it detaches the arm from every stream and the arm
+// client halts its board at once (docs/protocol.md, "Stop and resume").
+function haltArm(verb) {
+  pendingCmd = null;
+  lastTouchMs = performance.now();
+  const arm = $('target-arm').value;
+  if (!arm || !controller) {
+    showReply('no arm connected', true);
+    return;
+  }
+  controller.send(`${verb} ${arm}`);
 }
 
 // Slider moves are coalesced: one command per SEND_PERIOD_MS carrying the newest position.
@@ -503,14 +551,9 @@ function wireControls() {
   for (const axis of ['x', 'y', 'z']) {
     $('slider-' + axis).addEventListener('input', onSliderInput);
   }
-  // Stop: drop what the sliders still had to send and hold the arm where it was last commanded.
-  $('stop').addEventListener('click', () => {
-    pendingCmd = null;
-    lastTouchMs = performance.now();
-    const cmd = armCommand($('target-arm').value) || sliderCmd();
-    setSliders(cmd);
-    sendToArm(cmd);
-  });
+  // Stop: drop what the sliders still had to send; the server stops the arm where it is.
+  $('stop').addEventListener('click', () => haltArm('stop'));
+  $('resume').addEventListener('click', () => haltArm('resume'));
   $('recentre').addEventListener('click', () => {
     pendingCmd = null;
     lastTouchMs = performance.now();

@@ -2,6 +2,7 @@ package org.glovearm.server.web;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
+import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.File;
@@ -10,6 +11,7 @@ import java.net.InetAddress;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
+import java.util.ArrayList;
 import java.util.Base64;
 import java.util.HashSet;
 import java.util.List;
@@ -38,14 +40,14 @@ import org.openqa.selenium.support.ui.WebDriverWait;
  * The web app in a real browser: Debian's headless Chromium, driven through its chromedriver by
  * path (Selenium Manager never runs), against the real server and web app on loopback. A TCP
  * source publishes the commands the client produced from a committed video; a TCP arm follows
- * it. The page must show the angles as they flow, and its slider must reach the arm.
+ * it. The page must show the angles as they flow, and its slider must reach the arm; its Stop
+ * must detach the arm from the still publishing source (and cut a replay short) until Resume.
  */
 @Timeout(90)
 class WebAppBrowserTest {
     private static final Path CHROMIUM = Path.of("/usr/bin/chromium");
     private static final Path CHROMEDRIVER = Path.of("/usr/bin/chromedriver");
     private static final Duration WAIT = Duration.ofSeconds(15);
-    private static final Pattern CMD_FROM_PAGE = Pattern.compile("cmd phone-ctl \\(\\d{1,3},\\d{1,3},\\d{1,3}\\)");
     private static final Pattern CMD = Pattern.compile("\\((\\d{1,3}),(\\d{1,3}),(\\d{1,3})\\)");
 
     @TempDir
@@ -79,8 +81,9 @@ class WebAppBrowserTest {
 
                 checkTheDrawing(browser);
                 moveSlidersAndCheckTheArm(browser, arm);
-                stopAndRecentre(browser, arm);
-                recordAndReplay(browser, arm);
+                recentre(browser, arm);
+                stopAndResume(browser, arm, source);
+                recordReplayAndStopTheReplay(browser, arm);
                 assertEquals(390L, ((JavascriptExecutor) browser).executeScript(
                         "return Math.max(document.documentElement.scrollWidth, innerWidth)"), "nothing wider than the phone");
                 saveScreenshots(browser);
@@ -167,30 +170,84 @@ class WebAppBrowserTest {
         return seen;
     }
 
-    /** Stop holds the arm where the page last saw it; re-centre sends (90,90,90). */
-    private static void stopAndRecentre(WebDriver browser, TcpClient arm) throws IOException {
-        tap(browser, "stop");
-        assertNotNull(arm.awaitMatch(l -> CMD_FROM_PAGE.matcher(l).matches(), 10_000), "stop holds the arm");
+    /** Re-centre sends (90,90,90). */
+    private static void recentre(WebDriver browser, TcpClient arm) throws IOException {
         tap(browser, "recentre");
         assertTrue(arm.awaitLine("cmd phone-ctl (90,90,90)", 10_000), "re-centre reached the arm");
     }
 
-    /** Teach and repeat from the page: record the source a second, stop, replay it to the arm. */
-    private static void recordAndReplay(WebDriver browser, TcpClient arm) throws IOException, InterruptedException {
+    /** Reads the arm's lines up to {@code stop}; the ones before it. */
+    private static List<String> linesUntilStop(TcpClient arm) throws IOException {
+        List<String> before = new ArrayList<>();
+        assertNotNull(arm.awaitMatch(l -> l.equals("stop") || !before.add(l), 10_000), "the arm was told to stop");
+        return before;
+    }
+
+    /**
+     * Stop: the server tells the arm {@code stop} and routes it nothing while the source keeps
+     * publishing; the page says "stopped" and shows the arm's angles from the server's
+     * {@code arm arm1 FROM (x,y,z)} lines, so they hold at the last command the arm really got
+     * while the source's go on. Resume: the arm follows the source again.
+     */
+    private static void stopAndResume(WebDriver browser, TcpClient arm, RecordedSource source) throws IOException {
+        WebDriverWait wait = new WebDriverWait(browser, WAIT);
+        wait.withMessage(() -> "arm: " + text(browser, "#arms li[data-name=arm1]") + "; reply: " + text(browser, "#reply"));
+        tap(browser, "stop");
+        List<String> before = linesUntilStop(arm);
+        wait.until(b -> text(b, "#reply").equals("ok stop arm1"));
+        wait.until(b -> text(b, "#arms li[data-name=arm1] .meta").contains("stopped")
+                && text(b, "#target-state").equals("stopped"));
+        long published = source.published();
+        assertNull(arm.poll(1_000), "a stopped arm is sent nothing");
+        assertTrue(source.published() > published + 10, "while the source kept publishing");
+
+        String lastCmd = before.stream().filter(l -> l.startsWith("cmd ")).reduce((a, b) -> b).orElseThrow();
+        String held = lastCmd.substring(lastCmd.indexOf('('));
+        wait.until(b -> text(b, "#arms li[data-name=arm1] .angles").equals(held));
+        Set<String> sourceMoved = anglesSeen(browser, "#sources li[data-name=glove] .angles", 3);
+        assertTrue(sourceMoved.size() >= 3);
+        assertEquals(held, text(browser, "#arms li[data-name=arm1] .angles"),
+                "the page shows what the arm was told, not the source's stream");
+
+        tap(browser, "resume");
+        assertTrue(arm.awaitLine("resume", 10_000), "the arm was told to resume");
+        assertNotNull(arm.awaitMatch(l -> l.startsWith("cmd glove ("), 10_000), "it follows the source again");
+        wait.until(b -> text(b, "#reply").equals("ok resume arm1"));
+        wait.until(b -> !text(b, "#arms li[data-name=arm1] .meta").contains("stopped")
+                && text(b, "#target-state").equals("running"));
+        anglesSeen(browser, "#arms li[data-name=arm1] .angles", 2); // the arm's angles move again
+    }
+
+    /**
+     * Teach and repeat from the page: record the source two seconds, stop, replay it to the arm;
+     * then Stop cuts the replay short and Resume does not bring it back.
+     */
+    private static void recordReplayAndStopTheReplay(WebDriver browser, TcpClient arm)
+            throws IOException, InterruptedException {
         WebDriverWait wait = new WebDriverWait(browser, WAIT);
         wait.withMessage(() -> "page reply: " + text(browser, "#reply"));
         tap(browser, "record-start");
         wait.until(b -> text(b, "#reply").startsWith("ok record glove-"));
         String recording = text(browser, "#reply").substring("ok record ".length());
-        Thread.sleep(1_000);
+        Thread.sleep(2_000);
         tap(browser, "record-stop");
         wait.until(b -> text(b, "#reply").startsWith("ok record-stop " + recording + " lines="));
         wait.until(b -> String.valueOf(((JavascriptExecutor) b).executeScript(
                 "return document.getElementById('recording').value")).equals(recording));
         tap(browser, "replay");
         wait.until(b -> text(b, "#reply").startsWith("ok replay " + recording + " arm1 lines="));
+        int lines = Integer.parseInt(text(browser, "#reply").replaceAll(".* lines=(\\d+) .*", "$1"));
         assertNotNull(arm.awaitMatch(l -> l.startsWith("cmd " + recording + " ("), 10_000), "the replay reached the arm");
         wait.until(b -> text(b, "#arms li[data-name=arm1] .meta").contains("replaying " + recording));
+
+        tap(browser, "stop");
+        long replayed = 1 + linesUntilStop(arm).stream().filter(l -> l.startsWith("cmd " + recording + " (")).count();
+        assertTrue(replayed < lines, "the stop cut the replay short: " + replayed + " of " + lines + " lines");
+        wait.until(b -> !text(b, "#arms li[data-name=arm1] .meta").contains("replaying"));
+        tap(browser, "resume");
+        assertTrue(arm.awaitLine("resume", 10_000));
+        String next = arm.awaitMatch(l -> l.startsWith("cmd "), 10_000);
+        assertTrue(next != null && next.startsWith("cmd glove ("), "after resume the source, not the replay: " + next);
     }
 
     /** The phone-sized viewport at the top of the page, and the whole page, under server/target. */
