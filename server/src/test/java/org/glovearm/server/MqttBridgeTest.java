@@ -74,6 +74,21 @@ class MqttBridgeTest {
             pub.publishWith().topic("glovearm/arm/nobody/cmd").payload("(1,2,3)".getBytes(StandardCharsets.US_ASCII)).send();
             await(() -> server.bridge().rejected() >= rejectedBefore + 3, "bad broker messages counted");
             assertNull(arm.poll(200), "bad broker messages reach no arm");
+
+            try (LineClient ctl = LineClient.hello(server, Role.CONTROLLER, "panel", null)) {
+                ctl.send("stop arm-1");
+                assertEquals("ok stop arm-1", ctl.read());
+                assertEquals("stop", arm.read());
+                long beforeStopped = server.bridge().rejected();
+                pub.publishWith().topic("glovearm/arm/arm-1/cmd").payload("(4,5,6)".getBytes(StandardCharsets.US_ASCII)).send();
+                await(() -> server.bridge().rejected() == beforeStopped + 1, "a command for a stopped arm is counted");
+                assertNull(arm.poll(200), "and reaches no stopped arm");
+                ctl.send("resume arm-1");
+                assertEquals("ok resume arm-1", ctl.read());
+                assertEquals("resume", arm.read());
+                pub.publishWith().topic("glovearm/arm/arm-1/cmd").payload("(7,8,9)".getBytes(StandardCharsets.US_ASCII)).send();
+                assertEquals("cmd mqtt (7,8,9)", arm.read());
+            }
             pub.disconnect();
             sub.disconnect();
         }
