@@ -364,8 +364,12 @@ final class Hub {
                 return;
             }
             stoppedArms.add(arm);
-            if (!target.outbox.hold(HALT_LINE)) {
+            Outbox.Held held = target.outbox.hold(HALT_LINE);
+            if (!held.replied()) {
                 target.kick(NetError.TOO_SLOW, "reply queue full");
+            }
+            if (held.droppedUnsent() && held.lastSent() != null) {
+                tellLastSent(target, held.lastSent());
             }
         }
         // After the hold: a replay step racing with this cancel is refused by the held outbox.
@@ -398,6 +402,28 @@ final class Hub {
         }
         s.reply(new ServerMessage.Ok("resume", arm));
         LOG.info("{} resumed {}", s.name, arm);
+    }
+
+    /**
+     * Observers were told of a command the stop then dropped unsent: tell them again the one the
+     * arm really got last, so a monitor shows where the arm holds.
+     */
+    private void tellLastSent(Session arm, byte[] cmdLine) {
+        ServerMessage m;
+        try {
+            m = NetCodec.parseServer(new String(cmdLine, 0, cmdLine.length - 1, StandardCharsets.US_ASCII));
+        } catch (NetProtocolException e) {
+            throw new IllegalStateException("an arm's stream holds only cmd lines", e);
+        }
+        if (!(m instanceof ServerMessage.Deliver last)) {
+            throw new IllegalStateException("an arm's stream holds only cmd lines: " + m.line());
+        }
+        byte[] seen = (new ServerMessage.ArmCommandSent(arm.name, last.from(), last.command()).line() + "\n")
+                .getBytes(StandardCharsets.US_ASCII);
+        long now = nanoClock.getAsLong();
+        for (Session o : observers) {
+            o.outbox.offerStream(arm.commandKey, seen, now);
+        }
     }
 
     private void tellState(String arm, boolean stopped) {

@@ -36,6 +36,8 @@ final class Outbox {
     private long drops;
     private boolean finishing;
     private boolean held;
+    /** The newest stream line handed to the writer: what the client was last sent. */
+    private byte[] lastStreamTaken;
     private boolean signalled;
     private final Runnable onReady;
 
@@ -79,15 +81,24 @@ final class Outbox {
     }
 
     /**
+     * What {@link #hold} did: whether its reply was queued (false: the client does not read),
+     * whether unsent stream lines were dropped, and then the stream line the client was really
+     * sent last (null if none).
+     */
+    record Held(boolean replied, boolean droppedUnsent, byte[] lastSent) {
+    }
+
+    /**
      * Holds the stream (a stopped arm): drops every unsent stream line, uncounted, and queues
      * {@code text} as a reply, in one step, so no stream line can be written after it until
-     * {@link #release}. False when the reply queue is full (the client does not read).
+     * {@link #release}.
      */
-    synchronized boolean hold(String text) {
+    synchronized Held hold(String text) {
         held = true;
+        boolean dropped = streamCount > 0;
         streamBySender.clear();
         streamCount = 0;
-        return offerReply(text);
+        return new Held(offerReply(text), dropped, lastStreamTaken);
     }
 
     /** Lets stream lines in again after {@link #hold}, queuing {@code text} as a reply first. */
@@ -163,6 +174,9 @@ final class Outbox {
         for (Iterator<ArrayDeque<Item>> it = streamBySender.values().iterator(); it.hasNext(); ) {
             out.addAll(it.next());
             it.remove();
+        }
+        if (streamCount > 0) {
+            lastStreamTaken = out.get(out.size() - 1).bytes();
         }
         streamCount = 0;
         return out;

@@ -101,7 +101,10 @@ class OutboxTest {
     void aHeldStreamDropsWhatWaitsAndRefusesNewLinesUntilReleased() throws Exception {
         Outbox box = new Outbox(4, 2);
         box.offerStream("a", bytes("a1"), 0);
-        assertTrue(box.hold("stop\n"));
+        Outbox.Held held = box.hold("stop\n");
+        assertTrue(held.replied());
+        assertTrue(held.droppedUnsent());
+        assertEquals(null, held.lastSent(), "nothing was ever sent");
         assertFalse(box.offerStream("a", bytes("a2"), 0), "nothing is queued while held");
         assertTrue(box.held());
         assertEquals(List.of("stop\n"), texts(box.take()), "the queued line never follows the stop");
@@ -112,7 +115,22 @@ class OutboxTest {
         for (int i = 0; i < 4; i++) {
             box.offerReply("r" + i);
         }
-        assertFalse(box.hold("stop\n"), "a full reply queue is reported");
+        assertFalse(box.hold("stop\n").replied(), "a full reply queue is reported");
         assertTrue(box.held(), "yet the stream is held");
+    }
+
+    @Test
+    void holdReportsTheLineLastSentWhenItDropsANewerUnsentOne() throws Exception {
+        Outbox box = new Outbox(4, 1);
+        box.offerStream("a", bytes("cmd a (1,1,1)\n"), 0);
+        box.offerStream("b", bytes("cmd b (2,2,2)\n"), 0);
+        assertEquals(2, box.take().size());
+        box.offerStream("a", bytes("cmd a (3,3,3)\n"), 0);
+        Outbox.Held held = box.hold("stop\n");
+        assertTrue(held.droppedUnsent());
+        assertEquals("cmd b (2,2,2)\n", new String(held.lastSent(), java.nio.charset.StandardCharsets.US_ASCII));
+        assertEquals(List.of("stop\n"), texts(box.take()));
+        box.release("resume\n");
+        assertFalse(box.hold("stop\n").droppedUnsent(), "nothing was waiting this time");
     }
 }
