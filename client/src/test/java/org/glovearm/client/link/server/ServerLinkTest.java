@@ -188,4 +188,22 @@ class ServerLinkTest {
             assertFalse(arm.got.contains(new ArmCommand(1, 1, 1)));
         }
     }
+
+    @Test
+    void aSourceLinkHasNothingToStopAndKeepsPublishing() throws Exception {
+        CapturingArm arm = new CapturingArm();
+        try (GloveServer server = start(0);
+             ServerFeed feed = ServerFeed.arm(endpoint(server.port(), "arm-1", Role.ARM), "glove-1", arm, FAST);
+             ServerLink glove = new ServerLink(endpoint(server.port(), "glove-1", Role.SOURCE), FAST)) {
+            await(() -> feed.isConnected() && glove.isConnected(), "connections");
+            glove.stop();
+            glove.submit(new ArmCommand(3, 2, 1));
+            await(() -> arm.got.contains(new ArmCommand(3, 2, 1)), "published after stop()");
+            glove.resume();
+            glove.submit(new ArmCommand(4, 5, 6));
+            await(() -> arm.got.contains(new ArmCommand(4, 5, 6)), "published after resume()");
+            assertEquals(List.of(), arm.halts, "a source's stop() reaches no arm");
+            assertEquals(2, glove.stats().sent());
+        }
+    }
 }
