@@ -1,0 +1,154 @@
+package org.glovearm.client.control.fuzzy;
+
+import java.util.Arrays;
+
+/**
+ * The exact centre of gravity of a Mamdani aggregate: max over terms of min(activation, term),
+ * over the output universe. The aggregate is piecewise linear, so it is integrated analytically:
+ * breakpoints are the terms' own points, the points where a term crosses its clip level, and the
+ * points where two clipped terms cross; between them the aggregate is a straight line.
+ *
+ * <p>Holds scratch buffers sized for one output variable, so it allocates nothing per call and
+ * is not thread-safe (one per engine instance).
+ */
+final class Centroid {
+    private final LinguisticVariable output;
+    private final double[] cuts;
+    private int cutCount;
+    private final int[] active;
+    private final double[] startValues;
+    private final double[] endValues;
+    private final double[] subCuts;
+
+    Centroid(LinguisticVariable output) {
+        this.output = output;
+        int points = 2;
+        for (int t = 0; t < output.termCount(); t++) {
+            points += 2 * output.term(t).pointCount();
+        }
+        int terms = output.termCount();
+        this.cuts = new double[points];
+        this.active = new int[terms];
+        this.startValues = new double[terms];
+        this.endValues = new double[terms];
+        this.subCuts = new double[2 + terms * (terms - 1) / 2];
+    }
+
+    /**
+     * @param activation clip level of each term, 0..1 (0: no rule fired for that term)
+     * @return the centroid, or NaN when the aggregate has no area (no rule fired)
+     */
+    double of(double[] activation) {
+        int activeCount = collectActive(activation);
+        if (activeCount == 0) {
+            return Double.NaN;
+        }
+        collectCuts(activation, activeCount);
+        double area = 0;
+        double moment = 0;
+        for (int c = 1; c < cutCount; c++) {
+            double a = cuts[c - 1];
+            double b = cuts[c];
+            if (b <= a) {
+                continue;
+            }
+            int subCount = envelopeCuts(activation, activeCount, a, b);
+            for (int s = 1; s < subCount; s++) {
+                double lo = subCuts[s - 1];
+                double hi = subCuts[s];
+                double yLo = envelope(activeCount, a, b, lo);
+                double yHi = envelope(activeCount, a, b, hi);
+                double width = hi - lo;
+                area += width * (yLo + yHi) / 2;
+                moment += width / 6 * (yLo * (2 * lo + hi) + yHi * (lo + 2 * hi));
+            }
+        }
+        return area > 0 ? moment / area : Double.NaN;
+    }
+
+    private int collectActive(double[] activation) {
+        int count = 0;
+        for (int t = 0; t < activation.length; t++) {
+            if (activation[t] > 0) {
+                active[count++] = t;
+            }
+        }
+        return count;
+    }
+
+    /** Universe ends, term points and clip crossings inside the universe, sorted. */
+    private void collectCuts(double[] activation, int activeCount) {
+        double min = output.min();
+        double max = output.max();
+        cutCount = 0;
+        cuts[cutCount++] = min;
+        cuts[cutCount++] = max;
+        for (int k = 0; k < activeCount; k++) {
+            int t = active[k];
+            MembershipFunction mf = output.term(t);
+            double level = activation[t];
+            for (int i = 0; i < mf.pointCount(); i++) {
+                addCut(mf.x(i), min, max);
+                if (i > 0) {
+                    addClipCrossing(mf, i, level, min, max);
+                }
+            }
+        }
+        Arrays.sort(cuts, 0, cutCount);
+    }
+
+    private void addClipCrossing(MembershipFunction mf, int i, double level, double min, double max) {
+        double x0 = mf.x(i - 1);
+        double x1 = mf.x(i);
+        double y0 = mf.degreeAt(i - 1);
+        double y1 = mf.degreeAt(i);
+        if (x1 > x0 && (y0 - level) * (y1 - level) < 0) {
+            addCut(x0 + (x1 - x0) * (level - y0) / (y1 - y0), min, max);
+        }
+    }
+
+    private void addCut(double x, double min, double max) {
+        if (x > min && x < max) {
+            cuts[cutCount++] = x;
+        }
+    }
+
+    /**
+     * Within [a, b] every clipped term is one straight line; the envelope (their max) can switch
+     * line only where two of them cross. Records a, those crossings and b, sorted, in subCuts.
+     */
+    private int envelopeCuts(double[] activation, int activeCount, double a, double b) {
+        for (int k = 0; k < activeCount; k++) {
+            int t = active[k];
+            MembershipFunction mf = output.term(t);
+            startValues[k] = Math.min(activation[t], mf.rightLimit(a));
+            endValues[k] = Math.min(activation[t], mf.leftLimit(b));
+        }
+        int count = 0;
+        subCuts[count++] = a;
+        for (int p = 0; p < activeCount; p++) {
+            for (int q = p + 1; q < activeCount; q++) {
+                double startGap = startValues[p] - startValues[q];
+                double endGap = endValues[p] - endValues[q];
+                if (startGap * endGap < 0) {
+                    subCuts[count++] = a + (b - a) * startGap / (startGap - endGap);
+                }
+            }
+        }
+        subCuts[count++] = b;
+        if (count > 3) {
+            Arrays.sort(subCuts, 1, count - 1);
+        }
+        return count;
+    }
+
+    /** The aggregate at x inside [a, b], from the line of each clipped term there. */
+    private double envelope(int activeCount, double a, double b, double x) {
+        double fraction = (x - a) / (b - a);
+        double best = 0;
+        for (int k = 0; k < activeCount; k++) {
+            best = Math.max(best, startValues[k] + (endValues[k] - startValues[k]) * fraction);
+        }
+        return best;
+    }
+}
