@@ -1,0 +1,180 @@
+package org.glovearm.client.control;
+
+import java.util.Optional;
+import org.glovearm.client.control.fuzzy.Fcl;
+import org.glovearm.client.control.fuzzy.FuzzySystem;
+import org.glovearm.protocol.ArmCommand;
+
+/**
+ * The client's controller: hand displacement to servo commands, frame by frame.
+ *
+ * <p>Per frame: each normalised input (dx, dy, z) is smoothed by an {@link AxisFilter}; dx and dy
+ * go through the fuzzy rules (outputs {@code base} and {@code shoulder}), z through a straight
+ * line; each angle is clamped to 0..180, rate limited and quantised with hysteresis. A command is
+ * returned only when a whole-degree angle changed.
+ *
+ * <ul>
+ *   <li>LOST frames, and frames with a non-finite value or a time not after the previous
+ *       frame's, return empty and change nothing: the arm holds.</li>
+ *   <li>An output for which no rule fired holds its last target.</li>
+ *   <li>After a gap longer than {@code gapResetMs} (lost tracking, dropped frames) the filters
+ *       restart from the new sample and the rate limiter walks the arm there: no jump.</li>
+ *   <li>{@link #recentre()}: the next frame's displacement is relative to a new reference, so the
+ *       filters restart from it and the arm ramps to the new target at
+ *       {@code recentreRateDegPerS}.</li>
+ *   <li>Before the first frame the arm is assumed at {@link ArmCommand#CENTRE}, the pose the
+ *       firmware takes at power-up (docs/protocol.md).</li>
+ * </ul>
+ *
+ * <p>Pure logic: time only from {@link HandSample#tMs()}. Not thread-safe; one pipeline thread
+ * calls it.
+ */
+public final class FuzzyArmController implements ArmController {
+    private static final int X = 0;
+    private static final int Y = 1;
+    private static final int Z = 2;
+
+    private final FuzzySystem rules;
+    private final ControllerTuning tuning;
+    private final int dxInput;
+    private final int dyInput;
+    private final int baseOutput;
+    private final int shoulderOutput;
+    private final AxisFilter[] filters = new AxisFilter[3];
+    private final RateLimiter[] limiters = new RateLimiter[3];
+    private final HysteresisQuantiser[] quantisers = new HysteresisQuantiser[3];
+    private final double[] targetsDeg = {90, 90, 90};
+    private final double[] mapIn;
+    private final double[] mapOut;
+    private long lastTMs;
+    private boolean started;
+    private boolean restartFilters = true;
+    private boolean recentring;
+    private ArmCommand lastSent;
+
+    /**
+     * @param rules  a fuzzy system with inputs dxNorm and dyNorm and outputs base and shoulder (in
+     *               degrees); other inputs or outputs are refused, since nothing would feed them
+     * @param tuning the temporal stages' parameters
+     */
+    public FuzzyArmController(FuzzySystem rules, ControllerTuning tuning) {
+        this.rules = rules.copy();
+        this.tuning = tuning;
+        this.dxInput = require(this.rules.inputIndex("dxNorm"), "input dxNorm");
+        this.dyInput = require(this.rules.inputIndex("dyNorm"), "input dyNorm");
+        this.baseOutput = require(this.rules.outputIndex("base"), "output base");
+        this.shoulderOutput = require(this.rules.outputIndex("shoulder"), "output shoulder");
+        if (this.rules.inputs().size() != 2 || this.rules.outputs().size() != 2) {
+            throw new IllegalArgumentException("rule file " + rules.name()
+                    + " must have exactly the inputs dxNorm, dyNorm and the outputs base, shoulder");
+        }
+        this.mapIn = new double[2];
+        this.mapOut = new double[2];
+        for (int axis = 0; axis < 3; axis++) {
+            filters[axis] = new AxisFilter(tuning);
+            limiters[axis] = new RateLimiter(90);
+            quantisers[axis] = new HysteresisQuantiser(tuning.hysteresisDeg(), 90);
+        }
+    }
+
+    /** The shipped rules (default.fcl) with the default tuning. */
+    public static FuzzyArmController withDefaults() {
+        return new FuzzyArmController(Fcl.loadDefault(), ControllerTuning.defaults());
+    }
+
+    private int require(int index, String what) {
+        if (index < 0) {
+            throw new IllegalArgumentException("rule file " + rules.name() + " has no " + what);
+        }
+        return index;
+    }
+
+    @Override
+    public Optional<ArmCommand> update(HandSample sample) {
+        if (sample.status() == TrackingStatus.LOST || !finite(sample)) {
+            // A non-finite measurement is no measurement: holding beats poisoning the filters.
+            return Optional.empty();
+        }
+        if (started && sample.tMs() <= lastTMs) {
+            // A repeated or out-of-order frame carries no new time: it cannot be filtered honestly.
+            return Optional.empty();
+        }
+        double dtMs = started ? sample.tMs() - lastTMs : tuning.framePeriodMs();
+        if (dtMs > tuning.gapResetMs()) {
+            restartFilters = true;
+            // The arm held still during the gap: it moves on from there one frame at a time.
+            dtMs = tuning.framePeriodMs();
+        }
+        started = true;
+        lastTMs = sample.tMs();
+        double[] xNorm = {sample.dxNorm(), sample.dyNorm(), sample.zNorm()};
+        smooth(xNorm, dtMs / 1000);
+        updateTargets(xNorm);
+        return send(moveTowardTargets(Math.min(dtMs, tuning.framePeriodMs() * 2)));
+    }
+
+    private static boolean finite(HandSample sample) {
+        return Double.isFinite(sample.dxNorm()) && Double.isFinite(sample.dyNorm()) && Double.isFinite(sample.zNorm());
+    }
+
+    @Override
+    public void recentre() {
+        restartFilters = true;
+        recentring = true;
+    }
+
+    private void smooth(double[] xNorm, double dtS) {
+        for (int axis = 0; axis < 3; axis++) {
+            if (restartFilters) {
+                filters[axis].reset(xNorm[axis]);
+            } else {
+                xNorm[axis] = filters[axis].filter(xNorm[axis], dtS);
+            }
+        }
+        restartFilters = false;
+    }
+
+    private void updateTargets(double[] xNorm) {
+        mapIn[dxInput] = xNorm[X];
+        mapIn[dyInput] = xNorm[Y];
+        rules.evaluateInto(mapIn, mapOut);
+        holdOrSet(X, mapOut[baseOutput]);
+        holdOrSet(Y, mapOut[shoulderOutput]);
+        holdOrSet(Z, 90 + tuning.zGainDegPerNorm() * xNorm[Z]);
+    }
+
+    private void holdOrSet(int axis, double angleDeg) {
+        if (!Double.isNaN(angleDeg)) {
+            targetsDeg[axis] = Math.max(ArmCommand.MIN_DEG, Math.min(ArmCommand.MAX_DEG, angleDeg));
+        }
+    }
+
+    /** @param stepMs elapsed time, capped so that a long gap never licenses a jump */
+    private ArmCommand moveTowardTargets(double stepMs) {
+        double rate = recentring ? tuning.recentreRateDegPerS() : tuning.rateLimitDegPerS();
+        boolean arrived = true;
+        int[] angles = new int[3];
+        for (int axis = 0; axis < 3; axis++) {
+            double valueDeg = limiters[axis].step(targetsDeg[axis], rate, stepMs);
+            arrived &= Math.abs(valueDeg - targetsDeg[axis]) < tuning.hysteresisDeg();
+            angles[axis] = quantisers[axis].quantise(valueDeg);
+        }
+        if (arrived) {
+            recentring = false;
+        }
+        return new ArmCommand(angles[X], angles[Y], angles[Z]);
+    }
+
+    private Optional<ArmCommand> send(ArmCommand command) {
+        if (command.equals(lastSent)) {
+            return Optional.empty();
+        }
+        lastSent = command;
+        return Optional.of(command);
+    }
+
+    /** The continuous angle each axis is commanded toward before quantising (x, y, z), in degrees. */
+    public double[] smoothedAnglesDeg() {
+        return new double[] {limiters[X].valueDeg(), limiters[Y].valueDeg(), limiters[Z].valueDeg()};
+    }
+}

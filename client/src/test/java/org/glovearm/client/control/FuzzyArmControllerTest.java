@@ -1,0 +1,191 @@
+package org.glovearm.client.control;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.Optional;
+import java.util.Random;
+import org.glovearm.client.control.SyntheticHand.Noise;
+import org.glovearm.client.control.SyntheticHand.Trajectory;
+import org.glovearm.client.control.fuzzy.Fcl;
+import org.glovearm.client.control.fuzzy.FclException;
+import org.glovearm.client.control.fuzzy.FuzzySystem;
+import org.glovearm.protocol.ArmCommand;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.ValueSource;
+
+/**
+ * Closed loop: a simulated hand drives the real controller at a fixed 30 fps into a simulated
+ * servo that keeps the last command sent (what the arm does).
+ */
+class FuzzyArmControllerTest {
+    private static final ControllerTuning TUNING = ControllerTuning.defaults();
+    /** Most a command may move in one frame: the rate limit over the longest frame, plus rounding. */
+    private static final double MAX_STEP_DEG = TUNING.rateLimitDegPerS() * 0.034 + 1;
+
+    /** The servo end: holds the last command, checks every step. */
+    private static final class SimulatedServo {
+        ArmCommand angle = ArmCommand.CENTRE;
+        int commandsSent;
+        double maxStepDeg;
+
+        void apply(Optional<ArmCommand> command) {
+            command.ifPresent(c -> {
+                maxStepDeg = Math.max(maxStepDeg, Math.abs(c.xDeg() - angle.xDeg()));
+                maxStepDeg = Math.max(maxStepDeg, Math.abs(c.yDeg() - angle.yDeg()));
+                maxStepDeg = Math.max(maxStepDeg, Math.abs(c.zDeg() - angle.zDeg()));
+                angle = c;
+                commandsSent++;
+            });
+        }
+    }
+
+    private final FuzzySystem rules = Fcl.loadDefault();
+    private final FuzzyArmController controller = new FuzzyArmController(rules, TUNING);
+    private final SimulatedServo servo = new SimulatedServo();
+    private int frame;
+
+    private void drive(int frames, double dxNorm, double dyNorm, double zNorm) {
+        for (int i = 0; i < frames; i++, frame++) {
+            servo.apply(controller.update(new HandSample(SyntheticHand.tMs(frame), TrackingStatus.OK, dxNorm, dyNorm, zNorm)));
+        }
+    }
+
+    private double map(double dxNorm, int output) {
+        return Math.max(0, Math.min(180, rules.evaluate(dxNorm, dxNorm).get(output).orElseThrow()));
+    }
+
+    @Test
+    void convergesToTheMappedAnglesAndNeverStepsFasterThanTheRateLimit() {
+        drive(60, 0.25, -0.25, 0.1);
+        assertEquals(map(0.25, 0), servo.angle.xDeg(), 1.0);
+        assertEquals(rules.evaluate(0, -0.25).get(1).getAsDouble(), servo.angle.yDeg(), 1.0);
+        assertEquals(90 + TUNING.zGainDegPerNorm() * 0.1, servo.angle.zDeg(), 1.0);
+        assertTrue(servo.maxStepDeg <= MAX_STEP_DEG, "largest step " + servo.maxStepDeg);
+    }
+
+    @Test
+    void reachesBothEndsAndStaysInBoundsForAnyHandPosition() {
+        drive(60, 5, -5, 5);
+        assertEquals(new ArmCommand(180, 180, 180), servo.angle);
+        drive(90, -5, 5, -5);
+        assertEquals(new ArmCommand(0, 0, 0), servo.angle);
+        Random random = new Random(7);
+        for (int i = 0; i < 300; i++) {
+            drive(1, (random.nextDouble() - 0.5) * 1e6, (random.nextDouble() - 0.5) * 1e6, random.nextGaussian());
+        }
+        assertTrue(servo.maxStepDeg <= MAX_STEP_DEG, "largest step " + servo.maxStepDeg);
+    }
+
+    @ParameterizedTest
+    @ValueSource(longs = {1, 2, 3, 4, 5})
+    void sendsNothingAtRestUnderTypicalNoise(long seed) {
+        SyntheticHand hand = new SyntheticHand(Trajectory.REST, Noise.TYPICAL, seed);
+        for (int k = 0; k < 45; k++) {
+            controller.update(new HandSample(SyntheticHand.tMs(k), TrackingStatus.OK, hand.measuredXNorm(k), 0, 0));
+        }
+        int sent = 0;
+        for (int k = 45; k < 45 + 300; k++) {
+            if (controller.update(new HandSample(SyntheticHand.tMs(k), TrackingStatus.OK, hand.measuredXNorm(k), 0, 0)).isPresent()) {
+                sent++;
+            }
+        }
+        assertEquals(0, sent, "commands sent in 10 s at rest");
+        assertEquals(map(0.25, 0), controller.smoothedAnglesDeg()[0], 1.0);
+    }
+
+    @Test
+    void holdsOnLostAndRampsWhenTheHandComesBackElsewhere() {
+        drive(60, 0.3, 0, 0);
+        ArmCommand held = servo.angle;
+        for (int i = 0; i < 60; i++, frame++) {
+            assertEquals(Optional.empty(), controller.update(HandSample.lost(SyntheticHand.tMs(frame))));
+        }
+        assertEquals(held, servo.angle);
+        servo.maxStepDeg = 0;
+        drive(90, -0.3, 0, 0);
+        assertTrue(servo.maxStepDeg <= MAX_STEP_DEG, "jump after loss: " + servo.maxStepDeg);
+        assertEquals(map(-0.3, 0), servo.angle.xDeg(), 1.0);
+    }
+
+    @Test
+    void recentreRampsToTheNewTargetWithoutAJump() {
+        drive(60, 0.4, 0.4, 0);
+        assertEquals(new ArmCommand(180, 0, 90), servo.angle);
+        controller.recentre();
+        servo.maxStepDeg = 0;
+        int framesToCentre = 0;
+        while (!servo.angle.equals(ArmCommand.CENTRE) && framesToCentre < 120) {
+            drive(1, 0, 0, 0);
+            framesToCentre++;
+        }
+        assertEquals(ArmCommand.CENTRE, servo.angle);
+        double recentreStepDeg = TUNING.recentreRateDegPerS() * 0.034 + 1;
+        assertTrue(servo.maxStepDeg <= recentreStepDeg, "step " + servo.maxStepDeg);
+        // 90 degrees at the re-centre rate: about a second, never in a few frames.
+        assertTrue(framesToCentre >= 0.9 * 90 / TUNING.recentreRateDegPerS() * 30, "frames " + framesToCentre);
+        servo.maxStepDeg = 0;
+        drive(30, 0.4, 0, 0);
+        assertTrue(servo.maxStepDeg > recentreStepDeg, "after arriving, the normal rate applies again");
+    }
+
+    @Test
+    void holdsAnOutputForWhichNoRuleFired() throws Exception {
+        FuzzySystem coupled = Fcl.parse("coupled.fcl", read("fuzzy/coupled.fcl"));
+        FuzzyArmController sparse = new FuzzyArmController(coupled, TUNING);
+        ArmCommand last = null;
+        for (int k = 0; k < 60; k++) {
+            last = sparse.update(new HandSample(SyntheticHand.tMs(k), TrackingStatus.OK, -0.3, -0.3, 0)).orElse(last);
+        }
+        assertTrue(coupled.evaluate(-0.3, 0).get(1).isEmpty(), "test setup: no shoulder rule at dy = 0");
+        double[] shoulderDeg = new double[120];
+        for (int k = 60; k < 120; k++) {
+            sparse.update(new HandSample(SyntheticHand.tMs(k), TrackingStatus.OK, -0.3, 0, 0));
+            shoulderDeg[k] = sparse.smoothedAnglesDeg()[1];
+        }
+        // Once the filtered dy has left the last rule's support, the shoulder keeps its angle
+        // instead of falling to some default.
+        assertEquals(shoulderDeg[90], shoulderDeg[119], 0);
+        assertTrue(shoulderDeg[119] > 120, "shoulder " + shoulderDeg[119]);
+        assertTrue(last != null && last.yDeg() > 120, "shoulder raised before: " + last);
+    }
+
+    @Test
+    void nonFiniteOrStaleFramesChangeNothing() {
+        drive(30, 0.2, 0, 0);
+        double[] before = controller.smoothedAnglesDeg();
+        long now = SyntheticHand.tMs(frame);
+        assertEquals(Optional.empty(), controller.update(new HandSample(now, TrackingStatus.OK, Double.NaN, 0, 0)));
+        assertEquals(Optional.empty(), controller.update(new HandSample(now, TrackingStatus.PARTIAL, 0, Double.POSITIVE_INFINITY, 0)));
+        assertEquals(Optional.empty(), controller.update(new HandSample(SyntheticHand.tMs(frame - 1), TrackingStatus.OK, -0.4, 0, 0)));
+        assertEquals(before[0], controller.smoothedAnglesDeg()[0], 0);
+        drive(1, 0.2, 0, 0);
+        assertEquals(before[0], controller.smoothedAnglesDeg()[0], 0.5);
+    }
+
+    @Test
+    void firstCommandIsTheCentreThatThePoweredUpArmHolds() {
+        Optional<ArmCommand> first = controller.update(new HandSample(0, TrackingStatus.OK, 0, 0, 0));
+        assertEquals(Optional.of(ArmCommand.CENTRE), first);
+        assertFalse(controller.update(new HandSample(33, TrackingStatus.OK, 0, 0, 0)).isPresent());
+    }
+
+    @Test
+    void refusesRuleFilesWithoutTheControllersVariables() throws FclException {
+        String renamed = read("fuzzy/coupled.fcl").replace("shoulder", "elbow");
+        FuzzySystem other = Fcl.parse("renamed.fcl", renamed);
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> new FuzzyArmController(other, TUNING));
+        assertTrue(e.getMessage().contains("output shoulder"), e.getMessage());
+    }
+
+    private static String read(String resource) {
+        try (var in = FuzzyArmControllerTest.class.getResourceAsStream(resource)) {
+            return new String(in.readAllBytes(), java.nio.charset.StandardCharsets.UTF_8);
+        } catch (java.io.IOException | NullPointerException e) {
+            throw new AssertionError("missing test resource " + resource, e);
+        }
+    }
+}
