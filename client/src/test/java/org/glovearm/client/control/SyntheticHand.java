@@ -89,8 +89,8 @@ public final class SyntheticHand {
     }
 
     /** Capture time of frame k, whole milliseconds. */
-    public static long tMs(int frame) {
-        return Math.round(frame * 1000 / FPS);
+    public static long tMs(long frame) {
+        return Math.round(frame * 1000.0 / FPS);
     }
 
     /** The measured displacement at frame k: clean position plus noise (call frames in order). */

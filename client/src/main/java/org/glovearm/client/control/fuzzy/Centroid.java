@@ -53,6 +53,9 @@ final class Centroid {
                 continue;
             }
             int subCount = envelopeCuts(activation, activeCount, a, b);
+            if (subCount < 0) {
+                continue;
+            }
             for (int s = 1; s < subCount; s++) {
                 double lo = subCuts[s - 1];
                 double hi = subCuts[s];
@@ -115,7 +118,8 @@ final class Centroid {
 
     /**
      * Within [a, b] every clipped term is one straight line; the envelope (their max) can switch
-     * line only where two of them cross. Records a, those crossings and b, sorted, in subCuts.
+     * line only where two of them cross. Records a, those crossings and b, sorted, in subCuts and
+     * returns their count; -1 when the aggregate is zero all over [a, b] (nothing to integrate).
      */
     private int envelopeCuts(double[] activation, int activeCount, double a, double b) {
         for (int k = 0; k < activeCount; k++) {
@@ -123,6 +127,9 @@ final class Centroid {
             MembershipFunction mf = output.term(t);
             startValues[k] = Math.min(activation[t], mf.rightLimit(a));
             endValues[k] = Math.min(activation[t], mf.leftLimit(b));
+        }
+        if (allZero(activeCount)) {
+            return -1;
         }
         int count = 0;
         subCuts[count++] = a;
@@ -140,6 +147,15 @@ final class Centroid {
             Arrays.sort(subCuts, 1, count - 1);
         }
         return count;
+    }
+
+    private boolean allZero(int activeCount) {
+        for (int k = 0; k < activeCount; k++) {
+            if (startValues[k] > 0 || endValues[k] > 0) {
+                return false;
+            }
+        }
+        return true;
     }
 
     /** The aggregate at x inside [a, b], from the line of each clipped term there. */
