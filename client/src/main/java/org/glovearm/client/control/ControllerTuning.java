@@ -57,7 +57,7 @@ public record ControllerTuning(
 
     /** Tuned for 30 fps and the benchmark's typical noise (0.5 px sensor, 2 px tremor at 480 px). */
     public static ControllerTuning defaults() {
-        return new ControllerTuning(1000.0 / 30, 6, 0.8, 8, 12, 4, 1.0, 100, 1.0, 300, 90, 1.0, 225, 250);
+        return new ControllerTuning(1000.0 / 30, 6, 0.6, 8, 12, 4, 0.5, 70, 0.5, 300, 90, 1.0, 225, 250);
     }
 
     public ControllerTuning withRateLimitDegPerS(double rate) {

@@ -323,6 +323,24 @@ public final class SmoothingBenchmark {
         return sum / SEEDS;
     }
 
+    /**
+     * Rest jitter of the controller with the hand held at other positions: the map's slope varies
+     * (docs/fuzzy.md), and the jitter with it. The REST trajectory's noise, shifted.
+     */
+    double controllerRestJitterAt(ControllerTuning tuning, double xNorm, Noise noise) {
+        double sum = 0;
+        for (long seed = 1; seed <= SEEDS; seed++) {
+            SyntheticHand hand = new SyntheticHand(Trajectory.REST, noise, seed);
+            Method method = controller(tuning, false).get();
+            double[] angles = new double[Trajectory.REST.frames()];
+            for (int k = 0; k < angles.length; k++) {
+                angles[k] = method.angleDeg(k, hand.measuredXNorm(k) - Trajectory.REST.xNorm(0) + xNorm);
+            }
+            sum += standardDeviation(angles, firstSettled());
+        }
+        return sum / SEEDS;
+    }
+
     public static void main(String[] args) {
         SmoothingBenchmark bench = new SmoothingBenchmark();
         double alpha = bench.tuneEmaAlpha();
@@ -357,5 +375,12 @@ public final class SmoothingBenchmark {
                         row.meanLagMs(), row.overshootPct());
             }
         }
+        System.out.println();
+        System.out.print("Controller rest jitter (deg RMS) at typical noise, hand held at dxNorm:");
+        for (double xNorm : new double[] {0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.36}) {
+            System.out.printf(Locale.ROOT, " %.2f: %.3f;", xNorm,
+                    bench.controllerRestJitterAt(tuning, xNorm, Noise.TYPICAL));
+        }
+        System.out.println();
     }
 }
