@@ -141,15 +141,18 @@ class FuzzyArmControllerTest {
             last = sparse.update(new HandSample(SyntheticHand.tMs(k), TrackingStatus.OK, -0.3, -0.3, 0)).orElse(last);
         }
         assertTrue(coupled.evaluate(-0.3, 0).get(1).isEmpty(), "test setup: no shoulder rule at dy = 0");
-        double[] shoulderDeg = new double[120];
-        for (int k = 60; k < 120; k++) {
-            sparse.update(new HandSample(SyntheticHand.tMs(k), TrackingStatus.OK, -0.3, 0, 0));
+        assertTrue(coupled.evaluate(-0.3, -0.02).get(1).isEmpty(), "test setup: no shoulder rule at dy = -0.02");
+        double[] shoulderDeg = new double[150];
+        for (int k = 60; k < 150; k++) {
+            // The hand comes down smoothly over a second into the region no shoulder rule covers.
+            double dyNorm = -0.3 + 0.28 * Math.min(1, (k - 60) / 30.0);
+            sparse.update(new HandSample(SyntheticHand.tMs(k), TrackingStatus.OK, -0.3, dyNorm, 0));
             shoulderDeg[k] = sparse.smoothedAnglesDeg()[1];
         }
-        // Once the filtered dy has left the last rule's support, the shoulder keeps its angle
-        // instead of falling to some default.
-        assertEquals(shoulderDeg[90], shoulderDeg[119], 0);
-        assertTrue(shoulderDeg[119] > 120, "shoulder " + shoulderDeg[119]);
+        // Once the filtered dy has left the last rule's support, the shoulder keeps the angle that
+        // rule gave (the "high" set) instead of falling to some default.
+        assertEquals(shoulderDeg[120], shoulderDeg[149], 0);
+        assertTrue(shoulderDeg[149] > 120, "shoulder " + shoulderDeg[149]);
         assertTrue(last != null && last.yDeg() > 120, "shoulder raised before: " + last);
     }
 
