@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates the golden tables the Java fuzzy tests read, with scikit-fuzzy as the oracle.
-# Needs Python 3 and: pip install -r tools/fuzzy/requirements.txt  (takes about two minutes).
+# Needs Python 3 and: pip install -r tools/fuzzy/requirements.txt. Takes 20..30 minutes on one
+# core: scikit-fuzzy spends ~50 ms on each grid point.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 golden="$root/client/src/test/resources/org/glovearm/client/control/fuzzy"
@@ -10,6 +11,6 @@ python3 "$root/tools/fuzzy/fcl_oracle.py" "$golden/coupled.fcl" "$golden/coupled
 echo "regenerate: wrote $golden/default-golden.csv and coupled-golden.csv"
 # The pictures of docs/fuzzy.md.
 python3 "$root/tools/fuzzy/plot_fcl.py" "$root/client/src/main/resources/org/glovearm/client/control/default.fcl" \
-  "$root/docs/fuzzy"
+  "$root/docs/fuzzy" --surface base
 python3 "$root/tools/fuzzy/plot_fcl.py" "$golden/coupled.fcl" "$root/docs/fuzzy" --surface base --surface shoulder
 echo "regenerate: wrote the PNGs under $root/docs/fuzzy"
