@@ -2,8 +2,7 @@ package org.glovearm.client.control;
 
 /**
  * Every number of the temporal stages around the fuzzy map, with its unit in its name. The
- * defaults are the values docs/benchmarks.md measured; change them with the {@code with...}
- * methods.
+ * defaults are the values docs/benchmarks.md measured; {@link #defaults()} says what they assume.
  *
  * @param framePeriodMs        the camera's locked frame period (the FIR counts frames)
  * @param firTaps              length of the tremor filter
@@ -58,29 +57,5 @@ public record ControllerTuning(
     /** Tuned for 30 fps and the benchmark's typical noise (0.5 px sensor, 2 px tremor at 480 px). */
     public static ControllerTuning defaults() {
         return new ControllerTuning(1000.0 / 30, 6, 0.6, 8, 12, 4, 0.5, 70, 0.5, 300, 90, 1.0, 225, 250);
-    }
-
-    public ControllerTuning withRateLimitDegPerS(double rate) {
-        return new ControllerTuning(framePeriodMs, firTaps, firDelayFrames, tremorLowHz, tremorHighHz,
-                tremorToSensorRatio, minCutoffHz, betaHzPerNormPerS, dCutoffHz, rate, recentreRateDegPerS,
-                hysteresisDeg, zGainDegPerNorm, gapResetMs);
-    }
-
-    public ControllerTuning withFir(int taps, double delayFrames) {
-        return new ControllerTuning(framePeriodMs, taps, delayFrames, tremorLowHz, tremorHighHz,
-                tremorToSensorRatio, minCutoffHz, betaHzPerNormPerS, dCutoffHz, rateLimitDegPerS,
-                recentreRateDegPerS, hysteresisDeg, zGainDegPerNorm, gapResetMs);
-    }
-
-    public ControllerTuning withOneEuro(double minCutoff, double beta, double dCutoff) {
-        return new ControllerTuning(framePeriodMs, firTaps, firDelayFrames, tremorLowHz, tremorHighHz,
-                tremorToSensorRatio, minCutoff, beta, dCutoff, rateLimitDegPerS, recentreRateDegPerS,
-                hysteresisDeg, zGainDegPerNorm, gapResetMs);
-    }
-
-    public ControllerTuning withFramePeriodMs(double periodMs) {
-        return new ControllerTuning(periodMs, firTaps, firDelayFrames, tremorLowHz, tremorHighHz,
-                tremorToSensorRatio, minCutoffHz, betaHzPerNormPerS, dCutoffHz, rateLimitDegPerS,
-                recentreRateDegPerS, hysteresisDeg, zGainDegPerNorm, Math.max(gapResetMs, 3 * periodMs));
     }
 }

@@ -16,6 +16,8 @@ import org.glovearm.protocol.ArmCommand;
  * <ul>
  *   <li>LOST frames, and frames with a non-finite value or a time not after the previous
  *       frame's, return empty and change nothing: the arm holds.</li>
+ *   <li>PARTIAL frames are used like OK ones: the vision stage already decided the estimate is
+ *       worth using (docs/vision.md), and the filters absorb its extra noise.</li>
  *   <li>An output for which no rule fired holds its last target.</li>
  *   <li>After a gap longer than {@code gapResetMs} (lost tracking, dropped frames) the filters
  *       restart from the new sample and the rate limiter walks the arm there: no jump.</li>

@@ -59,8 +59,9 @@ final class Centroid {
             for (int s = 1; s < subCount; s++) {
                 double lo = subCuts[s - 1];
                 double hi = subCuts[s];
-                double yLo = envelope(activeCount, a, b, lo);
-                double yHi = envelope(activeCount, a, b, hi);
+                // Without a crossing inside, the envelope's ends are the larger end values.
+                double yLo = subCount == 2 ? maxOf(startValues, activeCount) : envelope(activeCount, a, b, lo);
+                double yHi = subCount == 2 ? maxOf(endValues, activeCount) : envelope(activeCount, a, b, hi);
                 double width = hi - lo;
                 area += width * (yLo + yHi) / 2;
                 moment += width / 6 * (yLo * (2 * lo + hi) + yHi * (lo + 2 * hi));
@@ -147,6 +148,14 @@ final class Centroid {
             Arrays.sort(subCuts, 1, count - 1);
         }
         return count;
+    }
+
+    private static double maxOf(double[] values, int count) {
+        double best = 0;
+        for (int k = 0; k < count; k++) {
+            best = Math.max(best, values[k]);
+        }
+        return best;
     }
 
     private boolean allZero(int activeCount) {

@@ -1,6 +1,5 @@
 package org.glovearm.client.control.fuzzy;
 
-import java.util.Collections;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
@@ -46,7 +45,7 @@ public final class LinguisticVariable {
 
     /** Term names in declaration order; a term's index is its position here. */
     public List<String> termNames() {
-        return Collections.unmodifiableList(termNames);
+        return termNames;
     }
 
     public MembershipFunction term(int index) {
