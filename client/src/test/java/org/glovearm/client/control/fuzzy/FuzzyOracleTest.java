@@ -107,6 +107,14 @@ class FuzzyOracleTest {
         return new BufferedReader(new InputStreamReader(stream, StandardCharsets.UTF_8));
     }
 
+    static String readQuietly(String resource) {
+        try {
+            return read(resource);
+        } catch (IOException e) {
+            throw new AssertionError("test resource " + resource + " unreadable", e);
+        }
+    }
+
     static String read(String resource) throws IOException {
         try (InputStream stream = Objects.requireNonNull(FuzzyOracleTest.class.getResourceAsStream(resource), resource)) {
             return new String(stream.readAllBytes(), StandardCharsets.UTF_8);
