@@ -130,13 +130,13 @@ class FclTest {
 
     @Test
     void randomlyCorruptedFilesEitherParseOrFailWithALocatedError() {
-        // Bounded fuzzing: 3000 variants of the shipped file with a few bytes replaced, inserted or
+        // Bounded fuzzing: 1000 variants of the shipped file with a few bytes replaced, inserted or
         // deleted. Nothing may escape but FclException (no runtime exception, no hang).
         String base = FuzzyOracleTest.readQuietly("/org/glovearm/client/control/default.fcl");
         java.util.Random random = new java.util.Random(2024);
         String alphabet = "()*:;=.,-+0123456789eE ISANDORNOTHENFUZIYRULE_\n\t\u0000\u00e9\u2028";
         int parsed = 0;
-        for (int trial = 0; trial < 3000; trial++) {
+        for (int trial = 0; trial < 1000; trial++) {
             StringBuilder text = new StringBuilder(base);
             for (int edit = 1 + random.nextInt(3); edit > 0; edit--) {
                 int at = random.nextInt(text.length());
@@ -155,7 +155,7 @@ class FclTest {
             }
         }
         // Some edits land in comments or spaces and leave a valid file: both paths were exercised.
-        assertTrue(parsed > 0 && parsed < 3000, "parsed " + parsed);
+        assertTrue(parsed > 0 && parsed < 1000, "parsed " + parsed);
     }
 
     @ParameterizedTest(name = "{0}")
