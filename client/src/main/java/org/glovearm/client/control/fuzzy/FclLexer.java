@@ -23,6 +23,8 @@ final class FclLexer {
 
     static final int MAX_WORD_LENGTH = 64;
     static final int MAX_NUMBER_LENGTH = 32;
+    /** Longest first, so ":=" is never read as ":" and "=". */
+    private static final String[] SYMBOLS = {":=", "..", ":", ";", "(", ")", ","};
 
     private final String source;
     private final String text;
@@ -102,7 +104,7 @@ final class FclLexer {
         if (isDigit(c) || (c == '-' || c == '+' || c == '.') && startsNumber(pos + 1, c)) {
             return number(startColumn);
         }
-        for (String symbol : new String[] {":=", "..", ":", ";", "(", ")", ","}) {
+        for (String symbol : SYMBOLS) {
             if (text.startsWith(symbol, pos)) {
                 pos += symbol.length();
                 return new Token(Kind.SYMBOL, symbol, line, startColumn);
