@@ -35,6 +35,8 @@ public final class FuzzyArmController implements ArmController {
     private static final int X = 0;
     private static final int Y = 1;
     private static final int Z = 2;
+    /** Larger displacements than this (frame heights) are taken as this. */
+    private static final double MAX_ABS_NORM = 4;
 
     private final FuzzySystem rules;
     private final ControllerTuning tuning;
@@ -109,10 +111,18 @@ public final class FuzzyArmController implements ArmController {
         }
         started = true;
         lastTMs = sample.tMs();
-        double[] xNorm = {sample.dxNorm(), sample.dyNorm(), sample.zNorm()};
+        double[] xNorm = {bounded(sample.dxNorm()), bounded(sample.dyNorm()), bounded(sample.zNorm())};
         smooth(xNorm, dtMs / 1000);
         updateTargets(xNorm);
         return send(moveTowardTargets(Math.min(dtMs, tuning.framePeriodMs() * 2)));
+    }
+
+    /**
+     * No hand in a frame is more than a frame width or so from its reference; bounding first keeps
+     * an absurd value (1e308) from overflowing the filters' sums into infinities and NaN.
+     */
+    private static double bounded(double xNorm) {
+        return Math.max(-MAX_ABS_NORM, Math.min(MAX_ABS_NORM, xNorm));
     }
 
     private static boolean finite(HandSample sample) {

@@ -77,6 +77,11 @@ class FuzzyArmControllerTest {
         for (int i = 0; i < 300; i++) {
             drive(1, (random.nextDouble() - 0.5) * 1e6, (random.nextDouble() - 0.5) * 1e6, random.nextGaussian());
         }
+        for (int i = 0; i < 30; i++) {
+            // Alternating extremes would overflow an unguarded FIR (its taps have both signs) to NaN.
+            double extreme = i % 2 == 0 ? Double.MAX_VALUE : -Double.MAX_VALUE;
+            drive(1, extreme, -extreme, extreme);
+        }
         assertTrue(servo.maxStepDeg <= MAX_STEP_DEG, "largest step " + servo.maxStepDeg);
     }
 
