@@ -25,7 +25,7 @@ import org.openjdk.jmh.annotations.Warmup;
 /**
  * Per-frame cost of the controller: both fuzzy axes (and z) through filters, the engine with its
  * exact centroid, rate limiter and quantiser; and the engine alone. Inputs replay a noisy sine so
- * the active sets change from frame to frame. Run by scripts/benchmark-smoothing.sh --jmh.
+ * the active sets change from frame to frame. Run by scripts/benchmark.sh FuzzyControllerBenchmark.
  */
 @State(Scope.Thread)
 @BenchmarkMode(Mode.AverageTime)
