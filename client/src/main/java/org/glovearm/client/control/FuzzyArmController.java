@@ -24,8 +24,9 @@ import org.glovearm.protocol.ArmCommand;
  *   <li>{@link #recentre()}: the next frame's displacement is relative to a new reference, so the
  *       filters restart from it and the arm ramps to the new target at
  *       {@code recentreRateDegPerS}.</li>
- *   <li>Before the first frame the arm is assumed at {@link ArmCommand#CENTRE}, the pose the
- *       firmware takes at power-up (docs/protocol.md).</li>
+ *   <li>The first frame sends {@link ArmCommand#CENTRE} and later moves ramp from there: the
+ *       firmware drives no pulses before its first command (docs/protocol.md, "Power-up"), so
+ *       the first command is the one move that cannot be ramped, and it goes to the centre.</li>
  * </ul>
  *
  * <p>Pure logic: time only from {@link HandSample#tMs()}. Not thread-safe; one pipeline thread
@@ -109,12 +110,14 @@ public final class FuzzyArmController implements ArmController {
             // The arm held still during the gap: it moves on from there one frame at a time.
             dtMs = tuning.framePeriodMs();
         }
+        // The first frame moves nothing: it sends the centre, and the ramp starts from there.
+        double stepMs = started ? Math.min(dtMs, tuning.framePeriodMs() * 2) : 0;
         started = true;
         lastTMs = sample.tMs();
         double[] xNorm = {bounded(sample.dxNorm()), bounded(sample.dyNorm()), bounded(sample.zNorm())};
         smooth(xNorm, dtMs / 1000);
         updateTargets(xNorm);
-        return send(moveTowardTargets(Math.min(dtMs, tuning.framePeriodMs() * 2)));
+        return send(moveTowardTargets(stepMs));
     }
 
     /**

@@ -175,10 +175,15 @@ class FuzzyArmControllerTest {
     }
 
     @Test
-    void firstCommandIsTheCentreThatThePoweredUpArmHolds() {
-        Optional<ArmCommand> first = controller.update(new HandSample(0, TrackingStatus.OK, 0, 0, 0));
+    void firstCommandIsTheCentreAndLaterOnesRampFromIt() {
+        Optional<ArmCommand> first = controller.update(new HandSample(0, TrackingStatus.OK, 0.4, -0.4, 0));
         assertEquals(Optional.of(ArmCommand.CENTRE), first);
-        assertFalse(controller.update(new HandSample(33, TrackingStatus.OK, 0, 0, 0)).isPresent());
+        ArmCommand second = controller.update(new HandSample(33, TrackingStatus.OK, 0.4, -0.4, 0)).orElseThrow();
+        assertEquals(100, second.xDeg(), 1);
+        assertEquals(100, second.yDeg(), 1);
+        FuzzyArmController still = new FuzzyArmController(rules, TUNING);
+        assertEquals(Optional.of(ArmCommand.CENTRE), still.update(new HandSample(0, TrackingStatus.OK, 0, 0, 0)));
+        assertFalse(still.update(new HandSample(33, TrackingStatus.OK, 0, 0, 0)).isPresent());
     }
 
     @Test
