@@ -1,7 +1,5 @@
 package org.glovearm.client.control.fuzzy;
 
-import java.util.Arrays;
-
 /**
  * The exact centre of gravity of a Mamdani aggregate: max over terms of min(activation, term),
  * over the output universe. The aggregate is piecewise linear, so it is integrated analytically:
@@ -19,6 +17,9 @@ final class Centroid {
     private final double[] startValues;
     private final double[] endValues;
     private final double[] subCuts;
+    /** Per active term (slot k), its clipped degree just right of / just left of each cut. */
+    private final double[][] rightAt;
+    private final double[][] leftAt;
 
     Centroid(LinguisticVariable output) {
         this.output = output;
@@ -32,6 +33,8 @@ final class Centroid {
         this.startValues = new double[terms];
         this.endValues = new double[terms];
         this.subCuts = new double[2 + terms * (terms - 1) / 2];
+        this.rightAt = new double[terms][points];
+        this.leftAt = new double[terms][points];
     }
 
     /**
@@ -44,6 +47,9 @@ final class Centroid {
             return Double.NaN;
         }
         collectCuts(activation, activeCount);
+        for (int k = 0; k < activeCount; k++) {
+            sweepLimits(k, activation[active[k]]);
+        }
         double area = 0;
         double moment = 0;
         for (int c = 1; c < cutCount; c++) {
@@ -52,7 +58,7 @@ final class Centroid {
             if (b <= a) {
                 continue;
             }
-            int subCount = envelopeCuts(activation, activeCount, a, b);
+            int subCount = envelopeCuts(activeCount, c, a, b);
             if (subCount < 0) {
                 continue;
             }
@@ -98,7 +104,66 @@ final class Centroid {
                 }
             }
         }
-        Arrays.sort(cuts, 0, cutCount);
+        insertionSort(cuts, 0, cutCount);
+    }
+
+    /** Cuts arrive nearly sorted (each term's points are), where insertion sort is the fastest. */
+    private static void insertionSort(double[] values, int from, int to) {
+        for (int i = from + 1; i < to; i++) {
+            double value = values[i];
+            int j = i - 1;
+            while (j >= from && values[j] > value) {
+                values[j + 1] = values[j];
+                j--;
+            }
+            values[j + 1] = value;
+        }
+    }
+
+    /**
+     * One pass over the sorted cuts with two cursors into the term's points: the degree just
+     * right of each cut (segment xs[i] <= x < xs[i+1]) and just left of it (xs[j-1] < x <= xs[j]),
+     * clipped at the term's level. At a vertical edge the two differ, which is why both are kept.
+     */
+    private void sweepLimits(int k, double level) {
+        MembershipFunction mf = output.term(active[k]);
+        int last = mf.pointCount() - 1;
+        int i = 0;
+        int j = 0;
+        for (int c = 0; c < cutCount; c++) {
+            double x = cuts[c];
+            double right;
+            if (x >= mf.x(last)) {
+                right = mf.degreeAt(last);
+            } else if (x < mf.x(0)) {
+                right = mf.degreeAt(0);
+            } else {
+                while (mf.x(i + 1) <= x) {
+                    i++;
+                }
+                right = along(mf, i, x);
+            }
+            double left;
+            if (x <= mf.x(0)) {
+                left = mf.degreeAt(0);
+            } else if (x > mf.x(last)) {
+                left = mf.degreeAt(last);
+            } else {
+                while (mf.x(j) < x) {
+                    j++;
+                }
+                left = along(mf, j - 1, x);
+            }
+            rightAt[k][c] = Math.min(level, right);
+            leftAt[k][c] = Math.min(level, left);
+        }
+    }
+
+    /** The degree at x on the segment from point lo to point lo + 1 (which has some width). */
+    private static double along(MembershipFunction mf, int lo, double x) {
+        double x0 = mf.x(lo);
+        double y0 = mf.degreeAt(lo);
+        return y0 + (mf.degreeAt(lo + 1) - y0) * (x - x0) / (mf.x(lo + 1) - x0);
     }
 
     private void addClipCrossing(MembershipFunction mf, int i, double level, double min, double max) {
@@ -122,12 +187,10 @@ final class Centroid {
      * line only where two of them cross. Records a, those crossings and b, sorted, in subCuts and
      * returns their count; -1 when the aggregate is zero all over [a, b] (nothing to integrate).
      */
-    private int envelopeCuts(double[] activation, int activeCount, double a, double b) {
+    private int envelopeCuts(int activeCount, int cut, double a, double b) {
         for (int k = 0; k < activeCount; k++) {
-            int t = active[k];
-            MembershipFunction mf = output.term(t);
-            startValues[k] = Math.min(activation[t], mf.rightLimit(a));
-            endValues[k] = Math.min(activation[t], mf.leftLimit(b));
+            startValues[k] = rightAt[k][cut - 1];
+            endValues[k] = leftAt[k][cut];
         }
         if (allZero(activeCount)) {
             return -1;
@@ -145,7 +208,7 @@ final class Centroid {
         }
         subCuts[count++] = b;
         if (count > 3) {
-            Arrays.sort(subCuts, 1, count - 1);
+            insertionSort(subCuts, 1, count - 1);
         }
         return count;
     }

@@ -92,40 +92,6 @@ public final class MembershipFunction {
         return interpolate(i - 1, i, x);
     }
 
-    /** The limit of the degree approaching x from the right: the value just inside (x, +inf). */
-    double rightLimit(double x) {
-        int n = xs.length;
-        if (x >= xs[n - 1]) {
-            return degrees[n - 1];
-        }
-        if (x < xs[0]) {
-            return degrees[0];
-        }
-        int i = n - 1;
-        while (xs[i - 1] > x) {
-            i--;
-        }
-        // Now xs[i-1] <= x < xs[i].
-        return interpolate(i - 1, i, x);
-    }
-
-    /** The limit of the degree approaching x from the left: the value just inside (-inf, x). */
-    double leftLimit(double x) {
-        int n = xs.length;
-        if (x <= xs[0]) {
-            return degrees[0];
-        }
-        if (x > xs[n - 1]) {
-            return degrees[n - 1];
-        }
-        int i = 1;
-        while (xs[i] < x) {
-            i++;
-        }
-        // Now xs[i-1] < x <= xs[i].
-        return interpolate(i - 1, i, x);
-    }
-
     private double interpolate(int lo, int hi, double x) {
         double span = xs[hi] - xs[lo];
         return degrees[lo] + (degrees[hi] - degrees[lo]) * (x - xs[lo]) / span;

@@ -41,6 +41,17 @@ class CentroidTest {
     }
 
     @Test
+    void verticalEdgesInsideTheUniverseAreIntegratedFromTheRightSide() {
+        // 0 until 2, then a rectangle of height 1 from 2 to 4 (vertical edges at both ends).
+        Centroid c = new Centroid(output(0, 10, MembershipFunction.trapezoid(2, 2, 4, 4)));
+        assertEquals(3, c.of(new double[] {0.5}), 1e-12);
+        // A step down inside the support: 1 on 0..1, 0.5 on 1..3 -> moment 0.5 + 2, area 2.
+        Centroid step = new Centroid(output(0, 3,
+                MembershipFunction.points(new double[] {0, 1, 1, 3}, new double[] {1, 1, 0.5, 0.5})));
+        assertEquals(2.5 / 2, step.of(new double[] {1}), 1e-12);
+    }
+
+    @Test
     void noActivationIsNoResultNotADefault() {
         Centroid c = new Centroid(output(0, 6, MembershipFunction.triangle(0, 2, 4)));
         assertTrue(Double.isNaN(c.of(new double[] {0})));

@@ -42,16 +42,15 @@ class MembershipFunctionTest {
     }
 
     @Test
-    void verticalEdgeTakesTheUpperDegreeAndLimitsTellTheSides() {
+    void verticalEdgeTakesTheUpperDegree() {
         MembershipFunction step = MembershipFunction.trapezoid(0, 0, 1, 2);
         assertEquals(1, step.degree(0), EPS);
         assertEquals(0, step.degree(-0.1), EPS);
-        assertEquals(0, step.leftLimit(0), EPS);
-        assertEquals(1, step.rightLimit(0), EPS);
-        assertEquals(0.5, step.leftLimit(1.5), EPS);
-        assertEquals(0.5, step.rightLimit(1.5), EPS);
-        assertEquals(0, step.rightLimit(2), EPS);
-        assertEquals(1, step.leftLimit(1), EPS);
+        assertEquals(1, step.degree(0.1), EPS);
+        assertEquals(0.5, step.degree(1.5), EPS);
+        MembershipFunction drop = MembershipFunction.points(new double[] {0, 1, 1, 2}, new double[] {0.2, 0.2, 0.9, 0.9});
+        assertEquals(0.9, drop.degree(1), EPS);
+        assertEquals(0.2, drop.degree(0.999), EPS);
     }
 
     @Test
