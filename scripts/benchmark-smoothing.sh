@@ -1,9 +1,14 @@
 #!/usr/bin/env bash
-# The fuzzy controller's jitter-against-lag table (docs/benchmarks.md, "Fuzzy control"), about
-# 10 s of compute. Its per-frame cost under JMH: scripts/benchmark.sh FuzzyControllerBenchmark.
+# The fuzzy controller's benchmarks (docs/benchmarks.md, "Fuzzy control"):
+#   scripts/benchmark-smoothing.sh              the jitter-against-lag table (about 10 s of compute)
+#   scripts/benchmark-smoothing.sh --cpu-time   per-frame cost in CPU time (about 20 s)
+# The per-frame cost under JMH: scripts/benchmark.sh FuzzyControllerBenchmark.
 # Compiles the modules it needs first (no install).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 cd "$here"
 source scripts/test-classpath.sh
+if [ "${1:-}" = "--cpu-time" ]; then
+  exec java -cp "$cp" org.glovearm.client.bench.FrameCpuTime
+fi
 exec java -cp "$cp" org.glovearm.client.bench.SmoothingBenchmark "$@"
