@@ -188,7 +188,10 @@ public final class FuzzyArmController implements ArmController {
         return Optional.of(command);
     }
 
-    /** The continuous angle each axis is commanded toward before quantising (x, y, z), in degrees. */
+    /**
+     * The continuous angle of each axis after the rate limiter and before the quantiser (x, y, z),
+     * in degrees: what is being commanded, not what a servo measured.
+     */
     public double[] smoothedAnglesDeg() {
         return new double[] {limiters[X].valueDeg(), limiters[Y].valueDeg(), limiters[Z].valueDeg()};
     }
