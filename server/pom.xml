@@ -13,6 +13,7 @@
   <description>The PC server: many clients, roles, routing, recording, the web app.</description>
   <properties>
     <glovearm.main.class>org.glovearm.server.ServerMain</glovearm.main.class>
+    <deb.name>glovearm-server</deb.name>
   </properties>
   <dependencies>
     <dependency><groupId>org.glovearm</groupId><artifactId>common-protocol</artifactId></dependency>
@@ -23,6 +24,20 @@
          command's latency columns, and the benchmark's latency against intended send time;
          a hand-written histogram would be coarser and no smaller. No dependencies of its own. -->
     <dependency><groupId>org.hdrhistogram</groupId><artifactId>HdrHistogram</artifactId><version>2.2.2</version></dependency>
+    <!-- HiveMQ MQTT client for the broker bridge: maintained (unlike Paho mqttv3, last released
+         2020), asynchronous with automatic reconnect, and one Netty event loop shared by all
+         clients, so the benchmark's load generator can hold a thousand subscribers in one JVM.
+         Writing MQTT framing, keep-alive and reconnect by hand would be worse at all of it. -->
+    <dependency><groupId>com.hivemq</groupId><artifactId>hivemq-mqtt-client</artifactId><version>1.4.2</version></dependency>
+    <!-- Web app (org.glovearm.server.web): Jetty 12 serves the page and its WebSocket on one port
+         (a phone needs one address), with an RFC 6455 implementation checked against the Autobahn
+         suite, frame/message size caps and idle timeouts; the JDK has no WebSocket server and a
+         hand-written one would be the riskiest code in the server. Java 17, SLF4J only. -->
+    <dependency><groupId>org.eclipse.jetty.websocket</groupId><artifactId>jetty-websocket-jetty-server</artifactId><version>12.1.15</version></dependency>
+    <!-- The web app's real-browser test drives Debian's headless Chromium through its chromedriver,
+         both named by path so that Selenium Manager never downloads anything. Test scope only. -->
+    <dependency><groupId>org.seleniumhq.selenium</groupId><artifactId>selenium-chrome-driver</artifactId><version>4.53.0</version><scope>test</scope></dependency>
+    <dependency><groupId>org.seleniumhq.selenium</groupId><artifactId>selenium-support</artifactId><version>4.53.0</version><scope>test</scope></dependency>
   </dependencies>
   <build>
     <plugins>
@@ -53,6 +68,49 @@
       </plugin>
       <plugin><groupId>org.apache.maven.plugins</groupId><artifactId>maven-jar-plugin</artifactId></plugin>
       <plugin><groupId>org.apache.maven.plugins</groupId><artifactId>maven-dependency-plugin</artifactId></plugin>
+      <plugin>
+        <!-- The Debian package (src/deb, README "Install"); after the two plugins above. -->
+        <groupId>org.vafer</groupId>
+        <artifactId>jdeb</artifactId>
+        <configuration>
+          <dataSet>
+            <data>
+              <src>${project.build.directory}/${project.build.finalName}.jar</src>
+              <dst>/usr/share/glovearm-server/glovearm-server.jar</dst>
+              <type>file</type>
+              <mapper><type>perm</type><filemode>644</filemode></mapper>
+            </data>
+            <data>
+              <src>${project.build.directory}/lib</src>
+              <type>directory</type>
+              <mapper><type>perm</type><prefix>/usr/share/glovearm-server/lib</prefix><filemode>644</filemode></mapper>
+            </data>
+            <data>
+              <src>${project.basedir}/src/deb/glovearm-server</src>
+              <type>file</type>
+              <mapper><type>perm</type><prefix>/usr/bin</prefix><filemode>755</filemode></mapper>
+            </data>
+            <data>
+              <src>${project.basedir}/src/deb/glovearm-server.service</src>
+              <type>file</type>
+              <mapper><type>perm</type><prefix>/lib/systemd/system</prefix><filemode>644</filemode></mapper>
+            </data>
+            <data>
+              <src>${project.basedir}/src/deb/glovearm-server.default</src>
+              <dst>/etc/default/glovearm-server</dst>
+              <type>file</type>
+              <conffile>true</conffile>
+              <mapper><type>perm</type><filemode>644</filemode></mapper>
+            </data>
+            <data>
+              <src>${project.basedir}/../README.md</src>
+              <type>file</type>
+              <mapper><type>perm</type><prefix>/usr/share/doc/glovearm-server</prefix><filemode>644</filemode></mapper>
+            </data>
+          </dataSet>
+        </configuration>
+      </plugin>
+      <plugin><groupId>org.apache.maven.plugins</groupId><artifactId>maven-failsafe-plugin</artifactId></plugin>
     </plugins>
   </build>
 </project>

@@ -1,6 +1,7 @@
 package org.glovearm.server;
 
 import java.io.IOException;
+import java.nio.charset.StandardCharsets;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
@@ -44,7 +45,7 @@ final class Hub {
     private final Map<String, Set<Session>> followers = new ConcurrentHashMap<>();
     private final Set<Session> observers = ConcurrentHashMap.newKeySet();
     /** Each connected source's last routed line, so that an arm or observer joining late is current at once. */
-    private final Map<String, String> latestBySource = new ConcurrentHashMap<>();
+    private final Map<String, byte[]> latestBySource = new ConcurrentHashMap<>();
     private final Map<String, RecordingStore.Recorder> recorders = new ConcurrentHashMap<>();
     private final List<StreamTap> taps = new CopyOnWriteArrayList<>();
 
@@ -83,6 +84,7 @@ final class Hub {
                 throw new NetProtocolException(NetError.NAME_IN_USE,
                         "'" + hello.name() + "' is connected as " + existing.role.wireName());
             }
+            outbox.streamDepth(granted == Role.OBSERVER ? config.observerStreamDepth : 1);
             session.reply(new ServerMessage.Welcome(NetCodec.VERSION, session.name, granted, config.idleTimeoutMs));
             replaced = byName.put(session.name, session);
             if (replaced != null) {
@@ -151,7 +153,7 @@ final class Hub {
 
     /** Routes a command to one arm as if from {@code from}; false when no such arm is connected. */
     boolean deliverToArm(String arm, String from, ArmCommand command) {
-        Session target = byName.get(arm);
+        Session target = named(arm);
         if (target == null || target.role != Role.ARM) {
             return false;
         }
@@ -171,7 +173,11 @@ final class Hub {
     /** Tells every client the server is going away and closes them after their last line. */
     void shutdown() {
         String last = new ServerMessage.Error(NetError.SHUTTING_DOWN, "server shutting down").line() + "\n";
-        for (Session s : byName.values()) {
+        List<Session> everyone;
+        synchronized (byName) { // includes a client welcomed a moment ago (see admit)
+            everyone = new ArrayList<>(byName.values());
+        }
+        for (Session s : everyone) {
             s.peer.closeAfter(last);
         }
         for (String source : new ArrayList<>(recorders.keySet())) {
@@ -190,6 +196,17 @@ final class Hub {
                 (token == null ? "no token" : "wrong token") + " for role " + wanted.wireName());
     }
 
+    /**
+     * Looks a client up under the admission lock. admit() queues the welcome before it indexes the
+     * session (so the welcome is the first line a client reads); a plain read could then miss a
+     * client that has already read its welcome and made another client act on it.
+     */
+    private Session named(String name) {
+        synchronized (byName) {
+            return byName.get(name);
+        }
+    }
+
     private void index(Session s) {
         long now = nanoClock.getAsLong();
         if (s.role == Role.OBSERVER) {
@@ -197,7 +214,7 @@ final class Hub {
             latestBySource.forEach((source, line) -> s.outbox.offerStream(source, line, now));
         } else if (s.role == Role.ARM && s.follow() != null) {
             followers.computeIfAbsent(s.follow(), k -> ConcurrentHashMap.newKeySet()).add(s);
-            String line = latestBySource.get(s.follow());
+            byte[] line = latestBySource.get(s.follow());
             if (line != null) {
                 s.outbox.offerStream(s.follow(), line, now);
             }
@@ -221,9 +238,14 @@ final class Hub {
             return;
         }
         long now = nanoClock.getAsLong();
-        String line = deliverLine(s.name, command);
+        byte[] line = deliverLine(s.name, command);
         latestBySource.put(s.name, line);
-        Set<Session> arms = followers.get(s.name);
+        Set<Session> arms;
+        synchronized (byName) {
+            // Taking the admission lock orders this read after every admit() that has released
+            // it: an arm or observer that has read its welcome is indexed and gets this line.
+            arms = followers.get(s.name);
+        }
         if (arms != null) {
             for (Session arm : arms) {
                 arm.outbox.offerStream(s.name, line, now);
@@ -327,7 +349,7 @@ final class Hub {
             refuse(s, NetError.NOT_PERMITTED, "only a controller replays");
             return;
         }
-        Session arm = byName.get(m.arm());
+        Session arm = named(m.arm());
         if (arm == null || arm.role != Role.ARM) {
             refuse(s, NetError.UNKNOWN_TARGET, "no arm named " + m.arm() + " is connected");
             return;
@@ -386,7 +408,8 @@ final class Hub {
         s.reply(new ServerMessage.Error(error, detail));
     }
 
-    private static String deliverLine(String from, ArmCommand command) {
-        return "cmd " + from + " " + ArmCommandCodec.format(command) + "\n";
+    /** Encoded once per routed command; every receiving outbox shares the array. */
+    private static byte[] deliverLine(String from, ArmCommand command) {
+        return ("cmd " + from + " " + ArmCommandCodec.format(command) + "\n").getBytes(StandardCharsets.US_ASCII);
     }
 }

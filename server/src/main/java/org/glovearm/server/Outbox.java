@@ -1,5 +1,6 @@
 package org.glovearm.server;
 
+import java.nio.charset.StandardCharsets;
 import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.Iterator;
@@ -8,35 +9,68 @@ import java.util.List;
 
 /**
  * What waits to be written to one client, bounded whatever the client does. Stream lines
- * ({@code cmd ...}) are kept latest-value-wins per sender: a newer command from the same sender
- * replaces the unsent one and counts a drop, so a slow reader costs at most one line per sender.
+ * ({@code cmd ...}) are kept per sender, at most {@code streamDepth} of them: when a newer
+ * command arrives on a full slot the oldest unsent one is dropped and counted (latest value
+ * wins). An arm has depth 1, so it only ever gets the newest pose; an observer keeps a few so a
+ * drawn trace survives a scheduling hiccup. A slow reader costs at most depth lines per sender.
  * Replies go to a small FIFO; when it is full the client is not reading and {@link #offerReply}
- * says so. Producers never block; one writer thread takes with {@link #take}.
+ * says so. Producers never block. A writer thread waits in {@link #take}; a selector loop instead
+ * gets {@code onReady} when the box turns non-empty and takes with {@link #poll}.
  */
 final class Outbox {
-    /** A line (or block of lines) with its LF, and when it was queued for latency. */
-    record Item(String text, long queuedNanos, boolean stream) {
+    /**
+     * A line (or block of lines) with its LF, as bytes, and when it was queued for latency. A
+     * routed line is encoded once and the same array shared by every client's outbox.
+     */
+    record Item(byte[] bytes, long queuedNanos, boolean stream) {
+        String text() {
+            return new String(bytes, StandardCharsets.ISO_8859_1);
+        }
     }
 
     private final int replyCapacity;
-    private final LinkedHashMap<String, Item> latestBySender = new LinkedHashMap<>();
+    private int streamDepth;
+    private final LinkedHashMap<String, ArrayDeque<Item>> streamBySender = new LinkedHashMap<>();
+    private int streamCount;
     private final ArrayDeque<Item> replies = new ArrayDeque<>();
     private long drops;
     private boolean finishing;
+    private boolean signalled;
+    private final Runnable onReady;
 
-    Outbox(int replyCapacity) {
+    /** @param onReady called (under this box's lock, so it must only enqueue) when the box turns non-empty or finishes */
+    Outbox(int replyCapacity, int streamDepth, Runnable onReady) {
         this.replyCapacity = replyCapacity;
+        this.onReady = onReady;
+        streamDepth(streamDepth);
     }
 
-    /** Queues a sender's newest stream line; replaces (and counts) an unsent older one. */
-    synchronized void offerStream(String sender, String text, long queuedNanos) {
+    Outbox(int replyCapacity, int streamDepth) {
+        this(replyCapacity, streamDepth, null);
+    }
+
+    /** Sets how many lines per sender are kept; the hub sets it once the client's role is known. */
+    synchronized void streamDepth(int depth) {
+        if (depth < 1) {
+            throw new IllegalArgumentException("stream depth must be at least 1: " + depth);
+        }
+        this.streamDepth = depth;
+    }
+
+    /** Queues a sender's newest stream line; on a full slot drops (and counts) the oldest unsent one. */
+    synchronized void offerStream(String sender, byte[] line, long queuedNanos) {
         if (finishing) {
             return;
         }
-        if (latestBySender.put(sender, new Item(text, queuedNanos, true)) != null) {
+        ArrayDeque<Item> slot = streamBySender.computeIfAbsent(sender, k -> new ArrayDeque<>(Math.min(streamDepth, 4)));
+        if (slot.size() == streamDepth) {
+            slot.removeFirst();
             drops++;
+        } else {
+            streamCount++;
         }
-        notifyAll();
+        slot.addLast(new Item(line, queuedNanos, true));
+        signal();
     }
 
     /** Queues a reply; false when the reply queue is full (the client does not read). */
@@ -47,8 +81,8 @@ final class Outbox {
         if (replies.size() >= replyCapacity) {
             return false;
         }
-        replies.add(new Item(text, 0, false));
-        notifyAll();
+        replies.add(new Item(text.getBytes(StandardCharsets.ISO_8859_1), 0, false));
+        signal();
         return true;
     }
 
@@ -57,12 +91,26 @@ final class Outbox {
         if (finishing) {
             return;
         }
-        latestBySender.clear();
+        streamBySender.clear();
+        streamCount = 0;
         if (lastText != null) {
-            replies.add(new Item(lastText, 0, false));
+            replies.add(new Item(lastText.getBytes(StandardCharsets.ISO_8859_1), 0, false));
         }
         finishing = true;
+        signalled = false;
+        signal();
+    }
+
+    /** Wakes the consumer once per empty-to-non-empty turn, not once per line. */
+    private void signal() {
+        if (signalled) {
+            return;
+        }
+        signalled = true;
         notifyAll();
+        if (onReady != null) {
+            onReady.run();
+        }
     }
 
     /**
@@ -70,17 +118,32 @@ final class Outbox {
      * once {@link #finish} was called and everything before it was taken.
      */
     synchronized List<Item> take() throws InterruptedException {
-        while (replies.isEmpty() && latestBySender.isEmpty() && !finishing) {
+        while (replies.isEmpty() && streamCount == 0 && !finishing) {
             wait();
         }
-        List<Item> out = new ArrayList<>(replies.size() + latestBySender.size());
+        return poll();
+    }
+
+    /** Takes everything queued without waiting, replies first; empty when nothing is queued. */
+    synchronized List<Item> poll() {
+        signalled = false;
+        if (replies.isEmpty() && streamCount == 0) {
+            return List.of();
+        }
+        List<Item> out = new ArrayList<>(replies.size() + streamCount);
         out.addAll(replies);
         replies.clear();
-        for (Iterator<Item> it = latestBySender.values().iterator(); it.hasNext(); ) {
-            out.add(it.next());
+        for (Iterator<ArrayDeque<Item>> it = streamBySender.values().iterator(); it.hasNext(); ) {
+            out.addAll(it.next());
             it.remove();
         }
+        streamCount = 0;
         return out;
+    }
+
+    /** True once {@link #finish} was called and everything was taken. */
+    synchronized boolean drained() {
+        return finishing && replies.isEmpty() && streamCount == 0;
     }
 
     synchronized long drops() {

@@ -5,6 +5,8 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
 import java.util.concurrent.CountDownLatch;
+import org.glovearm.server.web.WebConfig;
+import org.glovearm.server.web.WebServer;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -40,6 +42,17 @@ public final class ServerMain implements Callable<Integer> {
     @Option(names = "--tls-password-file", description = "File whose first line is the key store password.")
     private Path tlsPasswordFile;
 
+    @Option(names = "--mqtt-broker", paramLabel = "HOST:PORT",
+            description = "Bridge every source stream to this MQTT broker and take arm commands from it.")
+    private String mqttBroker;
+
+    @Option(names = "--mqtt-prefix", defaultValue = "glovearm", description = "Topic prefix (default ${DEFAULT-VALUE}).")
+    private String mqttPrefix;
+
+    @Option(names = "--web-port", defaultValue = "-1", description = "Also serve the web app (page and WebSocket,"
+            + " docs/protocol.md) on this port of the same address; 0 for any free one, -1 (default) for none.")
+    private int webPort;
+
     @Override
     public Integer call() throws Exception {
         ServerConfig.Builder b = ServerConfig.builder(dataDir)
@@ -55,13 +68,28 @@ public final class ServerMain implements Callable<Integer> {
             String password = Files.readAllLines(tlsPasswordFile).get(0).trim();
             b.tls(new TlsConfig(tlsKeyStore, password.toCharArray()));
         }
+        if (mqttBroker != null) {
+            int colon = mqttBroker.lastIndexOf(':');
+            if (colon <= 0) {
+                throw new CommandLine.ParameterException(new CommandLine(this), "--mqtt-broker wants HOST:PORT");
+            }
+            b.mqtt(new MqttConfig(mqttBroker.substring(0, colon), Integer.parseInt(mqttBroker.substring(colon + 1)),
+                    mqttPrefix, "glovearm-server-" + ProcessHandle.current().pid()));
+        }
         CountDownLatch stopped = new CountDownLatch(1);
         GloveServer server = GloveServer.start(b.build());
+        WebServer web = webPort < 0 ? null : WebServer.start(server, WebConfig.of(InetAddress.getByName(bind), webPort));
         Runtime.getRuntime().addShutdownHook(new Thread(() -> {
             server.close();
+            if (web != null) {
+                web.close();
+            }
             stopped.countDown();
         }, "glovearm-shutdown"));
         System.out.println("glovearm server on port " + server.port() + ", data in " + dataDir);
+        if (web != null) {
+            System.out.println("glovearm web app on port " + web.port());
+        }
         stopped.await();
         return 0;
     }

@@ -3,6 +3,7 @@ package org.glovearm.client.vision;
 import java.util.ArrayList;
 import java.util.List;
 import org.glovearm.client.control.TrackingStatus;
+import org.opencv.core.CvType;
 import org.opencv.core.Mat;
 import org.opencv.core.Rect;
 import org.opencv.core.Scalar;
@@ -13,7 +14,7 @@ import org.opencv.core.Scalar;
  *   <li>{@link RangeStretch}: the darkest and brightest pixel of the searched area;</li>
  *   <li>{@link BrightPass}: the pixels that the stretch puts at or above {@link #LOW_DN}, computed
  *       on the raw frame in one sweep (the stretched image is never written);</li>
- *   <li>circle search by {@link BlobSearch} (connected components, round shapes only), each
+ *   <li>circle search by {@link BlobSearch} (outer contours of the white regions), each
  *       centre refined to sub-pixel by {@link SubPixelCentre}, which also drops spots that do
  *       not stand out of their surroundings as a light source does;</li>
  *   <li>the five LEDs by {@link HandChooser} (size, compactness, consistency with the last pose,
@@ -21,9 +22,11 @@ import org.opencv.core.Scalar;
  *   <li>the hand centre and z of Fig. 4 by {@link HandGeometry}.</li>
  * </ol>
  * When the last frame showed the hand, the search runs first in a window around where the hand
- * can be now (last position plus its last motion, widened by the hand's size); only five LEDs that
- * fit the last pose are trusted there. Anything else (fewer LEDs, a poor fit, no last pose) falls
- * back to a full-frame search in the same frame, so a window never loses a hand nor invents one.
+ * can be now (last position plus its last motion, widened by the hand's size); only LEDs that fit
+ * the last pose are trusted there: five, or four when the fifth's estimated place lies well inside
+ * the window (it was searched there and is hidden). Anything else (fewer LEDs, a poor fit, a hidden
+ * LED near the window's edge, no last pose) falls back to a full-frame search in the same frame, so
+ * a window never loses a hand nor invents one.
  */
 public final class RobustDetector implements HandDetector {
     /**
@@ -60,12 +63,36 @@ public final class RobustDetector implements HandDetector {
         HandChooser.Choice choice = null;
         Rect window = predictedWindow();
         if (window != null) {
-            choice = chooser.chooseByTemplate(candidates(gray, window));
+            List<LedSpot> inWindow = candidates(gray, window);
+            choice = chooser.chooseByTemplate(inWindow);
+            if (choice == null) {
+                choice = hiddenInside(chooser.chooseFourByTemplate(inWindow), window);
+            }
         }
         if (choice == null) {
             choice = chooser.choose(candidates(gray, new Rect(0, 0, frameWidthPx, frameHeightPx)));
         }
         return result(choice);
+    }
+
+    /**
+     * A partial hand found in the window, if the missing LED's estimated place lies well inside
+     * the window: the window was searched there and nothing LED-like was found, so the full frame
+     * cannot add it either. Otherwise null (search the full frame).
+     */
+    private static HandChooser.Choice hiddenInside(HandChooser.Choice partial, Rect window) {
+        if (partial == null) {
+            return null;
+        }
+        double x = partial.ledsX()[partial.estimatedLed()];
+        double y = partial.ledsY()[partial.estimatedLed()];
+        double insetPx = 4;
+        for (LedSpot s : partial.seen()) {
+            insetPx = Math.max(insetPx, 3 * s.radiusPx());
+        }
+        boolean inside = x >= window.x + insetPx && x <= window.x + window.width - insetPx
+                && y >= window.y + insetPx && y <= window.y + window.height - insetPx;
+        return inside ? partial : null;
     }
 
     /** Stages 1-3 over {@code area} of the frame: the refined round bright spots in it. */
@@ -78,7 +105,7 @@ public final class RobustDetector implements HandDetector {
             List<Blob> found = blobs.find(binary, area.x, area.y, MAX_CANDIDATES);
             List<LedSpot> spots = new ArrayList<>(found.size());
             for (Blob b : found) {
-                LedSpot s = centres.refine(gray, b);
+                LedSpot s = centres.refine(gray, b, halfGapPx(b, found));
                 if (s != null) {
                     spots.add(s);
                 }
@@ -87,6 +114,23 @@ public final class RobustDetector implements HandDetector {
         } finally {
             roi.release();
         }
+    }
+
+    /**
+     * Half the gap between {@code b}'s box and the nearest other box: the refinement window's
+     * margin, so two close LEDs (big ones, or a small hand far away) never share pixels.
+     */
+    static int halfGapPx(Blob b, List<Blob> all) {
+        int gap = Integer.MAX_VALUE;
+        for (Blob o : all) {
+            if (o == b) {
+                continue;
+            }
+            int dx = Math.max(o.x0Px() - (b.x0Px() + b.widthPx()), b.x0Px() - (o.x0Px() + o.widthPx()));
+            int dy = Math.max(o.y0Px() - (b.y0Px() + b.heightPx()), b.y0Px() - (o.y0Px() + o.heightPx()));
+            gap = Math.min(gap, Math.max(dx, dy));
+        }
+        return gap == Integer.MAX_VALUE ? gap : Math.max(1, gap / 2);
     }
 
     private HandDetection result(HandChooser.Choice choice) {
@@ -149,7 +193,7 @@ public final class RobustDetector implements HandDetector {
      */
     @Override
     public Mat lastBinary() {
-        fullBinary.create(frameHeightPx, frameWidthPx, org.opencv.core.CvType.CV_8U);
+        fullBinary.create(frameHeightPx, frameWidthPx, CvType.CV_8U);
         fullBinary.setTo(new Scalar(0));
         if (!binary.empty() && lastSearch.width == binary.cols() && lastSearch.height == binary.rows()) {
             Mat target = fullBinary.submat(lastSearch);
