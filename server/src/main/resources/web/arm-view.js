@@ -121,7 +121,7 @@ function drawTop(canvas, cmd) {
   }
   const pose = armPose(cmd.x, cmd.y, cmd.z);
   // Ahead is up on the canvas; a larger base angle turns the arm to the right, as the hand moving
-  // right raises the base angle (LinearArmController).
+  // right raises the base angle (the client's controller, docs/fuzzy.md).
   const dir = -Math.PI / 2 + pose.baseYawRad;
   const at = (reachCm) => [ox + reachCm * scale * Math.cos(dir), oy + reachCm * scale * Math.sin(dir)];
   const e = at(pose.elbow.reachCm);

@@ -41,6 +41,7 @@ public final class ClientConfig {
         d.put("video", "");
         d.put("video.fast", "false");
         d.put("vision.detector", Detectors.DEFAULT);
+        d.put("control.rules", "");
         d.put("serial.port", "");
         d.put("serial.baud", "9600");
         d.put("server.host", "");

@@ -13,7 +13,11 @@ import org.glovearm.client.capture.Clock;
 import org.glovearm.client.capture.FrameSourceFactory;
 import org.glovearm.client.capture.VideoFileSource;
 import org.glovearm.client.capture.WebcamSource;
-import org.glovearm.client.control.LinearArmController;
+import org.glovearm.client.control.ArmController;
+import org.glovearm.client.control.ControllerTuning;
+import org.glovearm.client.control.FuzzyArmController;
+import org.glovearm.client.control.fuzzy.Fcl;
+import org.glovearm.client.control.fuzzy.FclException;
 import org.glovearm.client.link.ArmLink;
 import org.glovearm.client.link.LinkStats;
 import org.glovearm.client.link.SerialArmLink;
@@ -92,8 +96,7 @@ final class ClientRun {
              FigureWriter figureWriter = new FigureWriter();
              TraceWriter trace = tracePath == null ? null : new TraceWriter(tracePath, LatencyLog.columns(linkNames));
              Preview preview = new Preview(config.flag("preview"), config.path("preview.record"), fps, figureWriter)) {
-            ClientPipeline pipeline = new ClientPipeline(detector,
-                    new LinearArmController(LinearArmController.DEFAULT_DEG_PER_NORM), new ArrayList<>(links.values()));
+            ClientPipeline pipeline = new ClientPipeline(detector, controller(), new ArrayList<>(links.values()));
             LatencyLog latencyLog = new LatencyLog(latency, linkNames, trace, LATENCY_LAG_FRAMES);
             ProgressBar progress = video != null && options.quiet ? new ProgressBar(err, totalFrames, 200) : null;
             ClientStateMachine machine = new ClientStateMachine(sources, pipeline, clock, new Backoff(200, 5_000),
@@ -187,6 +190,19 @@ final class ClientRun {
             Runtime.getRuntime().removeShutdownHook(hook);
         } catch (IllegalStateException shuttingDown) {
             // The JVM is already stopping: the hook is running and waits for us.
+        }
+    }
+
+    /** The fuzzy controller of docs/fuzzy.md, on the user's rule file when one is configured. */
+    private ArmController controller() throws IOException {
+        Path rules = config.path("control.rules");
+        if (rules == null) {
+            return FuzzyArmController.withDefaults();
+        }
+        try {
+            return new FuzzyArmController(Fcl.load(rules), ControllerTuning.defaults());
+        } catch (FclException e) {
+            throw new IOException("rule file " + e.getMessage(), e);
         }
     }
 }

@@ -66,6 +66,7 @@ public final class ClientStateMachine {
     private HandSample sample;
     private ArmCommand command;
     private ArmCommand lastSent;
+    private long lastSentNs;
     private String lastError;
     private String failure;
     private long errors;
@@ -178,6 +179,7 @@ public final class ClientStateMachine {
     private void fuzzy() throws IOException {
         Optional<ArmCommand> next = pipeline.control(sample);
         if (next.isEmpty()) {
+            keepAlive();
             emit(null, FrameTiming.held(readyNs));
             moveTo(ClientState.CAPTURE, "hold");
             return;
@@ -190,6 +192,7 @@ public final class ClientStateMachine {
         long commandNs = clock.nowNs();
         pipeline.send(command);
         lastSent = command;
+        lastSentNs = commandNs;
         emit(command, new FrameTiming(readyNs, commandNs, clock.nowNs()));
         moveTo(ClientState.CAPTURE, "sent");
     }
@@ -207,11 +210,25 @@ public final class ClientStateMachine {
         moveTo(ClientState.CONNECT, "retry after " + delayMs + " ms");
     }
 
+    /**
+     * While the controller holds (hand at rest, no rule fired, hand lost), sends the last command
+     * again once every {@link #HOLD_PERIOD_MS}: the firmware takes a second without commands for a
+     * lost link and would move the arm to its safe pose.
+     */
+    private void keepAlive() {
+        long now = clock.nowNs();
+        if (lastSent != null && now - lastSentNs >= HOLD_PERIOD_MS * 1_000_000L) {
+            pipeline.send(lastSent);
+            lastSentNs = now;
+        }
+    }
+
     /** Waits {@code delayMs}, re-sending the last command every {@link #HOLD_PERIOD_MS} meanwhile. */
     private void holdFor(long delayMs) throws InterruptedException {
         for (long leftMs = delayMs; leftMs > 0; leftMs -= HOLD_PERIOD_MS) {
             if (lastSent != null) {
                 pipeline.send(lastSent);
+                lastSentNs = clock.nowNs();
             }
             clock.sleepNs(Math.min(leftMs, HOLD_PERIOD_MS) * 1_000_000L);
         }

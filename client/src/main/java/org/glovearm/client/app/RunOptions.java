@@ -20,6 +20,9 @@ public final class RunOptions {
     @Option(names = "--token", description = "The server's source token (in the server's tokens.properties). [server.token]")
     String token;
 
+    @Option(names = "--rules", paramLabel = "FILE", description = "Fuzzy rules in IEC 61131-7 FCL replacing the built-in default.fcl (docs/fuzzy.md). [control.rules]")
+    Path rules;
+
     @Option(names = "--trace", paramLabel = "FILE", description = "Write one CSV row per frame, with latencies. [trace]")
     Path trace;
 
@@ -42,7 +45,7 @@ public final class RunOptions {
     ClientConfig apply(ClientConfig c) {
         c.override("serial.port", serialPath).override("serial.baud", baud).override("server.name", name)
                 .override("server.token", token).override("trace", trace).override("preview", preview)
-                .override("preview.record", recordPreview);
+                .override("preview.record", recordPreview).override("control.rules", rules);
         if (server != null) {
             int colon = server.lastIndexOf(':');
             if (colon < 1 || colon == server.length() - 1) {

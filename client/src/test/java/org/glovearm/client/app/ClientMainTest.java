@@ -87,7 +87,8 @@ class ClientMainTest {
             Outcome o = run("run", "--config", config.toString(), "--trace", trace.toString(), "--quiet");
 
             assertEquals(0, o.status(), o.err());
-            assertTrue(o.out().contains("client: serial: submitted 59, sent"), o.out());
+            // The fuzzy controller sends only on a change of at least 1 degree (plus hold repeats).
+            assertTrue(o.out().matches("(?s).*client: serial: submitted [1-9][0-9]*, sent [1-9].*"), o.out());
             assertTrue(o.out().contains("command ready to bytes written on serial: p50"), o.out());
             assertTrue(o.err().contains("100%  60/60 frames"), "progress bar on stderr: " + o.err());
             List<String> rows = Files.readAllLines(trace);

@@ -16,7 +16,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.ArrayList;
 import java.util.List;
-import org.glovearm.client.control.LinearArmController;
+import org.glovearm.client.testing.LinearArmController;
 import org.glovearm.client.testing.FakeClock;
 import org.glovearm.client.testing.RecordingLink;
 import org.glovearm.client.testing.ScriptedDetector;
@@ -107,6 +107,25 @@ class ClientStateMachineTest {
         assertTrue(String.join(" ", transitions).contains(path(CAPTURE, PROCESS, FUZZY, CAPTURE)));
         assertFalse(transitions.contains(FUZZY + ">" + SEND));
         assertEquals(List.of(), link.submitted());
+    }
+
+    @Test
+    void whileTheControllerHoldsTheLastCommandIsRepeatedForTheFirmwaresLinkTimeout() throws Exception {
+        int lostFrames = 20; // 20 frames 33 ms apart: 660 ms without a new command
+        ScriptedSources sources = new ScriptedSources(false).then(new ScriptedSource(2 + lostFrames, false, 30));
+        detector.then(ScriptedDetector.hand(100, 100)).then(ScriptedDetector.hand(124, 100));
+        for (int i = 0; i < lostFrames; i++) {
+            detector.then(HandDetection.lost());
+        }
+        ClientStateMachine m = machine(sources);
+
+        assertTrue(m.run());
+
+        ArmCommand held = new ArmCommand(180, 90, 90);
+        // Sent once on its frame, then again at 264 and 528 ms of holding (every >= 250 ms).
+        assertEquals(List.of(held, held, held), link.submitted());
+        assertEquals(1, frames.stream().filter(r -> r.command() != null).count(),
+                "repeats are not new commands in the trace");
     }
 
     @Test

@@ -12,9 +12,10 @@ import java.util.List;
 import org.glovearm.client.TestVideos;
 import org.glovearm.client.capture.Clock;
 import org.glovearm.client.capture.VideoFileSource;
-import org.glovearm.client.control.LinearArmController;
-import org.glovearm.client.link.ArmLink;
-import org.glovearm.client.link.LinkStats;
+import org.glovearm.client.control.ArmController;
+import org.glovearm.client.control.FuzzyArmController;
+import org.glovearm.client.control.HandSample;
+import org.glovearm.client.control.TrackingStatus;
 import org.glovearm.client.link.SerialArmLink;
 import org.glovearm.client.link.SimulatedArmTwin;
 import org.glovearm.client.link.server.ClientTiming;
@@ -45,12 +46,12 @@ import org.junit.jupiter.api.io.TempDir;
  */
 class EndToEndReplayTest {
     /**
-     * Allowed difference, degrees. The default detector's hand centre is within 1 px of the truth
-     * (docs/vision.md); at 180 degrees per frame height (480 px) that is 0.4 degree, and rounding
-     * to whole degrees adds up to 1 between the two sides.
+     * Allowed difference between the arm's pose and the pose the truth implies, degrees. The
+     * default detector's hand centre is within 0.1 px of the truth (docs/vision.md); through the
+     * controller that is a few hundredths of a degree, but the 1-degree hysteresis quantiser may
+     * then step on one frame earlier or later than it does for the truth.
      */
-    private static final int TOLERANCE_XY_DEG = 1;
-    private static final int TOLERANCE_Z_DEG = 1;
+    private static final int TOLERANCE_DEG = 1;
     private static final String VIDEO = "circle_640x480_stray";
 
     @TempDir
@@ -64,11 +65,13 @@ class EndToEndReplayTest {
     @Test
     void theArmReceivesTheAnglesTheTruthImplies() throws Exception {
         List<FrameTruth> truth = TruthCsv.read(TestVideos.truth(VIDEO));
-        LinearArmController controller = new LinearArmController(LinearArmController.DEFAULT_DEG_PER_NORM);
+        // The controller the client runs, and its twin fed the ground truth instead of the video.
+        ArmController controller = FuzzyArmController.withDefaults();
+        ArmController truthTwin = FuzzyArmController.withDefaults();
         SimulatedArmTwin device = new SimulatedArmTwin();
         SimulatedArmTwin remoteDevice = new SimulatedArmTwin();
         Tokens tokens = Tokens.generate(new SecureRandom());
-        List<ArmCommand> expected = new ArrayList<>();
+        List<ArmCommand[]> poses = new ArrayList<>(); // per frame: {expected, local arm, remote arm}
         SerialArmLink.Timing timing = new SerialArmLink.Timing(1_000, 10, 100);
         ClientTiming netTiming = new ClientTiming(2_000, 20, 200);
         try (GloveServer server = GloveServer.start(ServerConfig.builder(dir).port(0).tokens(tokens)
@@ -83,6 +86,7 @@ class EndToEndReplayTest {
             awaitConnected(toServer, remoteArm);
             ClientPipeline pipeline = new ClientPipeline(detector, controller, List.of(serial, toServer));
             FrameTruth t0 = truth.get(0);
+            ArmCommand[] expected = {null};
             long[] frames = {0};
             // The client's own run loop (the paper's Fig. 9 state machine), on the recording as
             // fast as it decodes.
@@ -90,45 +94,56 @@ class EndToEndReplayTest {
                     VideoFileSource.factory(TestVideos.video(VIDEO), false, Clock.SYSTEM), pipeline, Clock.SYSTEM,
                     new Backoff(10, 100), (from, to, why) -> { }, (gray, r, frameTiming) -> {
                         frames[0]++;
-                        if (r.command() == null) {
-                            return; // the reference frame: nothing is sent
+                        if (r.frame() == 0) {
+                            return; // the reference frame: nothing is sent, the twin starts next frame
                         }
                         FrameTruth t = truth.get((int) r.frame());
                         double h = gray.rows();
-                        expected.add(controller.angles((t.handCxPx() - t0.handCxPx()) / h,
-                                (t.handCyPx() - t0.handCyPx()) / h, (t.z() - t0.z()) / h));
-                        // Wait for each command to be answered before the next frame, so
-                        // latest-value-wins never drops one and commands pair up with frames.
-                        awaitSettled(serial, expected.size());
-                        awaitSettled(remoteSerial, expected.size());
+                        truthTwin.update(new HandSample(r.tMs(), TrackingStatus.OK, (t.handCxPx() - t0.handCxPx()) / h,
+                                (t.handCyPx() - t0.handCyPx()) / h, (t.z() - t0.z()) / h)).ifPresent(c -> expected[0] = c);
+                        if (r.command() != null) {
+                            // Each command reaches both arms before the next frame, so
+                            // latest-value-wins drops none and poses pair up with frames.
+                            awaitPose(device, r.command());
+                            awaitPose(remoteDevice, r.command());
+                        }
+                        poses.add(new ArmCommand[] {expected[0], device.arm().pose(), remoteDevice.arm().pose()});
                     });
             assertTrue(client.run(), client.failure());
             assertEquals(truth.size(), frames[0]);
-            assertEquals(truth.size() - 1, expected.size(), "a command on every frame but the reference");
         }
-        assertMatchesTruth(expected, device.arm());
-        assertMatchesTruth(expected, remoteDevice.arm());
+        assertEquals(truth.size() - 1, poses.size());
+        int worst = 0;
+        for (ArmCommand[] p : poses) {
+            assertEquals(p[0] == null, p[1] == null, "the arm moves from the first frame the truth moves it");
+            if (p[0] != null) {
+                worst = Math.max(worst, Math.max(differenceDeg(p[0], p[1]), differenceDeg(p[0], p[2])));
+            }
+        }
+        assertTrue(worst <= TOLERANCE_DEG, "the arms were up to " + worst + " deg off the truth's pose");
+        for (SimulatedArm arm : List.of(device.arm(), remoteDevice.arm())) {
+            assertEquals(0, arm.errors());
+            // The motion is real: the circle sweeps the base over tens of degrees, and the stray
+            // reflection in this video never pulled a command off the hand.
+            int minX = arm.received().stream().mapToInt(r -> r.command().xDeg()).min().orElseThrow();
+            int maxX = arm.received().stream().mapToInt(r -> r.command().xDeg()).max().orElseThrow();
+            assertTrue(maxX - minX > 40, "base swept only " + (maxX - minX) + " deg");
+        }
     }
 
-    private static void assertMatchesTruth(List<ArmCommand> expected, SimulatedArm arm) {
-        List<SimulatedArm.Received> received = arm.received();
-        assertEquals(expected.size(), received.size(), "one command per frame");
-        assertEquals(0, arm.errors());
-        int worstXy = 0;
-        int worstZ = 0;
-        for (int k = 0; k < expected.size(); k++) {
-            ArmCommand want = expected.get(k);
-            ArmCommand got = received.get(k).command();
-            worstXy = Math.max(worstXy, Math.max(Math.abs(want.xDeg() - got.xDeg()), Math.abs(want.yDeg() - got.yDeg())));
-            worstZ = Math.max(worstZ, Math.abs(want.zDeg() - got.zDeg()));
+    private static int differenceDeg(ArmCommand a, ArmCommand b) {
+        return Math.max(Math.abs(a.xDeg() - b.xDeg()), Math.max(Math.abs(a.yDeg() - b.yDeg()),
+                Math.abs(a.zDeg() - b.zDeg())));
+    }
+
+    private static void awaitPose(SimulatedArmTwin device, ArmCommand pose) throws java.io.IOException {
+        long deadline = System.nanoTime() + 5_000_000_000L;
+        while (!pose.equals(device.arm().pose())) {
+            if (System.nanoTime() > deadline) {
+                throw new java.io.IOException("the arm never reached " + pose + ", it holds " + device.arm().pose());
+            }
+            Thread.onSpinWait();
         }
-        assertTrue(worstXy <= TOLERANCE_XY_DEG, "x/y off by up to " + worstXy + " deg");
-        assertTrue(worstZ <= TOLERANCE_Z_DEG, "z off by up to " + worstZ + " deg");
-        // The motion is real: the circle sweeps the base and shoulder over tens of degrees, and
-        // the stray reflection in this video never pulled a command off the hand.
-        int minX = received.stream().mapToInt(r -> r.command().xDeg()).min().orElseThrow();
-        int maxX = received.stream().mapToInt(r -> r.command().xDeg()).max().orElseThrow();
-        assertTrue(maxX - minX > 40, "base swept only " + (maxX - minX) + " deg");
     }
 
     /** Both ends are greeted by the server before the first frame, so no command goes to nobody. */
@@ -139,20 +154,6 @@ class EndToEndReplayTest {
                 throw new AssertionError("client and arm did not connect to the server");
             }
             Thread.sleep(5);
-        }
-    }
-
-    private static void awaitSettled(ArmLink link, long commands) throws java.io.IOException {
-        long deadline = System.nanoTime() + 5_000_000_000L;
-        while (true) {
-            LinkStats s = link.stats();
-            if (s.acknowledged() + s.rejected() + s.timeouts() >= commands) {
-                return;
-            }
-            if (System.nanoTime() > deadline) {
-                throw new java.io.IOException("link did not settle: " + s);
-            }
-            Thread.onSpinWait();
         }
     }
 }

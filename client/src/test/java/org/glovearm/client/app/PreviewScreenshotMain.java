@@ -8,7 +8,7 @@ import java.nio.file.Path;
 import java.util.List;
 import javax.imageio.ImageIO;
 import org.glovearm.client.capture.VideoFileSource;
-import org.glovearm.client.control.LinearArmController;
+import org.glovearm.client.testing.LinearArmController;
 import org.glovearm.client.vision.LedSpot;
 import org.glovearm.client.vision.OpenCv;
 import org.glovearm.client.vision.PaperDetector;

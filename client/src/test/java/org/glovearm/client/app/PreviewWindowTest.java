@@ -134,7 +134,7 @@ class PreviewWindowTest {
              FigureWriter figures = new FigureWriter();
              Preview preview = new Preview(false, avi, source.fps(), figures)) {
             ClientPipeline pipeline = new ClientPipeline(detector,
-                    new org.glovearm.client.control.LinearArmController(180), List.of());
+                    new org.glovearm.client.testing.LinearArmController(180), List.of());
             for (; frames < 10 && source.read(gray); frames++) {
                 FrameResult r = pipeline.process(gray, frames * 33L);
                 figures.track(r);

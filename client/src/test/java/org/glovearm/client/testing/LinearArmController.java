@@ -1,10 +1,14 @@
-package org.glovearm.client.control;
+package org.glovearm.client.testing;
 
 import java.util.Optional;
+import org.glovearm.client.control.ArmController;
+import org.glovearm.client.control.HandSample;
+import org.glovearm.client.control.TrackingStatus;
 import org.glovearm.protocol.ArmCommand;
 
 /**
- * The first, static mapping from hand displacement to angles: every joint at 90 degrees when the
+ * A test twin of the controller: a static, stateless mapping (the project's first slice, before
+ * the fuzzy controller) whose output a test can compute by hand. The first, static mapping from hand displacement to angles: every joint at 90 degrees when the
  * hand is at the reference, moving {@code degPerNorm} degrees per frame height of displacement.
  * Hand right turns the base up from 90, hand up (image y decreasing) raises the shoulder, z turns
  * the elbow. Sends a command every frame the hand is seen and holds when it is lost.
