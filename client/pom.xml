@@ -111,7 +111,17 @@
           </dataSet>
         </configuration>
       </plugin>
-      <plugin><groupId>org.apache.maven.plugins</groupId><artifactId>maven-failsafe-plugin</artifactId></plugin>
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-failsafe-plugin</artifactId>
+        <configuration>
+          <systemPropertyVariables>
+            <!-- ServerPackageIT checks the server's package here too, so the package-inspection
+                 helper exists once (the server module is built first in the reactor). -->
+            <glovearm.server.deb>${project.basedir}/../server/target/glovearm-server_${deb.version}_all.deb</glovearm.server.deb>
+          </systemPropertyVariables>
+        </configuration>
+      </plugin>
     </plugins>
   </build>
 </project>

@@ -23,7 +23,7 @@ class ClientPackageIT {
 
     @Test
     void theClientPackageDependsOnDebiansOpenCvAndShipsNoneOfItsOwn() throws Exception {
-        DebianPackage deb = new DebianPackage();
+        DebianPackage deb = new DebianPackage("glovearm.deb");
         String info = deb.info();
         assertTrue(info.contains("Package: glovearm-client"), info);
         assertTrue(info.contains("Version: " + VERSION), info);
@@ -55,7 +55,7 @@ class ClientPackageIT {
 
     @Test
     void theClientUnitRunsAsAServiceUserInVideoAndDialoutAndTheUnpackedClientRuns() throws Exception {
-        Path root = new DebianPackage().unpack(tmp.resolve("root"));
+        Path root = new DebianPackage("glovearm.deb").unpack(tmp.resolve("root"));
         String unit = Files.readString(root.resolve("lib/systemd/system/glovearm-client.service"));
         assertTrue(unit.contains("\nUser=glovearm\n"), unit);
         assertTrue(unit.contains("\nSupplementaryGroups=video dialout\n"), unit);

@@ -11,15 +11,18 @@ import java.util.List;
 import java.util.concurrent.TimeUnit;
 
 /**
- * The .deb this module's build made (path and version from failsafe, see the parent pom), looked
- * at with Debian's own tools. The same small class sits in the client's and the server's tests:
- * neither module may see the other's, and the two packages share nothing else.
+ * A .deb the build made, looked at with Debian's own tools. Paths and version come from failsafe
+ * (client/pom.xml): {@code glovearm.deb} is the client's package, {@code glovearm.server.deb} the
+ * server's, which the reactor builds before the client. Both packages are checked here so this
+ * helper exists once.
  */
 final class DebianPackage {
     static final String VERSION = System.getProperty("glovearm.deb.version", "0.1.0~SNAPSHOT");
-    final Path file = Path.of(System.getProperty("glovearm.deb", "target/missing.deb"));
+    final Path file;
 
-    DebianPackage() {
+    /** The package named by system property {@code property}. */
+    DebianPackage(String property) {
+        file = Path.of(System.getProperty(property, "target/missing.deb"));
         assertTrue(Files.isRegularFile(file), "package " + file + " was built");
     }
 

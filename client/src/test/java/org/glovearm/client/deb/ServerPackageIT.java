@@ -1,8 +1,8 @@
-package org.glovearm.server.deb;
+package org.glovearm.client.deb;
 
-import static org.glovearm.server.deb.DebianPackage.VERSION;
-import static org.glovearm.server.deb.DebianPackage.java;
-import static org.glovearm.server.deb.DebianPackage.run;
+import static org.glovearm.client.deb.DebianPackage.VERSION;
+import static org.glovearm.client.deb.DebianPackage.java;
+import static org.glovearm.client.deb.DebianPackage.run;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -11,14 +11,17 @@ import java.nio.file.Path;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
-/** The server's Debian package, as `package` built it: metadata, files, scripts, unit, and it runs. */
+/**
+ * The server's Debian package, as the server module's `package` built it (the reactor builds the
+ * server before the client): metadata, files, scripts, unit, and it runs.
+ */
 class ServerPackageIT {
     @TempDir
     Path tmp;
 
     @Test
     void theServerPackageAndUnitAreComplete() throws Exception {
-        DebianPackage deb = new DebianPackage();
+        DebianPackage deb = new DebianPackage("glovearm.server.deb");
         String info = deb.info();
         assertTrue(info.contains("Package: glovearm-server"), info);
         assertTrue(info.contains("Version: " + VERSION), info);
