@@ -1,5 +1,7 @@
 package org.glovearm.protocol;
 
+import java.io.IOException;
+import java.io.InputStream;
 import java.nio.charset.StandardCharsets;
 
 /**
@@ -51,6 +53,18 @@ public final class LineFramer {
             } else {
                 buffer[length++] = b;
             }
+        }
+    }
+
+    /**
+     * Reads {@code in} to its end (read returns -1), feeding every chunk: the read loop of every
+     * line-based reader on a blocking stream. I/O errors pass to the caller.
+     */
+    public void feedAll(InputStream in, Sink sink) throws IOException {
+        byte[] chunk = new byte[256];
+        int n;
+        while ((n = in.read(chunk)) >= 0) {
+            feed(chunk, 0, n, sink);
         }
     }
 

@@ -101,6 +101,25 @@ class LineFramerTest {
     }
 
     @Test
+    void feedAllReadsAStreamToItsEndInWhateverChunksItGives() throws Exception {
+        byte[] bytes = ascii("(1,2,3)\n" + "x".repeat(1000) + "\n(4,5,6)\npartial");
+        // A stream that hands out one to seven bytes a read, as a serial port does.
+        java.io.InputStream trickle = new java.io.ByteArrayInputStream(bytes) {
+            private final Random random = new Random(5);
+
+            @Override
+            public synchronized int read(byte[] b, int off, int len) {
+                return super.read(b, off, Math.min(len, 1 + random.nextInt(7)));
+            }
+        };
+        LineFramer framer = new LineFramer(16);
+        Recorder r = new Recorder();
+        framer.feedAll(trickle, r);
+        assertEquals(List.of("(1,2,3)", "!1000", "(4,5,6)"), r.events);
+        assertEquals(7, framer.pendingBytes(), "the unterminated tail stays pending");
+    }
+
+    @Test
     void refusesANonPositiveLimit() {
         assertThrows(IllegalArgumentException.class, () -> new LineFramer(0));
     }

@@ -266,12 +266,8 @@ public final class Doctor {
                 lines.add("(a " + droppedBytes + "-byte line)");
             }
         };
-        byte[] buffer = new byte[128];
         try {
-            int n;
-            while ((n = in.read(buffer)) >= 0) {
-                framer.feed(buffer, 0, n, sink);
-            }
+            framer.feedAll(in, sink);
         } catch (IOException e) {
             // The port was closed when the check ended, or the board vanished: either ends listening.
         }

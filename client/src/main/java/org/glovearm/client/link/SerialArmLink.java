@@ -1,7 +1,6 @@
 package org.glovearm.client.link;
 
 import java.io.IOException;
-import java.io.InputStream;
 import java.util.concurrent.BlockingQueue;
 import java.util.concurrent.LinkedBlockingQueue;
 import java.util.concurrent.TimeUnit;
@@ -359,13 +358,8 @@ public final class SerialArmLink implements ArmLink {
                 log.warn("arm link: dropped a {}-byte line from the device", droppedBytes);
             }
         };
-        byte[] buffer = new byte[256];
         try {
-            InputStream in = c.input();
-            int n;
-            while ((n = in.read(buffer)) >= 0) {
-                framer.feed(buffer, 0, n, sink);
-            }
+            framer.feedAll(c.input(), sink);
         } catch (IOException e) {
             if (!closed) {
                 log.warn("arm link read failed: {}", e.getMessage());

@@ -1,7 +1,6 @@
 package org.glovearm.client.bench;
 
 import java.io.IOException;
-import java.io.InputStream;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -173,13 +172,8 @@ public final class SerialLinkBenchmark {
                 replies.add("overflow");
             }
         };
-        byte[] buffer = new byte[256];
         try {
-            InputStream in = port.input();
-            int n;
-            while ((n = in.read(buffer)) >= 0) {
-                framer.feed(buffer, 0, n, sink);
-            }
+            framer.feedAll(port.input(), sink);
         } catch (IOException e) {
             // the port closed at the end of the run
         }

@@ -1,7 +1,6 @@
 package org.glovearm.client.link;
 
 import java.io.IOException;
-import java.io.InputStream;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -97,13 +96,8 @@ final class BoardConsole implements AutoCloseable {
                 lines.add("<overflow " + droppedBytes + ">");
             }
         };
-        byte[] buffer = new byte[256];
         try {
-            InputStream in = connection.input();
-            int n;
-            while ((n = in.read(buffer)) >= 0) {
-                framer.feed(buffer, 0, n, sink);
-            }
+            framer.feedAll(connection.input(), sink);
         } catch (IOException e) {
             // the console or the board went away
         }
