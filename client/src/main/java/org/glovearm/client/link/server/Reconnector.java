@@ -29,6 +29,7 @@ final class Reconnector {
     private volatile ServerConnection current;
     private volatile boolean closed;
     private volatile String follow;
+    private Thread thread;
 
     Reconnector(ServerEndpoint endpoint, Role role, String follow, ClientTiming timing) {
         this.endpoint = endpoint;
@@ -37,8 +38,19 @@ final class Reconnector {
         this.timing = timing;
     }
 
-    /** Runs until {@link #close}; called on the client's own named thread. */
-    void run(Body body) {
+    /** Starts the client's own named daemon thread, which runs {@code body} until {@link #close}. */
+    void start(String threadName, Body body) {
+        thread = new Thread(() -> run(body), threadName);
+        thread.setDaemon(true);
+        thread.start();
+    }
+
+    /** The name of the client's thread, for the threads it starts beside it. */
+    String threadName() {
+        return thread.getName();
+    }
+
+    private void run(Body body) {
         long backoffMs = timing.minBackoffMs();
         while (!closed) {
             try (ServerConnection c = ServerConnection.open(endpoint, role, follow, timing.connectTimeoutMs())) {
@@ -89,11 +101,18 @@ final class Reconnector {
         return timeouts.get();
     }
 
+    /** Ends the loop: closes the current connection and waits (2 s at most) for the thread. */
     void close() {
         closed = true;
         ServerConnection c = current;
         if (c != null) {
             c.close();
+        }
+        thread.interrupt();
+        try {
+            thread.join(2_000);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
         }
     }
 

@@ -37,16 +37,13 @@ public final class ServerFeed implements AutoCloseable {
 
     private final Reconnector reconnector;
     private final Listener listener;
-    private final Thread thread;
     private final AtomicLong received = new AtomicLong();
     private final AtomicLong errors = new AtomicLong();
 
     private ServerFeed(ServerEndpoint endpoint, Role role, String follow, Listener listener, ClientTiming timing) {
         this.reconnector = new Reconnector(endpoint, role, follow, timing);
         this.listener = listener;
-        this.thread = new Thread(() -> reconnector.run(this::serve), "server-feed-" + endpoint.name());
-        thread.setDaemon(true);
-        thread.start();
+        reconnector.start("server-feed-" + endpoint.name(), this::serve);
     }
 
     /** Connects as arm {@code endpoint.name()} following {@code source}; commands go to {@code arm}. */
@@ -103,12 +100,6 @@ public final class ServerFeed implements AutoCloseable {
     @Override
     public void close() {
         reconnector.close();
-        thread.interrupt();
-        try {
-            thread.join(2_000);
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
-        }
     }
 
     private void serve(ServerConnection c) throws IOException {

@@ -31,7 +31,6 @@ public final class ServerLink implements ArmLink {
     private final Reconnector reconnector;
     private final int reconnectorTimeoutMs;
     private final LatestValue<ArmCommand> pending = new LatestValue<>();
-    private final Thread thread;
     private volatile ArmCommand lastSent;
     private final AtomicLong submitted = new AtomicLong();
     private final AtomicLong sent = new AtomicLong();
@@ -41,9 +40,7 @@ public final class ServerLink implements ArmLink {
     public ServerLink(ServerEndpoint endpoint, ClientTiming timing) {
         this.reconnector = new Reconnector(endpoint, Role.SOURCE, null, timing);
         this.reconnectorTimeoutMs = timing.connectTimeoutMs();
-        this.thread = new Thread(() -> reconnector.run(this::serve), "server-link-" + endpoint.name());
-        thread.setDaemon(true);
-        thread.start();
+        reconnector.start("server-link-" + endpoint.name(), this::serve);
     }
 
     /** Connects to {@code host:port} as source {@code name} with the source token. */
@@ -89,16 +86,10 @@ public final class ServerLink implements ArmLink {
     @Override
     public void close() {
         reconnector.close();
-        thread.interrupt();
-        try {
-            thread.join(2_000);
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
-        }
     }
 
     private void serve(ServerConnection c) throws IOException {
-        Thread reader = new Thread(() -> readReplies(c), thread.getName() + "-read");
+        Thread reader = new Thread(() -> readReplies(c), reconnector.threadName() + "-read");
         reader.setDaemon(true);
         reader.start();
         ArmCommand resend = lastSent;
