@@ -109,7 +109,9 @@ final class ClientRun {
                                 out.println("client: wrote " + p);
                             }
                         }
-                        preview.show(gray, pipeline.lastBinary(), r);
+                        if (preview.enabled()) { // the binary image is built for the preview alone
+                            preview.show(gray, pipeline.lastBinary(), r);
+                        }
                         if (progress != null) {
                             progress.frameDone(clock.nowNs());
                         }

@@ -61,6 +61,7 @@ public final class ClientStateMachine {
     private FrameSource source;
     private long sourceFrames;
     private long readyNs;
+    private long readyCpuNs;
     private long tMs;
     private HandDetection detection;
     private HandSample sample;
@@ -189,11 +190,12 @@ public final class ClientStateMachine {
     }
 
     private void send() throws IOException {
+        long commandCpuNs = clock.threadCpuNs();
         long commandNs = clock.nowNs();
         pipeline.send(command);
         lastSent = command;
         lastSentNs = commandNs;
-        emit(command, new FrameTiming(readyNs, commandNs, clock.nowNs()));
+        emit(command, new FrameTiming(readyNs, commandNs, clock.nowNs(), commandCpuNs - readyCpuNs));
         moveTo(ClientState.CAPTURE, "sent");
     }
 
@@ -252,6 +254,7 @@ public final class ClientStateMachine {
             return false;
         }
         readyNs = clock.nowNs();
+        readyCpuNs = clock.threadCpuNs();
         tMs = sources.live() ? (readyNs - startNs) / 1_000_000 : Math.round(sourceFrames * 1000.0 / source.fps());
         sourceFrames++;
         backoff.reset();

@@ -10,7 +10,9 @@ import java.util.OptionalLong;
 
 /**
  * Per frame that sent a command: {@code process_us}, frame ready to command ready (vision and
- * controller); {@code submit_us}, command ready to handed to every link; {@code <link>_write_us},
+ * controller); {@code process_cpu_us}, the CPU time the capture thread used in that interval
+ * (where it is much less than {@code process_us}, the thread was waiting for a core, not
+ * working); {@code submit_us}, command ready to handed to every link; {@code <link>_write_us},
  * command ready to its bytes written on that link, the link's transfer excluded. Frame ready to
  * bytes written is the sum of the first and the last. A link writes on its own thread a little
  * after the frame, so each frame is settled {@code lagFrames} frames later (and all at
@@ -30,6 +32,7 @@ public final class LatencyLog {
     private final int lagFrames;
     private final Deque<Pending> pending = new ArrayDeque<>();
     private final Ring processed = new Ring();
+    private final Ring processedCpu = new Ring();
     private final Ring submitted = new Ring();
     private final List<Ring> total = new ArrayList<>();
     private final List<Ring> written = new ArrayList<>();
@@ -52,6 +55,7 @@ public final class LatencyLog {
     public static List<String> columns(List<String> links) {
         List<String> c = new ArrayList<>();
         c.add("process_us");
+        c.add("process_cpu_us");
         c.add("submit_us");
         links.forEach(l -> c.add(l + "_write_us"));
         return c;
@@ -78,8 +82,10 @@ public final class LatencyLog {
             long processNs = t.commandNs() - t.readyNs();
             long submitNs = t.submittedNs() - t.commandNs();
             processed.add(processNs);
+            processedCpu.add(t.processCpuNs());
             submitted.add(submitNs);
             extras.add(micros(processNs));
+            extras.add(micros(t.processCpuNs()));
             extras.add(micros(submitNs));
             for (int i = 0; i < links.size(); i++) {
                 OptionalLong w = recorder.latencyNs(links.get(i), p.result().command(), t.commandNs());
@@ -106,6 +112,7 @@ public final class LatencyLog {
     public List<String> summary() {
         List<String> lines = new ArrayList<>();
         lines.add(line("frame ready to command ready (vision, controller)", processed, 0));
+        lines.add(line("the same, CPU time of the capture thread", processedCpu, 0));
         lines.add(line("command ready to handed to every link", submitted, 0));
         for (int i = 0; i < links.size(); i++) {
             lines.add(line("command ready to bytes written on " + links.get(i), written.get(i), unwritten[i]));

@@ -12,8 +12,17 @@ public interface Clock {
     /** Waits {@code ns} nanoseconds (nothing when {@code ns <= 0}). */
     void sleepNs(long ns) throws InterruptedException;
 
-    /** The JVM's monotonic clock and {@link Thread#sleep}. */
+    /**
+     * CPU time the calling thread has used, nanoseconds from an arbitrary origin: beside
+     * {@link #nowNs()} it tells a slow frame that worked from one whose thread waited for a core.
+     */
+    long threadCpuNs();
+
+    /** The JVM's monotonic clock, {@link Thread#sleep} and the thread's CPU time. */
     Clock SYSTEM = new Clock() {
+        private final java.lang.management.ThreadMXBean threads =
+                java.lang.management.ManagementFactory.getThreadMXBean();
+
         @Override
         public long nowNs() {
             return System.nanoTime();
@@ -24,6 +33,11 @@ public interface Clock {
             if (ns > 0) {
                 Thread.sleep(ns / 1_000_000, (int) (ns % 1_000_000));
             }
+        }
+
+        @Override
+        public long threadCpuNs() {
+            return threads.getCurrentThreadCpuTime();
         }
     };
 }

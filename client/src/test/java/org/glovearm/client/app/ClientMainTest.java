@@ -93,7 +93,7 @@ class ClientMainTest {
             assertTrue(o.err().contains("100%  60/60 frames"), "progress bar on stderr: " + o.err());
             List<String> rows = Files.readAllLines(trace);
             assertEquals(61, rows.size());
-            assertTrue(rows.get(0).endsWith(",process_us,submit_us,serial_write_us"), rows.get(0));
+            assertTrue(rows.get(0).endsWith(",process_us,process_cpu_us,submit_us,serial_write_us"), rows.get(0));
             // How many commands the link had time to send depends on the machine's speed (latest
             // value wins); every one that was sent is timed, in the trace and in the summary alike.
             long written = rows.stream().skip(1).filter(r -> !r.endsWith(",")).count();

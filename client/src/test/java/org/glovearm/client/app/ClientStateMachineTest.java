@@ -23,8 +23,10 @@ import org.glovearm.client.testing.ScriptedDetector;
 import org.glovearm.client.testing.ScriptedSource;
 import org.glovearm.client.testing.ScriptedSources;
 import org.glovearm.client.vision.HandDetection;
+import org.glovearm.client.vision.HandDetector;
 import org.glovearm.client.vision.OpenCv;
 import org.glovearm.protocol.ArmCommand;
+import org.opencv.core.Mat;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 
@@ -80,6 +82,41 @@ class ClientStateMachineTest {
         assertTrue(timings.get(1).submitted());
         assertTrue(video.closed());
         assertNull(m.failure());
+    }
+
+    @Test
+    void eachSentFrameCarriesItsWallAndCpuTimeSoWaitingForACoreIsToldFromWorking() throws Exception {
+        ScriptedSources sources = new ScriptedSources(false).then(new ScriptedSource(2, false, 30));
+        detector.then(ScriptedDetector.hand(100, 100)).then(ScriptedDetector.hand(124, 100));
+        HandDetector slow = new HandDetector() {
+            @Override
+            public HandDetection detect(Mat gray) {
+                clock.advanceMs(2); // working
+                clock.sleepNs(3_000_000); // waiting for a core
+                return detector.detect(gray);
+            }
+
+            @Override
+            public Mat lastBinary() {
+                return detector.lastBinary();
+            }
+
+            @Override
+            public void close() {
+                detector.close();
+            }
+        };
+        ClientPipeline pipeline = new ClientPipeline(slow, new LinearArmController(180), List.of(link));
+        ClientStateMachine m = new ClientStateMachine(sources, pipeline, clock, new Backoff(100, 400),
+                (from, to, why) -> { }, (gray, r, t) -> timings.add(t));
+
+        assertTrue(m.run());
+
+        FrameTiming sent = timings.get(1);
+        assertTrue(sent.submitted());
+        assertEquals(5_000_000, sent.commandNs() - sent.readyNs(), "frame ready to command ready, wall");
+        assertEquals(2_000_000, sent.processCpuNs(), "the same interval, the capture thread's CPU time");
+        assertEquals(FrameTiming.NOT_SUBMITTED, timings.get(0).processCpuNs(), "the reference frame sends nothing");
     }
 
     @Test

@@ -92,22 +92,22 @@ class LatencyTest {
                     SerialArmLinkAwait.acknowledged(serial, k + 1);
                     assertEquals(ArmCommandCodec.format(c), serverLines.poll(5, TimeUnit.SECONDS));
                     log.add(new FrameResult(k, k * 33L, HandDetection.lost(), c),
-                            new FrameTiming(readyNs, commandNs, submittedNs));
+                            new FrameTiming(readyNs, commandNs, submittedNs, commandNs - readyNs));
                 }
                 log.finish();
                 assertTrue(log.writePercentilesUs("serial")[1] > 0);
-                assertTrue(log.summary().get(2).startsWith("command ready to bytes written on serial: p50 "),
+                assertTrue(log.summary().get(3).startsWith("command ready to bytes written on serial: p50 "),
                         log.summary().toString());
-                assertTrue(log.summary().get(2).endsWith("over 5 frames"), log.summary().get(2));
+                assertTrue(log.summary().get(3).endsWith("over 5 frames"), log.summary().get(3));
             }
         }
         List<String> rows = Files.readAllLines(tracePath);
-        assertEquals(TraceWriter.HEADER + ",process_us,submit_us,serial_write_us,server_write_us", rows.get(0));
+        assertEquals(TraceWriter.HEADER + ",process_us,process_cpu_us,submit_us,serial_write_us,server_write_us", rows.get(0));
         assertEquals(6, rows.size());
         for (String row : rows.subList(1, 6)) {
             String[] f = row.split(",", -1);
-            assertEquals(14, f.length, row);
-            for (int col = 10; col < 14; col++) {
+            assertEquals(15, f.length, row);
+            for (int col = 10; col < 15; col++) {
                 assertTrue(Double.parseDouble(f[col]) >= 0, row);
             }
         }

@@ -4,9 +4,13 @@ import java.util.ArrayList;
 import java.util.List;
 import org.glovearm.client.capture.Clock;
 
-/** A clock that moves only when told, or when someone sleeps on it; remembers every sleep. */
+/**
+ * A clock that moves only when told, or when someone sleeps on it; remembers every sleep. Its
+ * threads never wait for a core: their CPU time is the time the clock has moved, less the sleeps.
+ */
 public final class FakeClock implements Clock {
     private long nowNs;
+    private long sleptNs;
     private final List<Long> sleepsMs = new ArrayList<>();
 
     @Override
@@ -19,7 +23,13 @@ public final class FakeClock implements Clock {
         if (ns > 0) {
             sleepsMs.add(ns / 1_000_000);
             nowNs += ns;
+            sleptNs += ns;
         }
+    }
+
+    @Override
+    public synchronized long threadCpuNs() {
+        return nowNs - sleptNs;
     }
 
     public synchronized void advanceMs(long ms) {
