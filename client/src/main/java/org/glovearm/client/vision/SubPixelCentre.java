@@ -27,7 +27,6 @@ public final class SubPixelCentre {
     static final double MIN_CONTRAST_SIGMAS = 6;
 
     private byte[] pixels = new byte[0];
-    private byte[] rowPixels = new byte[0];
     private int[] ring = new int[0];
     private int[] ringCol = new int[0];
     private int[] ringRow = new int[0];
@@ -98,21 +97,19 @@ public final class SubPixelCentre {
         return new LedSpot(x0 + sumX / sum, y0 + sumY / sum, blob.equivalentRadiusPx());
     }
 
-    /** Copies the window's pixels, row by row, into {@link #pixels}. */
+    /**
+     * Copies the window's pixels, row by row, into {@link #pixels}: one native call for the whole
+     * window (a native call per row cost more than the arithmetic on a cold 30 fps loop).
+     */
     private void read(Mat gray, int x0, int y0, int w, int h) {
         if (pixels.length < w * h) {
             pixels = new byte[w * h];
         }
-        if (gray.isContinuous() && w == gray.cols()) {
-            gray.get(y0, 0, pixels);
-            return;
-        }
-        if (rowPixels.length != w) {
-            rowPixels = new byte[w];
-        }
-        for (int r = 0; r < h; r++) {
-            gray.get(y0 + r, x0, rowPixels);
-            System.arraycopy(rowPixels, 0, pixels, r * w, w);
+        Mat window = gray.submat(y0, y0 + h, x0, x0 + w);
+        try {
+            window.get(0, 0, pixels);
+        } finally {
+            window.release();
         }
     }
 

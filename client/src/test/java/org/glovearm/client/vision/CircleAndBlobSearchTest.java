@@ -16,6 +16,7 @@ import org.opencv.imgproc.Imgproc;
 
 /** Stage 3 in both forms: the paper's Hough circle search and the default's connected components. */
 class CircleAndBlobSearchTest {
+    private final BlobSearch search = new BlobSearch();
     private static final double[][] CENTRES = {{40, 60}, {80, 30}, {120, 25}, {160, 35}, {190, 55}};
 
     @BeforeAll
@@ -49,8 +50,8 @@ class CircleAndBlobSearchTest {
     @Test
     void blobsAreFoundOnceEachWithAreaAndFrameOffset() {
         Mat bin = fiveDiscs(4);
-        try (BlobSearch search = new BlobSearch()) {
-            List<Blob> found = search.find(bin, 100, 200, 9);
+        try {
+            List<Blob> found = blobs(bin, 100, 200, 9);
             assertEquals(5, found.size());
             for (Blob b : found) {
                 assertTrue(b.x0Px() >= 100 && b.y0Px() >= 200, "offset applied: " + b);
@@ -65,11 +66,11 @@ class CircleAndBlobSearchTest {
     @Test
     void longLinesAreNotLedsButBlurStreaksAre() {
         Mat bin = new Mat(100, 100, CvType.CV_8UC1, new Scalar(0));
-        try (BlobSearch search = new BlobSearch()) {
+        try {
             Imgproc.line(bin, new Point(5, 5), new Point(90, 8), new Scalar(255), 2);
             Imgproc.line(bin, new Point(20, 50), new Point(38, 68), new Scalar(255), 4); // a diagonal streak
             Imgproc.circle(bin, new Point(75, 85), 5, new Scalar(255), -1);
-            List<Blob> found = search.find(bin, 0, 0, 9);
+            List<Blob> found = blobs(bin, 0, 0, 9);
             assertEquals(2, found.size(), found.toString());
             assertTrue(found.stream().noneMatch(b -> b.widthPx() > 60), "the long line is dropped: " + found);
             assertFalse(BlobSearch.isRound(new Blob(0, 0, 40, 3, 100)));
@@ -88,8 +89,8 @@ class CircleAndBlobSearchTest {
         }
         bin.put(0, 0, px);
         Imgproc.circle(bin, new Point(100, 100), 6, new Scalar(255), -1);
-        try (BlobSearch search = new BlobSearch()) {
-            List<Blob> found = search.find(bin, 0, 0, 9);
+        try {
+            List<Blob> found = blobs(bin, 0, 0, 9);
             assertEquals(9, found.size());
             assertTrue(found.get(0).areaPx() > 100, "the disc comes first: " + found.get(0));
         } finally {
@@ -100,10 +101,122 @@ class CircleAndBlobSearchTest {
     @Test
     void anEmptyImageHasNoBlobs() {
         Mat bin = new Mat(10, 10, CvType.CV_8UC1, new Scalar(0));
-        try (BlobSearch search = new BlobSearch()) {
-            assertTrue(search.find(bin, 0, 0, 9).isEmpty());
+        try {
+            assertTrue(blobs(bin, 0, 0, 9).isEmpty());
         } finally {
             bin.release();
         }
+    }
+
+    /** The regions of a binary image (white = 255) through the search's own entry: its pixels, row by row. */
+    private List<Blob> blobs(Mat bin, int offsetXPx, int offsetYPx, int maxBlobs) {
+        byte[] px = new byte[bin.rows() * bin.cols()];
+        bin.get(0, 0, px);
+        return search.find(px, bin.cols(), bin.rows(), 255, offsetXPx, offsetYPx, maxBlobs);
+    }
+
+    /**
+     * Against OpenCV as the oracle: on random scenes of separate discs, ellipses, streaks and
+     * speckle (no region inside another's hole), the regions and their boxes and areas are those
+     * of the outer contours (8-connected) and the white pixels counted in each box.
+     */
+    @Test
+    void regionsAreThoseOfOpenCvsOuterContours() {
+        SplittableRandom r = new SplittableRandom(11);
+        int compared = 0;
+        for (int scene = 0; scene < 40; scene++) {
+            int w = r.nextInt(20, 200);
+            int h = r.nextInt(20, 160);
+            Mat grey = new Mat(h, w, CvType.CV_8UC1, new Scalar(0));
+            Mat bin = new Mat();
+            Mat hierarchy = new Mat();
+            try {
+                for (int k = 0; k < r.nextInt(1, 12); k++) {
+                    Point c = new Point(r.nextInt(w), r.nextInt(h));
+                    int value = r.nextInt(100, 256);
+                    switch (r.nextInt(3)) {
+                        case 0 -> Imgproc.circle(grey, c, r.nextInt(0, 8), new Scalar(value), -1);
+                        case 1 -> Imgproc.ellipse(grey, c, new org.opencv.core.Size(r.nextInt(1, 9), r.nextInt(1, 5)),
+                                r.nextInt(180), 0, 360, new Scalar(value), -1);
+                        default -> Imgproc.line(grey, c, new Point(r.nextInt(w), r.nextInt(h)), new Scalar(value),
+                                r.nextInt(1, 3));
+                    }
+                }
+                int level = r.nextInt(100, 256);
+                byte[] px = new byte[w * h];
+                grey.get(0, 0, px);
+                for (int i = 0; i < px.length; i++) {
+                    if (r.nextInt(300) == 0) {
+                        px[i] = (byte) 255; // speckle
+                    }
+                }
+                grey.put(0, 0, px);
+                Imgproc.threshold(grey, bin, level - 1, 255, Imgproc.THRESH_BINARY);
+                java.util.List<org.opencv.core.MatOfPoint> contours = new java.util.ArrayList<>();
+                Imgproc.findContours(bin, contours, hierarchy, Imgproc.RETR_EXTERNAL, Imgproc.CHAIN_APPROX_SIMPLE);
+                java.util.Set<Blob> expected = new java.util.HashSet<>();
+                for (org.opencv.core.MatOfPoint c : contours) {
+                    org.opencv.core.Rect box = Imgproc.boundingRect(c);
+                    Mat inBox = bin.submat(box);
+                    Blob b = new Blob(box.x + 7, box.y + 3, box.width, box.height, org.opencv.core.Core.countNonZero(inBox));
+                    inBox.release();
+                    c.release();
+                    if (BlobSearch.isRound(b)) {
+                        expected.add(b);
+                    }
+                }
+                java.util.Set<Blob> found = new java.util.HashSet<>(search.find(px, w, h, level, 7, 3, 1000));
+                if (regionInAHole(bin, contours.size())) {
+                    continue; // a region in another's hole: the two searches differ by design (see BlobSearch)
+                }
+                compared++;
+                assertEquals(expected, found, "scene " + scene + " (" + w + "x" + h + ", level " + level + ")");
+            } finally {
+                grey.release();
+                bin.release();
+                hierarchy.release();
+            }
+        }
+        assertTrue(compared >= 30, "only " + compared + " of 40 scenes were comparable");
+    }
+
+    /** True when some white region lies inside another's hole (all contours, not only outer ones). */
+    private static boolean regionInAHole(Mat bin, int outerCount) {
+        java.util.List<org.opencv.core.MatOfPoint> all = new java.util.ArrayList<>();
+        Mat h = new Mat();
+        try {
+            Imgproc.findContours(bin, all, h, Imgproc.RETR_CCOMP, Imgproc.CHAIN_APPROX_SIMPLE);
+            int outerInCcomp = 0;
+            for (int i = 0; i < all.size(); i++) {
+                double[] link = h.get(0, i);
+                if (link[3] < 0) {
+                    outerInCcomp++; // a top-level (outer) border
+                }
+                all.get(i).release();
+            }
+            // RETR_CCOMP makes a region inside a hole top-level too, so it counts more outer borders.
+            return outerInCcomp != outerCount;
+        } finally {
+            h.release();
+        }
+    }
+
+    @Test
+    void aRegionInsideAnothersHoleIsReportedToo() {
+        Mat bin = new Mat(40, 40, CvType.CV_8UC1, new Scalar(0));
+        try {
+            Imgproc.circle(bin, new Point(20, 20), 12, new Scalar(255), 2); // a ring
+            Imgproc.circle(bin, new Point(20, 20), 2, new Scalar(255), -1); // a dot in its hole
+            List<Blob> found = blobs(bin, 0, 0, 9);
+            assertEquals(2, found.size(), found.toString());
+        } finally {
+            bin.release();
+        }
+    }
+
+    @Test
+    void aWindowSmallerThanItsPixelsIsRefused() {
+        org.junit.jupiter.api.Assertions.assertThrows(IllegalArgumentException.class,
+                () -> search.find(new byte[10], 4, 4, 1, 0, 0, 9));
     }
 }
