@@ -1,6 +1,8 @@
 package org.glovearm.client.link;
 
 import java.io.IOException;
+import java.util.ArrayDeque;
+import java.util.List;
 import java.util.concurrent.BlockingQueue;
 import java.util.concurrent.LinkedBlockingQueue;
 import java.util.concurrent.TimeUnit;
@@ -14,31 +16,53 @@ import org.slf4j.LoggerFactory;
 /**
  * The link to the arm's board over a serial line (docs/protocol.md, "Serial line").
  *
- * <p>One command is in flight at a time: the link writes a line, then waits for its {@code ok} or
- * {@code error:N} before the next, so the board's small receive buffer never overflows. Commands
- * submitted meanwhile replace each other (latest value wins). None of this ever blocks
- * {@link #submit}. Recovery, in the firmware's terms (docs/protocol.md, "Serial line (firmware)"):
+ * <p><b>Streaming with character counting</b>, as GRBL's host streamer does it: the link keeps a
+ * FIFO of the lines in flight (written, not yet answered) and writes the next line without
+ * waiting for the previous reply. The board answers every line, {@code ok} or {@code error:N}, in
+ * the order of the lines, so each reply answers the FIFO's head. One rule,
+ * {@link #windowHasRoom}, decides whether a line may be written now: the link is connected, not
+ * stopped and not resynchronising, fewer than {@value #MAX_LINES_IN_FLIGHT} lines are in flight,
+ * and the bytes in flight plus the new line fit {@value #WINDOW_BYTES} bytes, so the board's
+ * receive ring never overflows.
+ *
+ * <p><b>Who writes.</b> {@link #submit} writes the line itself, on the caller's thread, when the
+ * window has room: the bytes are with the device driver before {@code submit} returns, with no
+ * thread wake-up in between. Otherwise the command waits in a one-command slot, where a newer
+ * command replaces it (latest value wins, counted as {@code superseded}), and the
+ * {@code arm-link-io} thread writes it when a reply frees room. The caller's write cannot block:
+ * the device holds at most the bytes in flight (the window, at most 100, which the board has not
+ * answered yet) plus a few real-time bytes, far below the kernel's output buffer for a tty or a
+ * USB-serial adapter (4 KB), and {@link SerialPortOpener} writes without waiting for the bytes to
+ * leave the wire and fails a write fast when its output queue has stalled.
+ *
+ * <p><b>Recovery</b>, in the firmware's terms (docs/protocol.md, "Serial line (firmware)"):
  * <ul>
- *   <li>A reply that does not come within the reply timeout is counted, then the link
- *       resynchronises: it sends the status query byte {@code ?} and drops every line up to the
- *       status report, so a late reply is never taken for the next command's. A board that
- *       answers no query {@value #MAX_FAILED_RESYNCS} times running is treated as lost.</li>
- *   <li>A banner ({@code glovearm <version> reset:<cause>}) means the board reset and forgot its
- *       pose (it sends no pulses until told): the last command sent is queued again, unless a
- *       newer one waits. The same happens after every reconnect.</li>
+ *   <li>A head that gets no reply within the reply timeout is counted, then the link
+ *       resynchronises: it closes the window, sends the status query byte {@code ?} twice and
+ *       drops every line up to the second status report (see {@link #resynchronise}), forgets the
+ *       whole FIFO and opens the window again, so a late reply is never taken for a later line's.
+ *       A board that answers no query {@value #MAX_FAILED_RESYNCS} times running is treated as
+ *       lost.</li>
+ *   <li>A banner ({@code glovearm <version> reset:<cause>}) means the board reset: it lost its
+ *       receive ring, so the FIFO is forgotten, and it forgot its pose (it sends no pulses until
+ *       told), so the last command sent is written again, unless a newer one waits. The same
+ *       happens after every reconnect.</li>
  *   <li>A lost device is closed and opened again with a growing back-off.</li>
  * </ul>
  *
  * <p>{@link #stop} writes the firmware's real-time stop byte {@code !} at once, from the caller's
  * thread: the board acts on it in its receive interrupt, even in the middle of a line, so it does
- * not wait for the command in flight or its reply (a line the board completes after it is answered
- * {@code error:6}). The waiting command is dropped, and commands submitted while stopped are
- * dropped and counted ({@link #droppedWhileStopped}). {@link #resume} writes {@code ~}. A stopped
- * link resends no pose after a board reset or a reconnect; it sends {@code !} again on every
- * reconnect (the board may not have seen it), and after a resume {@code ~} on the next one.
+ * not wait for the lines in flight or their replies (a line the board completes after it is
+ * answered {@code error:6}, which still answers the FIFO's head). The waiting command is dropped,
+ * and commands submitted while stopped are dropped and counted ({@link #droppedWhileStopped}).
+ * {@link #resume} writes {@code ~}. A stopped link resends no pose after a board reset or a
+ * reconnect; it sends {@code !} again on every reconnect (the board may not have seen it), and
+ * after a resume {@code ~} on the next one.
  *
- * <p>Threads: {@code arm-link-io} writes and waits for replies, {@code arm-link-reader} reads the
- * device and cuts replies into lines.
+ * <p>Threads: the caller's thread writes lines and real-time bytes while the window has room;
+ * {@code arm-link-io} reads replies, writes what waits when a reply frees room, watches the reply
+ * timeout and reconnects; {@code arm-link-reader} reads the device and cuts replies into lines.
+ * Every write to the device happens under one lock, so bytes of different writers never mix.
  */
 public final class SerialArmLink implements ArmLink {
     private static final Logger log = LoggerFactory.getLogger(SerialArmLink.class);
@@ -48,14 +72,34 @@ public final class SerialArmLink implements ArmLink {
     static final int MAX_FAILED_RESYNCS = 3;
     /** How every firmware banner starts (firmware/report.c). */
     static final String BANNER_PREFIX = "glovearm ";
+    /**
+     * Lines in flight, at most. Two keep the wire busy: the next line is written while the one
+     * before it is still being transferred (a 14-byte line takes 14.6 ms at 9600 bps, its
+     * {@code ok} arrives 3.4 ms after the line ends), so the board never waits for the host. More
+     * would only queue commands on the wire: a new line waits behind every line written before
+     * it, so with two the newest command waits behind at most the one line being transferred
+     * (15 ms), where the 100-byte window of GRBL-style streaming (7 lines ahead) made it wait
+     * about 110 ms (docs/benchmarks.md). For an arm the freshest pose matters, not every pose.
+     */
+    static final int MAX_LINES_IN_FLIGHT = 2;
+    /**
+     * Bytes in flight, at most: the firmware's receive ring ({@code RX_BUFFER_BYTES} = 128 in
+     * firmware/config.h) holds 127 bytes; 27 are kept free as margin for real-time bytes and for a
+     * firmware built with a smaller ring. With {@value #MAX_LINES_IN_FLIGHT} lines of at most 14
+     * bytes the line count binds first; the byte count guards any longer line.
+     */
+    static final int WINDOW_BYTES = 100;
     private static final byte[] STATUS_QUERY = {'?'};
     private static final byte[] STOP = {'!'};
     private static final byte[] RESUME = {'~'};
+    /** Marker the reader queues when the device is gone; no device line can contain a NUL. */
+    private static final String LOST = "\u0000lost";
 
     /**
-     * Timing of the link; all in milliseconds. {@code resyncTimeoutMs} is how long one status
-     * query may take to be answered: at 9600 bps a status report alone takes 30 ms, behind a
-     * pending reply or listing longer.
+     * Timing of the link; all in milliseconds. {@code replyTimeoutMs} is how long the FIFO's head
+     * may wait for its reply once it is the head; {@code resyncTimeoutMs} is how long one status
+     * query may take to be answered: at 9600 bps a status report alone takes 30 ms, behind
+     * pending replies or a listing longer.
      */
     public record Timing(long replyTimeoutMs, long minBackoffMs, long maxBackoffMs, long resyncTimeoutMs) {
         /** At 9600 bps a 14-byte line and its reply take about 20 ms; 500 ms is a generous wait. */
@@ -67,20 +111,29 @@ public final class SerialArmLink implements ArmLink {
         }
     }
 
+    /** A line written and not yet answered. */
+    private record InFlight(ArmCommand command, int bytes) {
+    }
+
     private final DeviceConnection.Opener opener;
     private final Timing timing;
-    private final LatestValue<ArmCommand> pending = new LatestValue<>();
-    private final BlockingQueue<String> replies = new LinkedBlockingQueue<>();
     private final Thread ioThread;
     private volatile boolean closed;
-    private volatile DeviceConnection connection;
-    private volatile ArmCommand lastSent;
-    private volatile boolean awaitingReply;
+
+    /** Guards the fields below and every write to the device. */
+    private final Object lock = new Object();
+    private Session session;
+    private final ArrayDeque<InFlight> inFlight = new ArrayDeque<>();
+    private int inFlightBytes;
+    /** When the FIFO's head, if any, has waited too long for its reply. */
+    private long headDeadlineNs;
+    /** The latest-value slot: the newest command the window had no room for. */
+    private ArmCommand waiting;
+    private ArmCommand lastSent;
+    private boolean resynchronising;
     private volatile boolean stopped;
     /** Set by the first stop: from then on a reconnect tells the board the link's stop state. */
-    private volatile boolean everStopped;
-    /** Writers of the device: the io thread's lines and queries, and stop/resume from any thread. */
-    private final Object writeLock = new Object();
+    private boolean everStopped;
 
     private final AtomicLong submitted = new AtomicLong();
     private final AtomicLong sent = new AtomicLong();
@@ -91,6 +144,7 @@ public final class SerialArmLink implements ArmLink {
     private final AtomicLong reconnects = new AtomicLong();
     private final AtomicLong boardResets = new AtomicLong();
     private final AtomicLong droppedWhileStopped = new AtomicLong();
+    private final AtomicLong strayReplies = new AtomicLong();
 
     public SerialArmLink(DeviceConnection.Opener opener, Timing timing) {
         this.opener = opener;
@@ -105,36 +159,55 @@ public final class SerialArmLink implements ArmLink {
         return new SerialArmLink(new SerialPortOpener(path, baud), Timing.DEFAULT);
     }
 
+    /** Writes the command now when the window has room, else leaves it waiting; never blocks on the board. */
     @Override
     public void submit(ArmCommand command) {
         submitted.incrementAndGet();
-        if (stopped) {
-            droppedWhileStopped.incrementAndGet();
-        } else if (pending.put(command)) {
-            superseded.incrementAndGet();
+        synchronized (lock) {
+            if (stopped) {
+                droppedWhileStopped.incrementAndGet();
+                return;
+            }
+            if (waiting != null) {
+                superseded.incrementAndGet();
+            }
+            waiting = command;
+            sendWaiting();
         }
     }
 
     @Override
     public void stop() {
-        stopped = true;
-        everStopped = true;
-        if (pending.clear()) {
-            droppedWhileStopped.incrementAndGet();
+        synchronized (lock) {
+            stopped = true;
+            everStopped = true;
+            if (waiting != null) {
+                waiting = null;
+                droppedWhileStopped.incrementAndGet();
+            }
+            writeRealTime(STOP);
         }
-        writeRealTime(STOP);
         log.info("arm link: stop sent");
     }
 
     @Override
     public void resume() {
-        stopped = false;
-        writeRealTime(RESUME);
+        synchronized (lock) {
+            stopped = false;
+            writeRealTime(RESUME);
+        }
         log.info("arm link: resume sent");
     }
 
     public boolean isStopped() {
         return stopped;
+    }
+
+    /** True while a device is open and no write to it has failed. */
+    public boolean isConnected() {
+        synchronized (lock) {
+            return session != null && !session.failed;
+        }
     }
 
     /** Commands dropped because the link was stopped when they were submitted or waiting. */
@@ -143,31 +216,25 @@ public final class SerialArmLink implements ArmLink {
     }
 
     /**
-     * Writes a real-time byte now; without a device it goes out on the next connect (see
-     * {@link #connect}). A failed write is left to the io thread, which notices the lost device.
+     * Replies that came with no line in flight, dropped: after a board reset, the reply to a line
+     * the reset board still received, or a board that talks out of turn.
      */
-    private void writeRealTime(byte[] b) {
-        DeviceConnection c = connection;
-        if (c == null) {
-            return;
-        }
-        try {
-            write(c, b);
-        } catch (IOException e) {
-            log.warn("arm link: real-time byte {} not sent: {}", (char) b[0], e.getMessage());
-        }
-    }
-
-    private void write(DeviceConnection c, byte[] bytes) throws IOException {
-        synchronized (writeLock) {
-            c.output().write(bytes);
-            c.output().flush();
-        }
+    public long strayReplies() {
+        return strayReplies.get();
     }
 
     @Override
     public boolean isIdle() {
-        return pending.isEmpty() && !awaitingReply;
+        synchronized (lock) {
+            return waiting == null && inFlight.isEmpty();
+        }
+    }
+
+    /** The commands written and not yet answered, oldest first (for tests). */
+    List<ArmCommand> linesInFlight() {
+        synchronized (lock) {
+            return inFlight.stream().map(InFlight::command).toList();
+        }
     }
 
     @Override
@@ -185,7 +252,7 @@ public final class SerialArmLink implements ArmLink {
     public void close() {
         closed = true;
         ioThread.interrupt();
-        closeConnection();
+        closeSession();
         try {
             ioThread.join(2_000);
         } catch (InterruptedException e) {
@@ -193,190 +260,259 @@ public final class SerialArmLink implements ArmLink {
         }
     }
 
+    // ---- writing: every line leaves through sendWaiting, every byte through write; all under lock
+
+    /** The one rule for writing a line now (character counting). Caller holds the lock. */
+    private boolean windowHasRoom(int lineBytes) {
+        return session != null && !session.failed && !stopped && !resynchronising
+                && inFlight.size() < MAX_LINES_IN_FLIGHT
+                && inFlightBytes + lineBytes <= WINDOW_BYTES;
+    }
+
+    /** Writes the waiting command when the window has room, else leaves it waiting. Caller holds the lock. */
+    private void sendWaiting() {
+        if (waiting == null) {
+            return;
+        }
+        byte[] line = ArmCommandCodec.encodeLine(waiting);
+        if (!windowHasRoom(line.length)) {
+            return;
+        }
+        if (inFlight.isEmpty()) {
+            restartHeadDeadline();
+        }
+        inFlight.add(new InFlight(waiting, line.length));
+        inFlightBytes += line.length;
+        lastSent = waiting; // a failed write still leaves it to be resent on the next connection
+        waiting = null;
+        if (write(session, line)) {
+            sent.incrementAndGet();
+        }
+    }
+
+    /** A real-time byte goes out now; without a device it goes out on the next connect. Caller holds the lock. */
+    private void writeRealTime(byte[] b) {
+        if (session != null && !session.failed) {
+            write(session, b);
+        }
+    }
+
+    /**
+     * Writes to the session's device; a failed write marks the session failed, which the io thread
+     * then handles as a lost device. Caller holds the lock.
+     */
+    private boolean write(Session s, byte[] bytes) {
+        try {
+            s.device.output().write(bytes);
+            s.device.output().flush();
+            return true;
+        } catch (IOException e) {
+            log.warn("arm link: write to {} failed: {}", opener.describe(), e.getMessage());
+            s.fail();
+            return false;
+        }
+    }
+
+    private void restartHeadDeadline() {
+        headDeadlineNs = System.nanoTime() + TimeUnit.MILLISECONDS.toNanos(timing.replyTimeoutMs());
+    }
+
+    /** Caller holds the lock. */
+    private void forgetInFlight() {
+        inFlight.clear();
+        inFlightBytes = 0;
+    }
+
+    /**
+     * The board may have reset while the link was away or just now: give it its pose again unless
+     * a newer command waits; not while stopped, when a reset board without pulses is the safer
+     * state. Caller holds the lock.
+     */
+    private void resendLastPose() {
+        if (lastSent != null && waiting == null && !stopped) {
+            waiting = lastSent;
+        }
+    }
+
+    // ---- the io thread: connect, answer the FIFO's head, time out, resynchronise, reconnect
+
     private void runIo() {
         long backoffMs = timing.minBackoffMs();
         boolean everConnected = false;
         while (!closed) {
             try {
-                connect();
+                Session s = connect();
                 if (everConnected) {
                     reconnects.incrementAndGet();
                 }
                 everConnected = true;
                 backoffMs = timing.minBackoffMs();
-                serve();
+                serve(s);
             } catch (IOException e) {
                 log.warn("arm link {}: {}; retrying in {} ms", opener.describe(), e.getMessage(), backoffMs);
             } catch (InterruptedException e) {
                 break;
             }
-            closeConnection();
+            closeSession();
             if (!sleepQuietly(backoffMs)) {
                 break;
             }
             backoffMs = Math.min(timing.maxBackoffMs(), backoffMs * 2);
         }
-        closeConnection();
+        closeSession();
     }
 
-    private void connect() throws IOException {
-        DeviceConnection c = opener.open();
-        replies.clear();
-        connection = c;
-        Thread reader = new Thread(() -> readReplies(c), "arm-link-reader");
-        reader.setDaemon(true);
-        reader.start();
+    private Session connect() throws IOException {
+        Session s = new Session(opener.open());
+        s.startReader();
         log.info("arm link open on {}", opener.describe());
-        if (everStopped) {
-            write(c, stopped ? STOP : RESUME);
+        synchronized (lock) {
+            session = s;
+            forgetInFlight(); // whatever was in flight went to the previous connection
+            resynchronising = false;
+            if (everStopped) {
+                write(s, stopped ? STOP : RESUME);
+            }
+            resendLastPose();
+            sendWaiting();
         }
-        resendLastState();
+        return s;
     }
 
-    /**
-     * The board may have reset while the link was away or just now: give it its pose again; not
-     * while stopped, when a reset board without pulses is the safer state.
-     */
-    private void resendLastState() {
-        ArmCommand last = lastSent;
-        if (last != null && !stopped) {
-            pending.putIfEmpty(last);
-        }
-    }
-
-    /** Sends commands one at a time until the connection fails. */
-    private void serve() throws IOException, InterruptedException {
+    /** Handles the device's lines and the head's reply timeout until the connection fails. */
+    private void serve(Session s) throws IOException, InterruptedException {
         while (!closed) {
-            ArmCommand command = pending.take(timing.replyTimeoutMs());
-            DeviceConnection c = connection;
-            if (c == null) {
-                throw new IOException("device closed");
-            }
-            if (command == null) {
-                continue;
-            }
-            if (stopped) { // it slipped in while stop() ran: dropped with the rest
-                droppedWhileStopped.incrementAndGet();
-                continue;
-            }
-            awaitingReply = true;
-            try {
-                dropStaleLines();
-                lastSent = command; // before the write: a banner read meanwhile must find it to resend
-                write(c, ArmCommandCodec.encodeLine(command));
-                sent.incrementAndGet();
-                if (!awaitReply(command)) {
-                    resynchronise(c);
-                }
-            } finally {
-                awaitingReply = false;
+            String line = s.lines.poll(nanosUntilHeadDeadline(), TimeUnit.NANOSECONDS);
+            if (line != null) {
+                onLine(line);
+            } else if (headOverdue()) {
+                recoverFromTimeout(s);
             }
         }
     }
 
-    /** With one command in flight, whatever arrived before it is sent is no reply to it. */
-    private void dropStaleLines() throws IOException {
-        for (String line; (line = replies.poll()) != null; ) {
-            if (line.equals(LOST)) {
-                throw new IOException("device vanished");
-            }
-            log.debug("arm link: dropped {}", line);
+    private long nanosUntilHeadDeadline() {
+        synchronized (lock) {
+            return inFlight.isEmpty() ? TimeUnit.MILLISECONDS.toNanos(timing.replyTimeoutMs())
+                    : Math.max(0, headDeadlineNs - System.nanoTime());
         }
     }
 
-    /** Waits for the reply; false when none came in time. */
-    private boolean awaitReply(ArmCommand command) throws IOException, InterruptedException {
-        long deadlineNs = System.nanoTime() + TimeUnit.MILLISECONDS.toNanos(timing.replyTimeoutMs());
-        while (true) {
-            String line = replies.poll(Math.max(0, deadlineNs - System.nanoTime()), TimeUnit.NANOSECONDS);
-            if (line == null) {
-                timeouts.incrementAndGet();
-                log.warn("arm link: no reply to {} within {} ms", command, timing.replyTimeoutMs());
-                return false;
-            }
-            if (line.equals(LOST)) {
-                throw new IOException("device vanished");
-            }
-            if (line.equals("ok")) {
-                acknowledged.incrementAndGet();
-                return true;
-            }
-            if (line.startsWith("error:")) {
-                rejected.incrementAndGet();
-                log.warn("arm rejected {}: {}", command, line);
-                return true;
-            }
-            if (line.startsWith(BANNER_PREFIX)) {
-                return true; // the reset lost the command; the reader queued it again
-            }
+    private boolean headOverdue() {
+        synchronized (lock) {
+            return !inFlight.isEmpty() && System.nanoTime() - headDeadlineNs >= 0;
+        }
+    }
+
+    private void onLine(String line) throws IOException {
+        if (line.equals(LOST)) {
+            throw new IOException("device vanished");
+        }
+        if (line.equals("ok") || line.startsWith("error:")) {
+            answerHead(line);
+        } else if (line.startsWith(BANNER_PREFIX)) {
+            onBoardReset(line);
+        } else {
             log.info("arm says: {}", line);
         }
     }
 
+    /** Replies come in the order of the lines: each answers the oldest line in flight, whose room it frees. */
+    private void answerHead(String reply) {
+        InFlight head;
+        synchronized (lock) {
+            head = inFlight.poll();
+            if (head != null) {
+                inFlightBytes -= head.bytes();
+                restartHeadDeadline();
+                sendWaiting();
+            }
+        }
+        if (head == null) {
+            strayReplies.incrementAndGet();
+            log.warn("arm link: reply {} with no line in flight, dropped", reply);
+        } else if (reply.equals("ok")) {
+            acknowledged.incrementAndGet();
+        } else {
+            rejected.incrementAndGet();
+            log.warn("arm rejected {}: {}", head.command(), reply);
+        }
+    }
+
+    private void onBoardReset(String banner) {
+        boardResets.incrementAndGet();
+        log.warn("arm board reset: {}", banner);
+        synchronized (lock) {
+            forgetInFlight(); // the reset emptied the board's receive ring: no reply will come
+            resendLastPose();
+            sendWaiting();
+        }
+    }
+
+    private void recoverFromTimeout(Session s) throws IOException, InterruptedException {
+        timeouts.incrementAndGet();
+        ArmCommand unanswered;
+        synchronized (lock) {
+            unanswered = inFlight.peek().command();
+            resynchronising = true;
+        }
+        log.warn("arm link: no reply to {} within {} ms", unanswered, timing.replyTimeoutMs());
+        resynchronise(s);
+        synchronized (lock) {
+            forgetInFlight();
+            resynchronising = false;
+            sendWaiting();
+        }
+    }
+
     /**
-     * After a timeout a late reply may still come: ask for a status report, which the board sends
-     * at once (a real-time byte, never queued behind lines), and drop everything before it.
+     * After a timeout late replies may still come. The status query {@code ?} is a real-time byte
+     * the board answers at once, but it can overtake replies: the firmware reports first and then
+     * answers the lines complete in its ring. Since {@code ?} is written after every line in
+     * flight, those lines are all in the ring when the board sees it, and it answers them right
+     * after the first report, in the same pass of its main loop. A second query, written once the
+     * first report is read, is answered after all of them: every line before the second report is
+     * dropped, and no reply to a line in flight can come after it.
      */
-    private void resynchronise(DeviceConnection c) throws IOException, InterruptedException {
+    private void resynchronise(Session s) throws IOException, InterruptedException {
+        awaitStatusReport(s);
+        String report = awaitStatusReport(s);
+        log.info("arm link resynchronised: {}", report);
+    }
+
+    /** Sends {@code ?} until a status report comes, dropping the lines before it; a banner still counts. */
+    private String awaitStatusReport(Session s) throws IOException, InterruptedException {
         for (int attempt = 1; attempt <= MAX_FAILED_RESYNCS; attempt++) {
-            write(c, STATUS_QUERY);
+            synchronized (lock) {
+                write(s, STATUS_QUERY);
+            }
             long deadlineNs = System.nanoTime() + TimeUnit.MILLISECONDS.toNanos(timing.resyncTimeoutMs());
             String line;
-            while ((line = replies.poll(Math.max(0, deadlineNs - System.nanoTime()), TimeUnit.NANOSECONDS)) != null) {
+            while ((line = s.lines.poll(Math.max(0, deadlineNs - System.nanoTime()), TimeUnit.NANOSECONDS)) != null) {
                 if (line.equals(LOST)) {
                     throw new IOException("device vanished");
                 }
                 if (line.startsWith("<")) {
-                    log.info("arm link resynchronised: {}", line);
-                    return;
+                    return line;
+                }
+                if (line.startsWith(BANNER_PREFIX)) {
+                    onBoardReset(line); // its pose waits until the window opens again
+                } else {
+                    log.debug("arm link: dropped {}", line);
                 }
             }
         }
         throw new IOException("board answers no status query");
     }
 
-    /** Marker the reader queues when the device is gone; no device line can contain a NUL. */
-    private static final String LOST = "\u0000lost";
-
-    private void readReplies(DeviceConnection c) {
-        LineFramer framer = new LineFramer(MAX_REPLY_BYTES);
-        LineFramer.Sink sink = new LineFramer.Sink() {
-            @Override
-            public void onLine(String line) {
-                // The banner is queued before the resend, so the resent command can never be
-                // taken as lost to this same reset.
-                replies.add(line);
-                if (line.startsWith(BANNER_PREFIX)) {
-                    boardResets.incrementAndGet();
-                    log.warn("arm board reset: {}", line);
-                    resendLastState();
-                }
-            }
-
-            @Override
-            public void onOverflow(long droppedBytes) {
-                log.warn("arm link: dropped a {}-byte line from the device", droppedBytes);
-            }
-        };
-        try {
-            framer.feedAll(c.input(), sink);
-        } catch (IOException e) {
-            if (!closed) {
-                log.warn("arm link read failed: {}", e.getMessage());
-            }
+    private void closeSession() {
+        Session s;
+        synchronized (lock) {
+            s = session;
+            session = null;
         }
-        replies.add(LOST);
-    }
-
-    private void closeConnection() {
-        DeviceConnection c = connection;
-        connection = null;
-        if (c != null) {
-            try {
-                c.close();
-            } catch (IOException e) {
-                log.debug("closing arm device", e);
-            }
+        if (s != null) {
+            s.close();
         }
     }
 
@@ -386,6 +522,64 @@ public final class SerialArmLink implements ArmLink {
             return !closed;
         } catch (InterruptedException e) {
             return false;
+        }
+    }
+
+    /**
+     * One open device and the lines its reader cut from it. Each connection has its own queue, so
+     * a reader still ending on an old connection never reaches the next one.
+     */
+    private final class Session {
+        final DeviceConnection device;
+        final BlockingQueue<String> lines = new LinkedBlockingQueue<>();
+        /** A write failed; guarded by the link's lock. */
+        boolean failed;
+
+        Session(DeviceConnection device) {
+            this.device = device;
+        }
+
+        void startReader() {
+            Thread reader = new Thread(this::read, "arm-link-reader");
+            reader.setDaemon(true);
+            reader.start();
+        }
+
+        /** The io thread takes a failed write as a lost device. Caller holds the link's lock. */
+        void fail() {
+            failed = true;
+            lines.add(LOST);
+        }
+
+        void close() {
+            try {
+                device.close();
+            } catch (IOException e) {
+                log.debug("closing arm device", e);
+            }
+        }
+
+        private void read() {
+            LineFramer framer = new LineFramer(MAX_REPLY_BYTES);
+            LineFramer.Sink sink = new LineFramer.Sink() {
+                @Override
+                public void onLine(String line) {
+                    lines.add(line);
+                }
+
+                @Override
+                public void onOverflow(long droppedBytes) {
+                    log.warn("arm link: dropped a {}-byte line from the device", droppedBytes);
+                }
+            };
+            try {
+                framer.feedAll(device.input(), sink);
+            } catch (IOException e) {
+                if (!closed) {
+                    log.warn("arm link read failed: {}", e.getMessage());
+                }
+            }
+            lines.add(LOST);
         }
     }
 }

@@ -15,6 +15,14 @@ import java.io.OutputStream;
 public final class SerialPortOpener implements DeviceConnection.Opener {
     /** How long one read waits before the stream reports "no data yet" (it is then retried). */
     private static final int READ_TIMEOUT_MS = 200;
+    /**
+     * Bytes that may still wait in the driver's output queue when a write starts. The link keeps
+     * at most its window (100 bytes) plus a few real-time bytes unanswered, so a longer queue
+     * means the line is not moving (a stalled adapter, flow control held): the write fails and
+     * the link reopens the port, where a blocking write would stall the caller once the driver's
+     * buffer filled.
+     */
+    static final int MAX_QUEUED_OUTPUT_BYTES = 512;
 
     private final String path;
     private final int baud;
@@ -35,13 +43,17 @@ public final class SerialPortOpener implements DeviceConnection.Opener {
             throw new IOException("serial port " + path + " is not there", e);
         }
         port.setComPortParameters(baud, 8, SerialPort.ONE_STOP_BIT, SerialPort.NO_PARITY);
-        port.setComPortTimeouts(SerialPort.TIMEOUT_READ_SEMI_BLOCKING | SerialPort.TIMEOUT_WRITE_BLOCKING,
-                READ_TIMEOUT_MS, 1_000);
+        // No TIMEOUT_WRITE_BLOCKING: in jSerialComm 2.11.4 on Linux that mode calls tcdrain() after
+        // every write, so a write returns only once its bytes have left the UART (14.6 ms for a
+        // 14-byte line at 9600 bps, and the lines queued before it), and its write timeout is never
+        // applied. Without it write() returns once the kernel holds the bytes; the fd is blocking
+        // (semi-blocking reads), and MAX_QUEUED_OUTPUT_BYTES keeps a write from ever waiting on it.
+        port.setComPortTimeouts(SerialPort.TIMEOUT_READ_SEMI_BLOCKING, READ_TIMEOUT_MS, 0);
         if (!port.openPort()) {
             throw new IOException("cannot open serial port " + path + " (error " + port.getLastErrorCode()
                     + "; is the device there, and are you in the dialout group?)");
         }
-        return new Connection(port);
+        return new Connection(port, path);
     }
 
     @Override
@@ -55,10 +67,31 @@ public final class SerialPortOpener implements DeviceConnection.Opener {
         private final InputStream input;
         private final OutputStream output;
 
-        Connection(SerialPort port) {
+        Connection(SerialPort port, String path) {
             this.port = port;
             InputStream raw = port.getInputStream();
-            this.output = port.getOutputStream();
+            OutputStream rawOutput = port.getOutputStream();
+            this.output = new OutputStream() {
+                @Override
+                public void write(int b) throws IOException {
+                    write(new byte[] {(byte) b}, 0, 1);
+                }
+
+                @Override
+                public void write(byte[] b, int off, int len) throws IOException {
+                    int queued = port.bytesAwaitingWrite();
+                    if (queued > MAX_QUEUED_OUTPUT_BYTES) {
+                        throw new IOException("serial port " + path + " is not sending: " + queued
+                                + " bytes still queued");
+                    }
+                    rawOutput.write(b, off, len);
+                }
+
+                @Override
+                public void flush() throws IOException {
+                    rawOutput.flush();
+                }
+            };
             this.input = new InputStream() {
                 @Override
                 public int read() throws IOException {

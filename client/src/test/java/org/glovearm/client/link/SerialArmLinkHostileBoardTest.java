@@ -2,80 +2,16 @@ package org.glovearm.client.link;
 
 import static org.glovearm.client.link.SerialArmLinkTest.await;
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.io.IOException;
-import java.io.InputStream;
-import java.io.OutputStream;
-import java.io.PipedInputStream;
-import java.io.PipedOutputStream;
-import java.nio.charset.StandardCharsets;
-import java.util.concurrent.LinkedBlockingQueue;
-import java.util.concurrent.TimeUnit;
+import java.util.List;
 import org.glovearm.protocol.ArmCommand;
 import org.junit.jupiter.api.Test;
 
 /** The link against a board that talks nonsense: junk, oversized and split lines, a vanishing cable. */
 class SerialArmLinkHostileBoardTest {
-    private static final SerialArmLink.Timing FAST = new SerialArmLink.Timing(300, 10, 80, 300);
-
-    /** A board the test speaks for: it sees each line the link writes and answers with any bytes. */
-    private static final class ScriptedBoard implements DeviceConnection.Opener {
-        final LinkedBlockingQueue<String> linesFromHost = new LinkedBlockingQueue<>();
-        volatile PipedOutputStream toHost;
-        volatile int opens;
-        volatile int statusQueries;
-
-        @Override
-        public DeviceConnection open() throws IOException {
-            opens++;
-            PipedInputStream hostReads = new PipedInputStream(1 << 16);
-            toHost = new PipedOutputStream(hostReads);
-            StringBuilder line = new StringBuilder();
-            OutputStream hostWrites = new OutputStream() {
-                @Override
-                public void write(int b) {
-                    if (b == '?') {
-                        statusQueries++; // a real-time byte, as on the board: never part of a line
-                    } else if (b == '\n') {
-                        linesFromHost.add(line.toString());
-                        line.setLength(0);
-                    } else {
-                        line.append((char) b);
-                    }
-                }
-            };
-            return new DeviceConnection() {
-                @Override
-                public InputStream input() {
-                    return hostReads;
-                }
-
-                @Override
-                public OutputStream output() {
-                    return hostWrites;
-                }
-
-                @Override
-                public void close() throws IOException {
-                    hostReads.close();
-                }
-            };
-        }
-
-        void say(String bytes) throws IOException {
-            toHost.write(bytes.getBytes(StandardCharsets.ISO_8859_1));
-            toHost.flush();
-        }
-
-        String nextLine() throws InterruptedException {
-            String l = linesFromHost.poll(5, TimeUnit.SECONDS);
-            if (l == null) {
-                throw new AssertionError("the link sent nothing");
-            }
-            return l;
-        }
-    }
+    private static final SerialArmLink.Timing FAST = new SerialArmLink.Timing(300, 10, 80, 1_000);
 
     @Test
     void junkOversizedAndSplitRepliesDoNotConfuseTheLink() throws Exception {
@@ -108,11 +44,11 @@ class SerialArmLinkHostileBoardTest {
             link.submit(new ArmCommand(10, 20, 30));
             assertEquals("(10,20,30)", board.nextLine());
             board.say("ok"); // no LF: the cable is pulled mid-line
-            board.toHost.close();
+            board.vanish();
             assertEquals("(10,20,30)", board.nextLine()); // resent on the reopened port
             board.say("ok\n");
             await("ack after reopening", () -> link.stats().acknowledged() == 1);
-            assertEquals(2, board.opens);
+            assertEquals(2, board.opens());
             assertTrue(link.stats().reconnects() >= 1);
         }
     }
@@ -125,15 +61,77 @@ class SerialArmLinkHostileBoardTest {
             assertEquals("(1,1,1)", board.nextLine());
             await("timeout", () -> link.stats().timeouts() == 1); // the board says nothing in time
             link.submit(new ArmCommand(2, 2, 2));
-            board.say("ok\n"); // late, for (1,1,1); the link is waiting for its status query
+            board.say("ok\n"); // late, for (1,1,1); the link is waiting for its status report
             assertEquals(0, link.stats().acknowledged());
-            await("status query sent", () -> board.statusQueries == 1);
+            await("status query sent", () -> board.statusQueries() == 1);
             board.say("<run|A:1,1,1,90,90|C:0>\n");
+            // A second query: the firmware answers lines complete in its ring after the first
+            // report, so only the second one proves every late reply has come.
+            await("second status query sent", () -> board.statusQueries() == 2);
+            board.say("ok\n<run|A:1,1,1,90,90|C:0>\n");
             assertEquals("(2,2,2)", board.nextLine());
+            assertEquals(0, link.stats().reconnects(), "resynchronised without reopening");
             assertEquals(0, link.stats().acknowledged(), "the late ok was not counted");
             board.say("error:1\n");
             await("the reply to (2,2,2)", () -> link.stats().rejected() == 1);
             assertEquals(0, link.stats().acknowledged());
+        }
+    }
+
+    @Test
+    void repliesWithNoLineInFlightAreDroppedAndCountNothing() throws Exception {
+        ScriptedBoard board = new ScriptedBoard();
+        try (SerialArmLink link = new SerialArmLink(board, FAST)) {
+            await("connected", link::isConnected);
+            board.say("ok\nerror:1\nok\n"); // nothing was written: these answer no line
+            await("stray replies dropped", () -> link.strayReplies() == 3);
+            link.submit(new ArmCommand(1, 2, 3));
+            assertEquals("(1,2,3)", board.nextLine());
+            assertEquals(List.of(new ArmCommand(1, 2, 3)), link.linesInFlight(), "it awaits its own reply");
+            assertEquals(0, link.stats().acknowledged());
+            assertEquals(0, link.stats().rejected());
+            board.say("ok\n");
+            await("its own reply", () -> link.stats().acknowledged() == 1);
+            assertTrue(link.isIdle());
+            assertEquals(0, link.stats().timeouts());
+        }
+    }
+
+    @Test
+    void overlongGarbageBetweenTwoRepliesLeavesTheFifoInStep() throws Exception {
+        ScriptedBoard board = new ScriptedBoard();
+        try (SerialArmLink link = new SerialArmLink(board, FAST)) {
+            await("connected", link::isConnected);
+            link.submit(new ArmCommand(1, 1, 1));
+            link.submit(new ArmCommand(2, 2, 2));
+            board.say("\u00ff".repeat(5_000) + "ok\n"); // one overlong line: dropped whole, its ok too
+            board.say("x".repeat(300) + "\r\n[MSG:noise]\nok\n");
+            await("one reply counted", () -> link.stats().acknowledged() == 1);
+            assertEquals(List.of(new ArmCommand(2, 2, 2)), link.linesInFlight(), "the ok answered the head");
+            board.say("error:3\n");
+            await("the second line's reply", () -> link.stats().rejected() == 1);
+            assertTrue(link.isIdle());
+        }
+    }
+
+    @Test
+    void aBoardVanishingMidReplyWithTwoLinesInFlightGetsTheNewestPoseOnce() throws Exception {
+        ScriptedBoard board = new ScriptedBoard();
+        try (SerialArmLink link = new SerialArmLink(board, FAST)) {
+            await("connected", link::isConnected);
+            link.submit(new ArmCommand(1, 1, 1));
+            link.submit(new ArmCommand(2, 2, 2));
+            assertEquals("(1,1,1)", board.nextLine());
+            assertEquals("(2,2,2)", board.nextLine());
+            board.say("ok\ner"); // the cable is pulled in the middle of the second reply
+            board.vanish();
+            assertEquals("(2,2,2)", board.nextLine(), "the newest pose, on the reopened port");
+            assertNull(board.lineWithin(100), "and only once");
+            board.say("ok\n");
+            await("ack after reopening", () -> link.stats().acknowledged() == 2);
+            assertEquals(2, board.opens());
+            assertTrue(link.isIdle());
+            assertEquals(0, link.stats().rejected());
         }
     }
 }

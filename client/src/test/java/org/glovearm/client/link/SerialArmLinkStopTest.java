@@ -120,18 +120,19 @@ class SerialArmLinkStopTest {
     void theStopByteGoesOutWhileACommandAwaitsItsReplyAndTheWaitingCommandNeverDoes() throws Exception {
         SilentBoard board = new SilentBoard();
         try (SerialArmLink link = new SerialArmLink(board, new SerialArmLink.Timing(1_000, 10, 80, 50))) {
+            await("connected", link::isConnected);
             link.submit(new ArmCommand(1, 1, 1));
-            await("first line written", () -> link.stats().sent() == 1);
-            link.submit(new ArmCommand(2, 2, 2)); // waits behind the unanswered line
+            link.submit(new ArmCommand(2, 2, 2)); // two lines in flight: the window is full
+            link.submit(new ArmCommand(3, 3, 3)); // waits behind the unanswered lines
             link.stop();
-            assertEquals("(1,1,1)\n!", board.written(0), "the stop is not queued behind the reply");
-            assertEquals(0, link.stats().timeouts(), "written while the first line still awaited its reply");
+            assertEquals("(1,1,1)\n(2,2,2)\n!", board.written(0), "the stop is not queued behind the replies");
+            assertEquals(0, link.stats().timeouts(), "written while the lines still awaited their replies");
             assertEquals(1, link.droppedWhileStopped(), "the waiting command was dropped");
             // The board answers nothing: timeout, failed status queries, reconnect, and there the
             // link says stop again, since the board may never have seen it.
             await("reconnected", () -> board.wires.size() >= 2 && !board.written(1).isEmpty());
             assertTrue(board.written(1).startsWith("!"), board.written(1));
-            assertFalse(board.written(0).contains("(2,2,2)") || board.written(1).contains("(2,2,2)"));
+            assertFalse(board.written(0).contains("(3,3,3)") || board.written(1).contains("(3,3,3)"));
             link.resume();
             assertTrue(board.written(board.wires.size() - 1).endsWith("~"));
         }

@@ -42,20 +42,22 @@ class SerialArmLinkTest {
     void latestValueWinsWhileTheBoardIsBusyAndSubmitNeverBlocks() throws Exception {
         SimulatedArmTwin device = new SimulatedArmTwin();
         try (SerialArmLink link = new SerialArmLink(device, FAST)) {
-            device.mute(true); // the first command's reply never comes: the link is busy for 200 ms
+            await("connected", link::isConnected);
+            device.mute(true); // no reply comes: after two lines the window is full for 200 ms
             link.submit(new ArmCommand(1, 1, 1));
-            await("first command written", () -> link.stats().sent() == 1);
+            assertEquals(1, link.stats().sent(), "written by submit itself");
             long startNs = System.nanoTime();
             for (int i = 0; i <= 180; i++) {
                 link.submit(new ArmCommand(i, 0, 0));
             }
             long tookMs = (System.nanoTime() - startNs) / 1_000_000;
             assertTrue(tookMs < 150, "181 submits took " + tookMs + " ms while the link was busy");
+            assertEquals(2, link.stats().sent(), "(0,0,0) filled the second place in flight");
             device.mute(false);
             await("timeout then newest command acknowledged", () -> link.stats().acknowledged() == 1);
             assertEquals(new ArmCommand(180, 0, 0), device.arm().pose());
             assertEquals(1, link.stats().timeouts());
-            assertEquals(180, link.stats().superseded());
+            assertEquals(179, link.stats().superseded(), "(1..179,0,0) were replaced while waiting");
         }
     }
 
