@@ -19,6 +19,9 @@ import java.nio.file.Path;
 import java.security.SecureRandom;
 import java.time.Duration;
 import java.util.List;
+import java.util.Random;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.locks.LockSupport;
 import org.glovearm.client.link.server.ClientTiming;
 import org.glovearm.client.link.server.ServerEndpoint;
 import org.glovearm.client.link.server.ServerFeed;
@@ -149,6 +152,47 @@ class EmulatedArmLinkTest {
             assertEquals(0, s.acknowledged(), "a late ok was taken for a later command");
             assertEquals(0, s.rejected());
             assertEquals(0, s.reconnects(), "every resynchronisation succeeded");
+        }
+    }
+
+    /** A 14-byte line, the longest: every angle has three digits. */
+    private static ArmCommand longest(Random random) {
+        return new ArmCommand(100 + random.nextInt(81), 100 + random.nextInt(81), 100 + random.nextInt(81));
+    }
+
+    @Test
+    void burstsAtThirtyPerSecondAndFlatOutNeverOverflowTheBoardsReceiveBuffer() throws Exception {
+        configure("$0=0", "$2=1000");
+        // At real speed the emulated line carries 873 bytes/s: a host writing past its window
+        // would overflow the board's 128-byte ring within a burst, answered error:7.
+        try (EmulatedBoard board = new EmulatedBoard(dir.resolve("arm"), dir.resolve("eeprom.bin"), 1);
+             SerialArmLink link = new SerialArmLink(new SerialPortOpener(board.link().toString(), 9600), FAST)) {
+            // The power-up banner waits in the pty: read before the burst, it cannot make the link
+            // forget lines the board did receive (a real board's reset loses them).
+            await("power-up banner", () -> link.boardResets() == 1);
+            Random random = new Random(7);
+            ArmCommand last = null;
+            for (int i = 0; i < 30; i++) { // one second at the camera's rate
+                last = longest(random);
+                link.submit(last);
+                Thread.sleep(33);
+            }
+            await("the 30/s burst answered", link::isIdle);
+            awaitPose(board, last);
+            long flatOutEndNs = System.nanoTime() + TimeUnit.SECONDS.toNanos(1);
+            while (System.nanoTime() < flatOutEndNs) { // a new command every ~50 us, far beyond the line
+                last = longest(random);
+                link.submit(last);
+                LockSupport.parkNanos(50_000);
+            }
+            await("the flat-out burst answered", link::isIdle);
+            awaitPose(board, last);
+            LinkStats s = link.stats();
+            assertEquals(0, s.rejected(), "no error:7 (receive overflow), nor any other refusal");
+            assertEquals(s.sent(), s.acknowledged(), "every line written was answered ok");
+            assertEquals(0, s.timeouts());
+            assertEquals(0, link.strayReplies());
+            assertTrue(s.superseded() > 0, "the flat-out burst outran the line: " + s);
         }
     }
 
