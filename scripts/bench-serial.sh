@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Serial link benchmark: commands/s and reply latency over the emulated 9600-bps link to the real
-# firmware (simavr at real-time speed). Usage: scripts/bench-serial.sh [commands per run]
+# Serial link benchmark: commands/s over the emulated 9600-bps link to the real firmware (simavr at
+# real-time speed), raw streaming on the port and the client's SerialArmLink (what submit costs the
+# caller). Usage: scripts/bench-serial.sh [commands per run]
 # Needs `make firmware` (the ELF and the harness); builds the client's test classes itself.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
