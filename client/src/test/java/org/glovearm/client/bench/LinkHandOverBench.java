@@ -20,10 +20,11 @@ import org.openjdk.jmh.annotations.TearDown;
 import org.openjdk.jmh.annotations.Warmup;
 
 /**
- * What the capture loop pays in SEND: handing a command to a live serial link (its I/O thread
- * writing to a simulated board and waiting for {@code ok}), with the latency recorder's stamping
- * stream in between as in the client. Sample mode gives the percentiles. Run with
- * scripts/client-jmh.sh (docs/benchmarks.md).
+ * What the capture loop pays in SEND: submitting a command to a live serial link to a simulated
+ * board, with the latency recorder's stamping stream in between as in the client. The link writes
+ * the line on the caller's thread while its window has room (the simulated board answers inside
+ * that write), else leaves it waiting for its I/O thread. Sample mode gives the percentiles. Run
+ * with scripts/client-jmh.sh (docs/benchmarks.md).
  */
 @State(Scope.Thread)
 @BenchmarkMode(Mode.SampleTime)
