@@ -53,13 +53,14 @@ import org.slf4j.LoggerFactory;
  * <p>{@link #stop} writes the firmware's real-time stop byte {@code !} at once, from the caller's
  * thread: the board acts on it in its receive interrupt, even in the middle of a line, so it does
  * not wait for the lines in flight or their replies (a line the board completes after it is
- * answered {@code error:6}, which still answers the FIFO's head). The waiting command is dropped,
+ * answered {@code error:6}, which still answers the FIFO's head). On the wire it follows the
+ * bytes already queued for it: at most the two lines in flight, 30 ms at 9600 bps. The waiting command is dropped,
  * and commands submitted while stopped are dropped and counted ({@link #droppedWhileStopped}).
  * {@link #resume} writes {@code ~}. A stopped link resends no pose after a board reset or a
  * reconnect; it sends {@code !} again on every reconnect (the board may not have seen it), and
  * after a resume {@code ~} on the next one.
  *
- * <p>Threads: the caller's thread writes lines and real-time bytes while the window has room;
+ * <p>Threads: the caller's thread writes its line when the window has room, and stop/resume bytes;
  * {@code arm-link-io} reads replies, writes what waits when a reply frees room, watches the reply
  * timeout and reconnects; {@code arm-link-reader} reads the device and cuts replies into lines.
  * Every write to the device happens under one lock, so bytes of different writers never mix.
