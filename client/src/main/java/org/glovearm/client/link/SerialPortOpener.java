@@ -6,6 +6,7 @@ import com.fazecast.jSerialComm.SerialPortTimeoutException;
 import java.io.IOException;
 import java.io.InputStream;
 import java.io.OutputStream;
+import java.util.function.IntSupplier;
 
 /**
  * Opens a serial device by path with jSerialComm, 8N1, and turns its boolean results into one
@@ -61,6 +62,42 @@ public final class SerialPortOpener implements DeviceConnection.Opener {
         return path;
     }
 
+    /**
+     * Refuses a write while more than {@link #MAX_QUEUED_OUTPUT_BYTES} are still queued in the
+     * driver ({@code TIOCOUTQ}, jSerialComm's {@code bytesAwaitingWrite}). A pty reports 0 there:
+     * the guard acts on real serial ports only.
+     */
+    static final class StallGuard extends OutputStream {
+        private final OutputStream out;
+        private final IntSupplier queuedBytes;
+        private final String path;
+
+        StallGuard(OutputStream out, IntSupplier queuedBytes, String path) {
+            this.out = out;
+            this.queuedBytes = queuedBytes;
+            this.path = path;
+        }
+
+        @Override
+        public void write(int b) throws IOException {
+            write(new byte[] {(byte) b}, 0, 1);
+        }
+
+        @Override
+        public void write(byte[] b, int off, int len) throws IOException {
+            int queued = queuedBytes.getAsInt();
+            if (queued > MAX_QUEUED_OUTPUT_BYTES) {
+                throw new IOException("serial port " + path + " is not sending: " + queued + " bytes still queued");
+            }
+            out.write(b, off, len);
+        }
+
+        @Override
+        public void flush() throws IOException {
+            out.flush();
+        }
+    }
+
     /** jSerialComm's stream throws on a read timeout; here a timeout just means "read again". */
     private static final class Connection implements DeviceConnection {
         private final SerialPort port;
@@ -70,28 +107,7 @@ public final class SerialPortOpener implements DeviceConnection.Opener {
         Connection(SerialPort port, String path) {
             this.port = port;
             InputStream raw = port.getInputStream();
-            OutputStream rawOutput = port.getOutputStream();
-            this.output = new OutputStream() {
-                @Override
-                public void write(int b) throws IOException {
-                    write(new byte[] {(byte) b}, 0, 1);
-                }
-
-                @Override
-                public void write(byte[] b, int off, int len) throws IOException {
-                    int queued = port.bytesAwaitingWrite();
-                    if (queued > MAX_QUEUED_OUTPUT_BYTES) {
-                        throw new IOException("serial port " + path + " is not sending: " + queued
-                                + " bytes still queued");
-                    }
-                    rawOutput.write(b, off, len);
-                }
-
-                @Override
-                public void flush() throws IOException {
-                    rawOutput.flush();
-                }
-            };
+            this.output = new StallGuard(port.getOutputStream(), port::bytesAwaitingWrite, path);
             this.input = new InputStream() {
                 @Override
                 public int read() throws IOException {
