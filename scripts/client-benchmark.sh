@@ -13,6 +13,9 @@ java_opts=${JAVA_OPTS:--Xmx64m}
 out=build/client-bench
 mkdir -p "$out"
 run=$(mktemp -d /tmp/glovearm-bench.XXXXXX)
+# The simulated arm and the server stand in for a board and a PC of their own: at nice 10 they
+# do not take a core from the client being measured (RIG_NICE=0 measures them competing).
+rig_nice=${RIG_NICE:-10}
 # shellcheck source=scripts/stack.sh
 . scripts/stack.sh
 
@@ -28,10 +31,14 @@ start_server
 port=$server_port
 token=$source_token
 
+# The capture thread runs at the real-time priority its systemd unit gives it (ExecStart's
+# --realtime-priority, allowed there by LimitRTPRIO=; here root may set it).
+rt_priority=$(sed -n 's/^ExecStart=.*--realtime-priority[= ]\([0-9]*\).*/\1/p' client/src/deb/glovearm-client.service)
+rt_priority=${REALTIME_PRIORITY:-${rt_priority:-0}}
 # shellcheck disable=SC2086 # JAVA_OPTS is a list of options
 java $java_opts -Djava.library.path=/usr/lib/jni -jar client/target/client-0.1.0-SNAPSHOT.jar \
   --video "$video" --serial "$run/client" --server "127.0.0.1:$port" --token "$token" \
-  --trace "$out/trace.csv" --quiet >"$out/client.out" 2>"$out/client.err" &
+  --trace "$out/trace.csv" --realtime-priority "$rt_priority" --quiet >"$out/client.out" 2>"$out/client.err" &
 client=$!
 pids+=($client)
 peak_kb=0
@@ -47,7 +54,8 @@ done
 wait "$client"
 grep '^client: ' "$out/client.out"
 n=${#samples[@]}
-echo "benchmark: JVM options: $java_opts"
+echo "benchmark: JVM options: $java_opts; capture thread real-time priority $rt_priority (0: none), simulated arm and server at nice $rig_nice"
+grep '^client: capture thread' "$out/client.err" || true
 echo "benchmark: resident memory (VmRSS, sampled each second, $n samples): after 5 s $(( ${samples[4]:-0} / 1024 )) MB," \
   "at the end $(( ${samples[$((n - 1))]:-0} / 1024 )) MB, peak $(( peak_kb / 1024 )) MB"
 echo "benchmark: trace in $out/trace.csv"

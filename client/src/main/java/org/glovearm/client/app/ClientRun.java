@@ -124,6 +124,7 @@ final class ClientRun {
             if (stopping) {
                 machine.requestStop();
             }
+            raiseCapturePriority();
             try {
                 ok = machine.run();
                 if (progress != null) {
@@ -140,6 +141,20 @@ final class ClientRun {
         }
         out.println("client: " + summary);
         return ok ? 0 : 1;
+    }
+
+    /** The state machine runs on this thread: it alone gets the configured real-time priority. */
+    private void raiseCapturePriority() {
+        int priority = config.integer("realtime.priority");
+        if (priority == 0) {
+            return;
+        }
+        String refused = RealtimePriority.applyToCurrentThread(priority);
+        if (refused == null) {
+            err.println("client: capture thread at real-time priority " + priority + " (SCHED_RR)");
+        } else {
+            err.println("client: capture thread at normal priority: " + refused);
+        }
     }
 
     /** {fps, frames} of a recording. */

@@ -38,6 +38,9 @@ public final class RunOptions {
     @Option(names = "--figure-frame", defaultValue = "30", description = "Frame drawn by --figures (default: ${DEFAULT-VALUE}).")
     long figureFrame;
 
+    @Option(names = "--realtime-priority", paramLabel = "N", description = "Run the capture thread under SCHED_RR at priority N (1..99; needs root or LimitRTPRIO); 0 keeps normal priority. [realtime.priority, default 0]")
+    Integer realtimePriority;
+
     @Option(names = "--quiet", description = "Do not print each command (a replay then shows a progress bar on stderr).")
     boolean quiet;
 
@@ -45,7 +48,8 @@ public final class RunOptions {
     ClientConfig apply(ClientConfig c) {
         c.override("serial.port", serialPath).override("serial.baud", baud).override("server.name", name)
                 .override("server.token", token).override("trace", trace).override("preview", preview)
-                .override("preview.record", recordPreview).override("control.rules", rules);
+                .override("preview.record", recordPreview).override("control.rules", rules)
+                .override("realtime.priority", realtimePriority);
         if (server != null) {
             int colon = server.lastIndexOf(':');
             if (colon < 1 || colon == server.length() - 1) {
