@@ -3,6 +3,8 @@ package org.glovearm.protocol;
 import java.io.IOException;
 import java.io.InputStream;
 import java.nio.charset.StandardCharsets;
+import java.util.function.Consumer;
+import java.util.function.LongConsumer;
 
 /**
  * Cuts a byte stream into LF-terminated lines with a hard length limit, for every line-based
@@ -21,6 +23,21 @@ public final class LineFramer {
 
         /** A line exceeded the limit; {@code droppedBytes} counts what was dropped of it. */
         void onOverflow(long droppedBytes);
+
+        /** A sink made of two callbacks, for readers that only pass lines and overflows on. */
+        static Sink of(Consumer<String> onLine, LongConsumer onOverflow) {
+            return new Sink() {
+                @Override
+                public void onLine(String line) {
+                    onLine.accept(line);
+                }
+
+                @Override
+                public void onOverflow(long droppedBytes) {
+                    onOverflow.accept(droppedBytes);
+                }
+            };
+        }
     }
 
     private final int maxLineBytes;

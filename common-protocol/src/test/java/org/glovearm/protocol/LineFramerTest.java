@@ -30,6 +30,15 @@ class LineFramerTest {
     }
 
     @Test
+    void aSinkOfTwoCallbacksGetsTheLinesAndTheOverflowsInOrder() {
+        List<String> seen = new ArrayList<>();
+        LineFramer framer = new LineFramer(4);
+        byte[] in = "ab\nabcdefgh\ncd\n".getBytes(StandardCharsets.US_ASCII);
+        framer.feed(in, 0, in.length, LineFramer.Sink.of(seen::add, dropped -> seen.add("overflow " + dropped)));
+        assertEquals(List.of("ab", "overflow 8", "cd"), seen);
+    }
+
+    @Test
     void splitReadsAndManyLinesPerReadGiveTheSameLines() {
         String stream = "(1,2,3)\n(90,90,90)\r\n\n(180,0,7)\n";
         List<String> expected = List.of("(1,2,3)", "(90,90,90)", "", "(180,0,7)");

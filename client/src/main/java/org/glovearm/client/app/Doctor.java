@@ -255,17 +255,7 @@ public final class Doctor {
 
     private static void readLines(InputStream in, BlockingQueue<String> lines) {
         LineFramer framer = new LineFramer(128);
-        LineFramer.Sink sink = new LineFramer.Sink() {
-            @Override
-            public void onLine(String line) {
-                lines.add(line);
-            }
-
-            @Override
-            public void onOverflow(long droppedBytes) {
-                lines.add("(a " + droppedBytes + "-byte line)");
-            }
-        };
+        LineFramer.Sink sink = LineFramer.Sink.of(lines::add, dropped -> lines.add("(a " + dropped + "-byte line)"));
         try {
             framer.feedAll(in, sink);
         } catch (IOException e) {

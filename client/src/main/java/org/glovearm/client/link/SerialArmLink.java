@@ -562,17 +562,8 @@ public final class SerialArmLink implements ArmLink {
 
         private void read() {
             LineFramer framer = new LineFramer(MAX_REPLY_BYTES);
-            LineFramer.Sink sink = new LineFramer.Sink() {
-                @Override
-                public void onLine(String line) {
-                    lines.add(line);
-                }
-
-                @Override
-                public void onOverflow(long droppedBytes) {
-                    log.warn("arm link: dropped a {}-byte line from the device", droppedBytes);
-                }
-            };
+            LineFramer.Sink sink = LineFramer.Sink.of(lines::add,
+                    dropped -> log.warn("arm link: dropped a {}-byte line from the device", dropped));
             try {
                 framer.feedAll(device.input(), sink);
             } catch (IOException e) {

@@ -154,17 +154,7 @@ public final class SerialLinkBenchmark {
 
         private void read() {
             LineFramer framer = new LineFramer(128);
-            LineFramer.Sink sink = new LineFramer.Sink() {
-                @Override
-                public void onLine(String line) {
-                    replies.add(line);
-                }
-
-                @Override
-                public void onOverflow(long droppedBytes) {
-                    replies.add("overflow");
-                }
-            };
+            LineFramer.Sink sink = LineFramer.Sink.of(replies::add, dropped -> replies.add("overflow"));
             try {
                 framer.feedAll(port.input(), sink);
             } catch (IOException e) {

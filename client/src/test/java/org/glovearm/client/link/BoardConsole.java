@@ -85,17 +85,7 @@ final class BoardConsole implements AutoCloseable {
 
     private void read() {
         LineFramer framer = new LineFramer(128);
-        LineFramer.Sink sink = new LineFramer.Sink() {
-            @Override
-            public void onLine(String line) {
-                lines.add(line);
-            }
-
-            @Override
-            public void onOverflow(long droppedBytes) {
-                lines.add("<overflow " + droppedBytes + ">");
-            }
-        };
+        LineFramer.Sink sink = LineFramer.Sink.of(lines::add, dropped -> lines.add("<overflow " + dropped + ">"));
         try {
             framer.feedAll(connection.input(), sink);
         } catch (IOException e) {
