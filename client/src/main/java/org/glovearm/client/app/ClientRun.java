@@ -155,8 +155,8 @@ final class ClientRun {
         }
         if (config.isSet("server.host")) {
             String token = config.isSet("server.token") ? config.string("server.token") : null;
-            ServerEndpoint endpoint = new ServerEndpoint(config.string("server.host"), config.integer("server.port"),
-                    config.string("server.name"), token, latency.plainSockets("server"));
+            ServerEndpoint endpoint = ServerEndpoint.plain(config.string("server.host"), config.integer("server.port"),
+                    config.string("server.name"), token).withWrites(latency.serverWrites("server"));
             links.put("server", new ServerLink(endpoint, ClientTiming.DEFAULT));
         }
     }

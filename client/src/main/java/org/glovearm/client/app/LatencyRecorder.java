@@ -4,8 +4,6 @@ import java.io.FilterOutputStream;
 import java.io.IOException;
 import java.io.InputStream;
 import java.io.OutputStream;
-import java.net.InetAddress;
-import java.net.Socket;
 import java.nio.charset.StandardCharsets;
 import java.util.ArrayDeque;
 import java.util.Arrays;
@@ -13,16 +11,17 @@ import java.util.Deque;
 import java.util.LinkedHashMap;
 import java.util.Map;
 import java.util.OptionalLong;
-import javax.net.SocketFactory;
 import org.glovearm.client.capture.Clock;
 import org.glovearm.client.link.DeviceConnection;
+import org.glovearm.client.link.server.WriteListener;
 import org.glovearm.protocol.ArmCommand;
 import org.glovearm.protocol.ArmCommandCodec;
 import org.glovearm.protocol.ProtocolException;
 
 /**
- * Measures, per link, when a command's bytes are handed to the link's device or socket: each
- * link's output stream is wrapped, and a write is stamped on the injected clock just before the
+ * Measures, per link, when a command's bytes are handed to the link's device or socket: a serial
+ * link's output stream is wrapped ({@link #wrap}), a server link's connection calls a hook
+ * ({@link #serverWrites}); either way a write is stamped on the injected clock just before the
  * bytes go down (so the link's own transfer time is excluded). The capture loop later asks when
  * the command of a frame was written, for the latency from "frame ready" to "bytes written".
  */
@@ -78,55 +77,23 @@ public final class LatencyRecorder {
         };
     }
 
-    /** Plain TCP sockets whose writes are stamped as link {@code link} (TLS links are not measured). */
-    public SocketFactory plainSockets(String link) {
+    /**
+     * The hook a server connection calls around handing a line to the kernel, stamping its
+     * command as link {@code link} (plain TCP and TLS alike): see {@link WriteListener}.
+     */
+    public WriteListener serverWrites(String link) {
         register(link);
-        return new SocketFactory() {
+        return new WriteListener() {
             @Override
-            public Socket createSocket() throws IOException {
-                return new StampedSocket(link);
+            public long nowNs() {
+                return clock.nowNs();
             }
 
             @Override
-            public Socket createSocket(String host, int port) throws IOException {
-                Socket s = createSocket();
-                s.connect(new java.net.InetSocketAddress(host, port));
-                return s;
-            }
-
-            @Override
-            public Socket createSocket(String host, int port, InetAddress localHost, int localPort) {
-                throw new UnsupportedOperationException("the server link connects unbound sockets");
-            }
-
-            @Override
-            public Socket createSocket(InetAddress host, int port) throws IOException {
-                return createSocket(host.getHostAddress(), port);
-            }
-
-            @Override
-            public Socket createSocket(InetAddress address, int port, InetAddress localAddress, int localPort) {
-                throw new UnsupportedOperationException("the server link connects unbound sockets");
+            public void written(byte[] line, int offset, int length, long atNs) {
+                LatencyRecorder.this.written(link, line, offset, length, atNs);
             }
         };
-    }
-
-    /** A plain socket whose output stream is stamped; only plain TCP is measured. */
-    private final class StampedSocket extends Socket {
-        private final String link;
-        private OutputStream out;
-
-        StampedSocket(String link) {
-            this.link = link;
-        }
-
-        @Override
-        public synchronized OutputStream getOutputStream() throws IOException {
-            if (out == null) {
-                out = stamped(link, super.getOutputStream());
-            }
-            return out;
-        }
     }
 
     private synchronized void register(String link) {

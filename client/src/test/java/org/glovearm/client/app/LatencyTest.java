@@ -5,6 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.BufferedReader;
 import java.io.InputStreamReader;
+import java.io.IOException;
 import java.net.InetAddress;
 import java.net.ServerSocket;
 import java.net.Socket;
@@ -18,6 +19,10 @@ import java.util.concurrent.TimeUnit;
 import org.glovearm.client.capture.Clock;
 import org.glovearm.client.link.SerialArmLink;
 import org.glovearm.client.link.SimulatedArmTwin;
+import org.glovearm.client.link.server.ClientTiming;
+import org.glovearm.client.link.server.ServerEndpoint;
+import org.glovearm.client.link.server.ServerLink;
+import org.glovearm.client.link.server.WriteListener;
 import org.glovearm.client.testing.FakeClock;
 import org.glovearm.client.vision.HandDetection;
 import org.glovearm.protocol.ArmCommand;
@@ -59,36 +64,86 @@ class LatencyTest {
     }
 
     @Test
-    void aRealSerialLinkAndALoopbackSocketAreMeasuredIntoTheTrace() throws Exception {
+    void theServerHookStampsOnTheRecordersClockWhatTheKernelTook() {
+        FakeClock clock = new FakeClock();
+        LatencyRecorder r = new LatencyRecorder(clock);
+        WriteListener hook = r.serverWrites("server");
+        ArmCommand c = new ArmCommand(1, 2, 3);
+        byte[] line = ArmCommandCodec.encodeLine(c);
+        clock.advanceMs(7);
+        long atNs = hook.nowNs();
+        clock.advanceMs(1); // the write itself: not part of the latency
+        hook.written(line, 0, line.length, atNs);
+        hook.written("ping\n".getBytes(StandardCharsets.US_ASCII), 0, 5, hook.nowNs());
+
+        assertEquals(7_000_000, atNs);
+        assertEquals(OptionalLong.of(2_000_000), r.latencyNs("server", c, 5_000_000));
+        assertEquals(OptionalLong.empty(), r.latencyNs("server", c, 7_000_001), "a ping is no command write");
+        assertEquals(List.of("server"), List.copyOf(toList(r.links())));
+    }
+
+    private static List<String> toList(Iterable<String> names) {
+        List<String> out = new java.util.ArrayList<>();
+        names.forEach(out::add);
+        return out;
+    }
+
+    /** A scripted server: welcomes the one client, then collects every line but pings. */
+    private static void greetAndCollect(ServerSocket server, LinkedBlockingQueue<String> lines) {
+        try (Socket s = server.accept(); BufferedReader in = new BufferedReader(
+                new InputStreamReader(s.getInputStream(), StandardCharsets.US_ASCII))) {
+            String hello = in.readLine();
+            if (hello == null || !hello.startsWith("hello v=1 role=source name=glove-1")) {
+                lines.add("unexpected greeting: " + hello);
+                return;
+            }
+            s.getOutputStream().write("welcome v=1 name=glove-1 role=source idle_ms=60000\n"
+                    .getBytes(StandardCharsets.US_ASCII));
+            for (String l = in.readLine(); l != null; l = in.readLine()) {
+                if (!l.equals("ping")) {
+                    lines.add(l);
+                }
+            }
+        } catch (IOException e) {
+            // The test closed the link.
+        }
+    }
+
+    private static void awaitConnected(ServerLink link) throws InterruptedException {
+        long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(10);
+        while (!link.isConnected()) {
+            assertTrue(System.nanoTime() < deadline, "the link connected");
+            Thread.sleep(5);
+        }
+    }
+
+    @Test
+    void aRealSerialLinkAndAServerLinkAreMeasuredIntoTheTrace() throws Exception {
         LatencyRecorder recorder = new LatencyRecorder(Clock.SYSTEM);
         SimulatedArmTwin arm = new SimulatedArmTwin();
         LinkedBlockingQueue<String> serverLines = new LinkedBlockingQueue<>();
         Path tracePath = dir.resolve("trace.csv");
         try (ServerSocket server = new ServerSocket(0, 1, InetAddress.getLoopbackAddress());
              SerialArmLink serial = new SerialArmLink(recorder.wrap("serial", arm), new SerialArmLink.Timing(500, 10, 50))) {
-            Thread peer = new Thread(() -> {
-                try (Socket s = server.accept(); BufferedReader in = new BufferedReader(
-                        new InputStreamReader(s.getInputStream(), StandardCharsets.US_ASCII))) {
-                    String l;
-                    while ((l = in.readLine()) != null) {
-                        serverLines.add(l);
-                    }
-                } catch (java.io.IOException e) {
-                    // The test closed the socket.
-                }
-            }, "test-server-peer");
+            Thread peer = new Thread(() -> greetAndCollect(server, serverLines), "test-server-peer");
             peer.setDaemon(true);
             peer.start();
-            try (Socket client = recorder.plainSockets("server").createSocket("127.0.0.1", server.getLocalPort());
+            ServerEndpoint endpoint = ServerEndpoint.plain("127.0.0.1", server.getLocalPort(), "glove-1", null)
+                    .withWrites(recorder.serverWrites("server"));
+            try (ServerLink link = new ServerLink(endpoint, new ClientTiming(2_000, 20, 200));
                  TraceWriter trace = new TraceWriter(tracePath, LatencyLog.columns(List.of("serial", "server")))) {
+                awaitConnected(link);
                 LatencyLog log = new LatencyLog(recorder, List.of("serial", "server"), trace, 3);
                 for (int k = 0; k < 5; k++) {
                     ArmCommand c = new ArmCommand(90 + k, 90, 90);
                     long readyNs = System.nanoTime();
                     long commandNs = System.nanoTime();
                     serial.submit(c);
-                    client.getOutputStream().write(ArmCommandCodec.encodeLine(c));
+                    link.submit(c);
                     long submittedNs = System.nanoTime();
+                    OptionalLong serverNs = recorder.latencyNs("server", c, readyNs);
+                    assertTrue(serverNs.isPresent() && readyNs + serverNs.getAsLong() <= submittedNs,
+                            "the server link wrote on this thread before submit returned: " + serverNs);
                     SerialArmLinkAwait.acknowledged(serial, k + 1);
                     assertEquals(ArmCommandCodec.format(c), serverLines.poll(5, TimeUnit.SECONDS));
                     log.add(new FrameResult(k, k * 33L, HandDetection.lost(), c),

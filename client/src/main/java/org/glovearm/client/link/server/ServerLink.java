@@ -12,12 +12,24 @@ import org.glovearm.protocol.net.ServerMessage;
 
 /**
  * The glove client's link to the server: connects as a {@code source} and publishes every
- * command. {@link #submit} only stores the newest command (latest value wins) and returns; the
- * thread {@code server-link-NAME} sends it, pings within the server's idle limit, and reconnects
- * with back-off, re-sending the last command after a reconnect so arms catch up at once. The
- * thread {@code server-link-NAME-read} reads replies: {@code error:N} lines count as rejected,
- * and a server silent for two ping periods counts as gone (half-open connection).
- * The server does not acknowledge stream lines, so {@code acknowledged} stays 0.
+ * command, latest value wins.
+ *
+ * <p>On plain TCP, {@link #submit} writes the command on the caller's (capture) thread: when
+ * connected and no partial line is pending, the bytes are handed to the kernel before it returns,
+ * with no thread wake-up in between ({@link ChannelConnection#trySend}, which never blocks).
+ * Otherwise (not connected, the rest of a line still pending, the kernel's buffer full because
+ * the server stopped reading, or TLS) the command waits in a one-slot mailbox and the thread
+ * {@code server-link-NAME} sends it; a newer command replaces a waiting one (counted as
+ * superseded), so a stalled server costs one command and one partial line of memory at most.
+ * Every command carries a sequence number, and no thread writes a command older than one already
+ * written, so the server always ends with the newest.
+ *
+ * <p>The thread {@code server-link-NAME} also finishes partial lines, pings within the server's
+ * idle limit, and reconnects with back-off, re-sending the last command after a reconnect so arms
+ * catch up at once. The thread {@code server-link-NAME-read} reads replies: {@code error:N} lines
+ * count as rejected, and a server silent for two ping periods counts as gone (half-open
+ * connection). The server does not acknowledge stream lines, so {@code acknowledged} stays 0.
+ * Over TLS (a blocking socket) only {@code server-link-NAME} writes.
  *
  * <p>A source drives no arm of its own, so {@link #stop} and {@link #resume} change nothing here:
  * the glove keeps publishing. Arms are stopped one by one at the server (a controller's
@@ -28,10 +40,20 @@ public final class ServerLink implements ArmLink {
     /** How often the sender wakes to notice a connection the reader saw end. */
     private static final long POLL_MS = 100;
 
+    /** A command waiting for the link's thread, numbered in submit order. */
+    private record Pending(ArmCommand command, long seq) {
+    }
+
     private final Reconnector reconnector;
     private final int reconnectorTimeoutMs;
-    private final LatestValue<ArmCommand> pending = new LatestValue<>();
-    private volatile ArmCommand lastSent;
+    private final LatestValue<Pending> pending = new LatestValue<>();
+    /** Orders numbering, writing and parking of commands; held only around non-blocking steps. */
+    private final Object sendLock = new Object();
+    private long lastSeq;    // guarded by sendLock
+    private long writtenSeq; // guarded by sendLock: the newest command handed to a connection
+    private ArmCommand lastSent; // guarded by sendLock
+    /** The connection commands go to, once the link's thread has set it up (null while down). */
+    private volatile ServerConnection ready;
     private final AtomicLong submitted = new AtomicLong();
     private final AtomicLong sent = new AtomicLong();
     private final AtomicLong rejected = new AtomicLong();
@@ -48,18 +70,55 @@ public final class ServerLink implements ArmLink {
         return new ServerLink(ServerEndpoint.plain(host, port, name, token), ClientTiming.DEFAULT);
     }
 
+    /** Writes at once when it can (see the class comment), else leaves it to the link's thread. */
     @Override
     public void submit(ArmCommand command) {
         submitted.incrementAndGet();
-        if (pending.put(command)) {
-            superseded.incrementAndGet();
+        ServerConnection c = ready;
+        synchronized (sendLock) {
+            long seq = ++lastSeq;
+            if (c != null && c.canTrySend() && writeNow(c, command, seq)) {
+                if (pending.clear()) {
+                    superseded.incrementAndGet();
+                }
+                return;
+            }
+            if (pending.put(new Pending(command, seq))) {
+                superseded.incrementAndGet();
+            }
         }
     }
 
-    /** Idle once the newest command has been written to the server (it sends no replies to them). */
+    /** On the caller's thread: a broken connection is closed for the link's thread to replace. */
+    private boolean writeNow(ServerConnection c, ArmCommand command, long seq) {
+        try {
+            return tryWrite(c, command, seq);
+        } catch (IOException e) {
+            c.close();
+            return false;
+        }
+    }
+
+    /** Under sendLock: hands the command to the kernel if it takes it now, and records it. */
+    private boolean tryWrite(ServerConnection c, ArmCommand command, long seq) throws IOException {
+        if (!c.trySend(ArmCommandCodec.format(command))) {
+            return false;
+        }
+        recordWrite(command, seq);
+        return true;
+    }
+
+    private void recordWrite(ArmCommand command, long seq) {
+        writtenSeq = seq;
+        lastSent = command;
+        sent.incrementAndGet();
+    }
+
+    /** Idle once the newest command has been handed to the kernel whole (the server sends no replies to them). */
     @Override
     public boolean isIdle() {
-        return pending.isEmpty();
+        ServerConnection c = ready;
+        return pending.isEmpty() && (c == null || c.backlogBytes() == 0);
     }
 
     @Override
@@ -78,9 +137,15 @@ public final class ServerLink implements ArmLink {
     public void resume() {
     }
 
-    /** True while a greeted connection is up. */
+    /** True while a greeted connection is up and commands go to it. */
     public boolean isConnected() {
-        return reconnector.isConnected();
+        return ready != null;
+    }
+
+    /** Bytes this link holds beyond the kernel's buffer: the rest of one partial line at most. */
+    int backlogBytes() {
+        ServerConnection c = ready;
+        return c == null ? 0 : c.backlogBytes();
     }
 
     @Override
@@ -92,35 +157,103 @@ public final class ServerLink implements ArmLink {
         Thread reader = new Thread(() -> readReplies(c), reconnector.threadName() + "-read");
         reader.setDaemon(true);
         reader.start();
-        ArmCommand resend = lastSent;
-        if (resend != null) {
-            write(c, resend);
+        queueResend();
+        ready = c;
+        try {
+            sendUntilEnd(c, reader);
+        } finally {
+            ready = null;
         }
+    }
+
+    /** The last command written goes out first on a new connection, unless a newer one waits. */
+    private void queueResend() {
+        synchronized (sendLock) {
+            if (lastSent != null && pending.isEmpty()) {
+                pending.put(new Pending(lastSent, ++lastSeq));
+            }
+        }
+    }
+
+    private void sendUntilEnd(ServerConnection c, Thread reader) throws IOException {
         long lastPingNanos = System.nanoTime();
         long keepAliveNanos = c.keepAliveMs() * 1_000_000;
         while (reader.isAlive() && !reconnector.closed()) {
-            ArmCommand next;
+            if (!c.flushBacklog()) {
+                c.awaitWritable(POLL_MS);
+                continue;
+            }
+            Pending next;
             try {
                 next = pending.take(POLL_MS);
             } catch (InterruptedException e) {
                 return;
             }
-            if (next != null) {
-                write(c, next);
+            if (next != null && !write(c, next)) {
+                c.awaitWritable(POLL_MS);
             }
             // Pinged even while streaming: the pongs are what tells the reader the server lives.
-            if (System.nanoTime() - lastPingNanos > keepAliveNanos) {
-                c.send("ping");
+            if (System.nanoTime() - lastPingNanos > keepAliveNanos && ping(c)) {
                 lastPingNanos = System.nanoTime();
             }
         }
     }
 
-    /** Remembers the command first: if the write fails it is the one re-sent after reconnecting. */
-    private void write(ServerConnection c, ArmCommand command) throws IOException {
-        lastSent = command;
-        c.send(ArmCommandCodec.format(command));
-        sent.incrementAndGet();
+    /**
+     * On the link's thread: writes a command taken from the mailbox; false when the kernel took
+     * nothing. A command not written waits in the mailbox again unless a newer one came, also
+     * when the write failed, so the next connection sends it. Over TLS this thread is the only
+     * writer and may block, so it writes outside the lock.
+     */
+    private boolean write(ServerConnection c, Pending p) throws IOException {
+        if (!c.canTrySend()) {
+            try {
+                c.send(ArmCommandCodec.format(p.command()));
+            } catch (IOException e) {
+                park(p);
+                throw e;
+            }
+            synchronized (sendLock) {
+                recordWrite(p.command(), p.seq());
+            }
+            return true;
+        }
+        synchronized (sendLock) {
+            if (p.seq() <= writtenSeq) { // the capture thread wrote a newer one meanwhile
+                superseded.incrementAndGet();
+                return true;
+            }
+            try {
+                if (tryWrite(c, p.command(), p.seq())) {
+                    return true;
+                }
+            } catch (IOException e) {
+                park(p);
+                throw e;
+            }
+            park(p);
+            return false;
+        }
+    }
+
+    /** Puts an unwritten command back in the mailbox, unless a newer one waits there. */
+    private void park(Pending p) {
+        synchronized (sendLock) {
+            if (pending.isEmpty()) {
+                pending.put(p);
+            } else {
+                superseded.incrementAndGet();
+            }
+        }
+    }
+
+    /** True once the ping was handed over; a full buffer skips it (the server reads nothing then). */
+    private static boolean ping(ServerConnection c) throws IOException {
+        if (!c.canTrySend()) {
+            c.send("ping");
+            return true;
+        }
+        return c.trySend("ping");
     }
 
     private void readReplies(ServerConnection c) {
