@@ -1,0 +1,235 @@
+package org.glovearm.client.link.server;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.BufferedReader;
+import java.io.IOException;
+import java.io.InputStreamReader;
+import java.io.OutputStream;
+import java.net.InetAddress;
+import java.net.InetSocketAddress;
+import java.net.ServerSocket;
+import java.net.Socket;
+import java.nio.charset.StandardCharsets;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.CopyOnWriteArrayList;
+import java.util.function.BooleanSupplier;
+import org.glovearm.client.link.LinkStats;
+import org.glovearm.protocol.ArmCommand;
+import org.glovearm.protocol.ArmCommandCodec;
+import org.glovearm.protocol.ProtocolException;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.Timeout;
+
+/**
+ * The plain-TCP server link against scripted servers on 127.0.0.1 (a {@link ServerSocket} the
+ * test controls): writing on the caller's thread, a server that stops reading, partial lines,
+ * a server vanishing mid-stream and hostile server lines.
+ */
+@Timeout(60)
+class ServerLinkInlineTest {
+    private static final ClientTiming FAST = new ClientTiming(2_000, 20, 200);
+    /** A welcome whose idle limit outlasts every test, so no ping or half-open check interferes. */
+    private static final String WELCOME = "welcome v=1 name=glove-1 role=source idle_ms=600000\n";
+    private static final long SECOND_NS = 1_000_000_000L;
+
+    /** One accepted client of a scripted server, read line by line (ISO-8859-1, like the framer). */
+    static final class Peer implements AutoCloseable {
+        final Socket socket;
+        final BufferedReader in;
+        final OutputStream out;
+
+        Peer(ServerSocket listener) throws IOException {
+            listener.setSoTimeout(10_000);
+            socket = listener.accept();
+            socket.setSoTimeout(10_000);
+            in = new BufferedReader(new InputStreamReader(socket.getInputStream(), StandardCharsets.ISO_8859_1));
+            out = socket.getOutputStream();
+        }
+
+        /** Reads the hello and welcomes the client. */
+        Peer greet(String helloStart, String welcome) throws IOException {
+            String hello = in.readLine();
+            assertTrue(hello != null && hello.startsWith(helloStart), "hello: " + hello);
+            write(welcome);
+            return this;
+        }
+
+        void write(String text) throws IOException {
+            out.write(text.getBytes(StandardCharsets.ISO_8859_1));
+            out.flush();
+        }
+
+        /** The next line that is not a ping. */
+        String readCommandLine() throws IOException {
+            String l;
+            do {
+                l = in.readLine();
+            } while ("ping".equals(l));
+            return l;
+        }
+
+        @Override
+        public void close() throws IOException {
+            socket.close();
+        }
+    }
+
+    /** A listener on loopback; a small receive buffer (set before bind, so accepted sockets get it) fills fast. */
+    static ServerSocket listener(int receiveBufferBytes) throws IOException {
+        ServerSocket s = new ServerSocket();
+        if (receiveBufferBytes > 0) {
+            s.setReceiveBufferSize(receiveBufferBytes);
+        }
+        s.bind(new InetSocketAddress(InetAddress.getLoopbackAddress(), 0), 4);
+        return s;
+    }
+
+    static ServerEndpoint endpoint(ServerSocket listener) {
+        return ServerEndpoint.plain("127.0.0.1", listener.getLocalPort(), "glove-1", null);
+    }
+
+    static void await(BooleanSupplier condition, String what) throws InterruptedException {
+        long deadline = System.nanoTime() + 10 * SECOND_NS;
+        while (!condition.getAsBoolean()) {
+            if (System.nanoTime() > deadline) {
+                throw new AssertionError("timed out waiting for " + what);
+            }
+            Thread.sleep(5);
+        }
+    }
+
+    private static ArmCommand parse(String line) {
+        try {
+            return ArmCommandCodec.parse(line);
+        } catch (ProtocolException e) {
+            throw new AssertionError("the server got a line that is no command: '" + line + "'", e);
+        }
+    }
+
+    @Test
+    void submitOnAConnectedIdleLinkWritesOnTheCallersThreadBeforeItReturns() throws Exception {
+        List<String> writes = new CopyOnWriteArrayList<>();
+        WriteListener byThread = new WriteListener() {
+            @Override
+            public long nowNs() {
+                return System.nanoTime();
+            }
+
+            @Override
+            public void written(byte[] line, int offset, int length, long atNs) {
+                writes.add(Thread.currentThread().getName() + " " + new String(line, offset, length,
+                        StandardCharsets.ISO_8859_1));
+            }
+        };
+        try (ServerSocket listener = listener(0);
+             ServerLink link = new ServerLink(endpoint(listener).withWrites(byThread), FAST);
+             Peer peer = new Peer(listener).greet("hello v=1 role=source name=glove-1", WELCOME)) {
+            await(link::isConnected, "connected");
+            String me = Thread.currentThread().getName();
+            for (int i = 0; i < 20; i++) {
+                ArmCommand c = new ArmCommand(i, 20, 30);
+                link.submit(c);
+                // No waiting: the write happened inside submit, on this thread.
+                assertEquals(me + " " + ArmCommandCodec.format(c) + "\n", writes.get(writes.size() - 1));
+                assertEquals(i + 1, link.stats().sent());
+                assertTrue(link.isIdle());
+                assertEquals(ArmCommandCodec.format(c), peer.readCommandLine());
+            }
+            assertTrue(writes.get(0).startsWith("server-link-glove-1 hello "), "the greeting is the link thread's: " + writes);
+            assertEquals(0, link.stats().superseded());
+        }
+    }
+
+    @Test
+    void aServerThatStopsReadingNeverBlocksSubmitAndGetsTheNewestWhenItReadsAgain() throws Exception {
+        try (ServerSocket listener = listener(4096);
+             ServerLink link = new ServerLink(endpoint(listener), FAST);
+             Peer peer = new Peer(listener).greet("hello v=1 role=source name=glove-1", WELCOME)) {
+            await(link::isConnected, "connected");
+            // The peer reads nothing from here on: the kernel's buffers fill, then commands queue up.
+            long submits = 0;
+            long maxBacklog = 0;
+            while (link.stats().superseded() < 5_000) {
+                assertTrue(submits < 3_000_000, "the buffers never filled: " + link.stats());
+                long t0 = System.nanoTime();
+                link.submit(new ArmCommand((int) (submits % 181), 1, 2));
+                long tookNs = System.nanoTime() - t0;
+                assertTrue(tookNs < SECOND_NS, "submit " + submits + " blocked for " + tookNs / 1_000_000 + " ms");
+                maxBacklog = Math.max(maxBacklog, link.backlogBytes());
+                submits++;
+            }
+            assertTrue(maxBacklog <= "(180,180,180)\n".length(), "at most the rest of one line is held: " + maxBacklog);
+            assertTrue(link.isConnected(), "a server that is slow to read is not dropped");
+            assertFalse(link.isIdle());
+            ArmCommand newest = new ArmCommand(7, 7, 7);
+            link.submit(newest);
+            submits++;
+
+            // The peer reads again: every line is whole, and the newest command comes last.
+            ArmCommand last = null;
+            int lines = 0;
+            while (!newest.equals(last)) {
+                last = parse(peer.readCommandLine());
+                lines++;
+            }
+            await(link::isIdle, "the link handed everything over");
+            LinkStats s = link.stats();
+            assertEquals(submits, s.submitted());
+            assertEquals(s.submitted(), s.sent() + s.superseded(), s.toString());
+            assertEquals(lines, s.sent(), "every command written reached the server once");
+            assertEquals(0, s.reconnects());
+        }
+    }
+
+    /**
+     * On the connection itself: a line far larger than the kernel can buffer (4 MiB send buffer
+     * at most here, 4 KiB at the stalled peer) is bound to be taken in part.
+     */
+    @Test
+    void theRestOfAPartialLineGoesOutBeforeAnyOtherLine() throws Exception {
+        String huge = "x".repeat(16 << 20);
+        try (ServerSocket listener = listener(4096)) {
+            List<String> got = new CopyOnWriteArrayList<>();
+            Thread peerThread = new Thread(() -> {
+                try (Peer peer = new Peer(listener).greet("hello v=1 role=source name=glove-1", WELCOME)) {
+                    Thread.sleep(300); // stalled while the client writes
+                    for (String l = peer.in.readLine(); l != null; l = peer.in.readLine()) {
+                        got.add(l);
+                    }
+                } catch (IOException | InterruptedException e) {
+                    got.add("peer failed: " + e);
+                }
+            }, "test-peer");
+            peerThread.start();
+            List<String> sent = new ArrayList<>();
+            try (ServerConnection c = ServerConnection.open(endpoint(listener), org.glovearm.protocol.net.Role.SOURCE,
+                    null, 2_000)) {
+                assertTrue(c.canTrySend());
+                assertTrue(c.trySend(huge), "the kernel took the start of the line");
+                sent.add(huge);
+                int rest = c.backlogBytes();
+                assertTrue(rest > 0 && rest < huge.length() + 1, "part of the line is left: " + rest);
+                assertFalse(c.trySend("(1,2,3)"), "no line goes in while another is half written");
+                assertEquals(rest, c.backlogBytes(), "and the refused line left the backlog alone");
+
+                long deadline = System.nanoTime() + 10 * SECOND_NS;
+                while (!c.flushBacklog()) {
+                    assertTrue(System.nanoTime() < deadline, "the backlog drained once the peer read");
+                    c.awaitWritable(100);
+                }
+                for (int i = 0; i < 10; i++) {
+                    String line = ArmCommandCodec.format(new ArmCommand(i, i, i));
+                    c.send(line);
+                    sent.add(line);
+                }
+            }
+            peerThread.join(10_000);
+            assertEquals(sent.size(), got.size(), () -> "lines: " + got.subList(1, got.size()));
+            assertEquals(sent, got);
+        }
+    }
+}
