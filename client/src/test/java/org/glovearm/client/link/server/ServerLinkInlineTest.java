@@ -16,6 +16,8 @@ import java.nio.charset.StandardCharsets;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.CopyOnWriteArrayList;
+import java.util.concurrent.atomic.AtomicBoolean;
+import java.util.concurrent.atomic.AtomicInteger;
 import java.util.function.BooleanSupplier;
 import org.glovearm.client.link.LinkStats;
 import org.glovearm.protocol.ArmCommand;
@@ -231,5 +233,114 @@ class ServerLinkInlineTest {
             assertEquals(sent.size(), got.size(), () -> "lines: " + got.subList(1, got.size()));
             assertEquals(sent, got);
         }
+    }
+
+    @Test
+    void aServerVanishingMidStreamGetsTheLastCommandAgainAfterTheReconnectOrANewerOne() throws Exception {
+        try (ServerSocket listener = listener(0); ServerLink link = new ServerLink(endpoint(listener), FAST)) {
+            try (Peer first = new Peer(listener).greet("hello v=1 role=source name=glove-1", WELCOME)) {
+                await(link::isConnected, "first connection");
+                link.submit(new ArmCommand(1, 1, 1));
+                link.submit(new ArmCommand(2, 2, 2));
+                assertEquals("(1,1,1)", first.readCommandLine());
+                assertEquals("(2,2,2)", first.readCommandLine());
+                first.write("cmd glove-1 (1,2"); // half a line, then the server is gone (reset)
+                first.socket.setSoLinger(true, 0);
+            }
+            await(() -> !link.isConnected(), "the link saw the server vanish");
+            try (Peer second = new Peer(listener).greet("hello v=1 role=source name=glove-1", WELCOME)) {
+                assertEquals("(2,2,2)", second.readCommandLine(), "the last command is sent again at once");
+                second.socket.setSoLinger(true, 0);
+            }
+            await(() -> !link.isConnected(), "the link saw the second server vanish");
+            long t0 = System.nanoTime();
+            link.submit(new ArmCommand(3, 3, 3)); // while no server is there
+            assertTrue(System.nanoTime() - t0 < SECOND_NS, "submit returned while the server was away");
+            try (Peer third = new Peer(listener).greet("hello v=1 role=source name=glove-1", WELCOME)) {
+                assertEquals("(3,3,3)", third.readCommandLine(), "a newer command replaces the resend");
+                await(link::isConnected, "third connection");
+                link.submit(new ArmCommand(4, 4, 4));
+                assertEquals("(4,4,4)", third.readCommandLine());
+            }
+            assertEquals(2, link.stats().reconnects());
+            assertEquals(0, link.stats().rejected());
+        }
+    }
+
+    @Test
+    void hostileServerLinesCountAsRejectedAndTheLinkGoesOn() throws Exception {
+        try (ServerSocket listener = listener(0);
+             ServerLink link = new ServerLink(endpoint(listener), FAST);
+             Peer peer = new Peer(listener).greet("hello v=1 role=source name=glove-1", WELCOME)) {
+            await(link::isConnected, "connected");
+            peer.write("x".repeat(5_000) + "\n");        // overlong: dropped by the framer, reported once
+            peer.write("\u00ff\u00fe\u0000 \u00e9t\u00e9\n"); // bytes that are no ASCII
+            peer.write("welcome v=1\n");                  // a known verb, malformed
+            peer.write("cmd glove-1 (1,");                // a reply split over two writes,
+            Thread.sleep(50);
+            peer.write("2,3) extra\n");                   // and malformed once whole
+            peer.write("error:2 angle out of range\n");   // a real rejection
+            await(() -> link.stats().rejected() == 5, "five bad or refusing lines counted: " + link.stats());
+            link.submit(new ArmCommand(5, 5, 5));
+            assertEquals("(5,5,5)", peer.readCommandLine());
+            assertTrue(link.isConnected());
+            assertEquals(0, link.stats().reconnects());
+        }
+    }
+
+    private static ArmCommand numbered(int n) {
+        return new ArmCommand(n / (181 * 181) % 181, n / 181 % 181, n % 181);
+    }
+
+    private static int number(ArmCommand c) {
+        return c.xDeg() * 181 * 181 + c.yDeg() * 181 + c.zDeg();
+    }
+
+    /**
+     * A server that stalls until commands pile up, then reads a burst, five times over, while the
+     * capture thread submits flat out: the link's thread (after a stall) and the caller's thread
+     * (once the kernel takes bytes again) both write, and the server must still see the commands
+     * in submit order (many skipped, none older after a newer one), ending with the newest.
+     */
+    @Test
+    void aStopAndGoServerSeesCommandsOnlyInSubmitOrderAndEndsWithTheNewest() throws Exception {
+        AtomicInteger lastSubmitted = new AtomicInteger(-1);
+        AtomicBoolean stop = new AtomicBoolean();
+        try (ServerSocket listener = listener(4096); ServerLink link = new ServerLink(endpoint(listener), FAST);
+             Peer peer = new Peer(listener).greet("hello v=1 role=source name=glove-1", WELCOME)) {
+            await(link::isConnected, "connected");
+            Thread capture = new Thread(() -> {
+                for (int n = 0; n < 5_000_000 && !stop.get(); n++) {
+                    link.submit(numbered(n));
+                    lastSubmitted.set(n);
+                }
+            }, "test-capture");
+            capture.start();
+            int previous = -1;
+            for (int round = 0; round < 5; round++) {
+                long stalledAt = link.stats().superseded();
+                await(() -> link.stats().superseded() > stalledAt + 100, "commands piling up in round " + round);
+                for (int k = 0; k < 20_000; k++) {
+                    previous = readAfter(peer, previous);
+                }
+            }
+            stop.set(true);
+            capture.join(10_000);
+            int newest = lastSubmitted.get();
+            while (previous != newest) {
+                previous = readAfter(peer, previous);
+            }
+            await(link::isIdle, "idle");
+            LinkStats s = link.stats();
+            assertEquals(newest + 1, s.submitted());
+            assertEquals(s.submitted(), s.sent() + s.superseded(), s.toString());
+        }
+    }
+
+    /** Reads the next command and checks it is newer than {@code previous}; returns its number. */
+    private static int readAfter(Peer peer, int previous) throws IOException {
+        int n = number(parse(peer.readCommandLine()));
+        assertTrue(n > previous, n + " came after " + previous);
+        return n;
     }
 }
