@@ -13,7 +13,9 @@ import java.nio.file.Path;
 import java.security.KeyStore;
 import java.security.SecureRandom;
 import java.util.List;
+import java.util.Set;
 import java.util.concurrent.CopyOnWriteArrayList;
+import java.util.concurrent.CopyOnWriteArraySet;
 import java.util.concurrent.TimeUnit;
 import javax.net.SocketFactory;
 import javax.net.ssl.SSLContext;
@@ -62,19 +64,35 @@ class ServerLinkTlsTest {
         return ctx;
     }
 
+    /** Records which threads hand lines to the socket. */
+    private static WriteListener byThread(Set<String> writers) {
+        return new WriteListener() {
+            @Override
+            public long nowNs() {
+                return System.nanoTime();
+            }
+
+            @Override
+            public void written(byte[] line, int offset, int length, long atNs) {
+                writers.add(Thread.currentThread().getName());
+            }
+        };
+    }
+
     @Test
     void gloveAndArmTalkOverTlsAndAPlainClientGetsNowhere() throws Exception {
         Path ks = keyStore();
         Tokens tokens = Tokens.generate(new SecureRandom());
         SocketFactory tls = trusting(ks).getSocketFactory();
         List<ArmCommand> got = new CopyOnWriteArrayList<>();
+        Set<String> writers = new CopyOnWriteArraySet<>();
         try (GloveServer server = GloveServer.start(ServerConfig.builder(dir).tokens(tokens)
                 .tls(new TlsConfig(ks, PASSWORD)).handshakeTimeoutMs(1_000)
                 .announce(new PrintStream(new ByteArrayOutputStream())).build());
              ServerFeed arm = ServerFeed.observer(new ServerEndpoint("127.0.0.1", server.port(), "phone",
                      tokens.of(Role.OBSERVER), tls), (from, c) -> got.add(c), FAST);
              ServerLink glove = new ServerLink(new ServerEndpoint("127.0.0.1", server.port(), "glove-1",
-                     tokens.of(Role.SOURCE), tls), FAST);
+                     tokens.of(Role.SOURCE), tls).withWrites(byThread(writers)), FAST);
              ServerLink plain = new ServerLink(ServerEndpoint.plain("127.0.0.1", server.port(), "glove-2",
                      tokens.of(Role.SOURCE)), FAST)) {
             long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(20);
@@ -83,6 +101,7 @@ class ServerLinkTlsTest {
                 Thread.sleep(50);
             }
             assertEquals(new ArmCommand(7, 8, 9), got.get(got.size() - 1));
+            assertEquals(Set.of("server-link-glove-1"), writers, "over TLS only the link's thread writes");
             assertFalse(plain.isConnected(), "plain TCP never gets a session on a TLS port");
             assertEquals(0, plain.stats().sent());
         }
