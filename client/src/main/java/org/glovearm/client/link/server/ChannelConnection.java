@@ -1,5 +1,6 @@
 package org.glovearm.client.link.server;
 
+import java.io.Closeable;
 import java.io.IOException;
 import java.io.InterruptedIOException;
 import java.net.InetSocketAddress;
@@ -43,15 +44,20 @@ final class ChannelConnection extends ServerConnection {
         this.writes = writes;
         this.timeoutMs = timeoutMs;
         this.readable = Selector.open();
+        Selector w = null;
         try {
-            this.writable = Selector.open();
-        } catch (IOException e) {
-            readable.close();
+            w = Selector.open();
+            channel.register(readable, SelectionKey.OP_READ);
+            // Interest in writing stays on: this selector is only waited on when the kernel refused bytes.
+            channel.register(w, SelectionKey.OP_WRITE);
+        } catch (IOException | RuntimeException e) {
+            closeQuietly(readable);
+            if (w != null) {
+                closeQuietly(w);
+            }
             throw e;
         }
-        channel.register(readable, SelectionKey.OP_READ);
-        // Interest in writing stays on: this selector is only waited on when the kernel refused bytes.
-        channel.register(writable, SelectionKey.OP_WRITE);
+        this.writable = w;
     }
 
     static ChannelConnection connect(ServerEndpoint endpoint, int timeoutMs) throws IOException {
@@ -189,7 +195,7 @@ final class ChannelConnection extends ServerConnection {
         closeQuietly(writable);
     }
 
-    private static void closeQuietly(java.io.Closeable c) {
+    private static void closeQuietly(Closeable c) {
         try {
             c.close();
         } catch (IOException ignored) {
