@@ -121,7 +121,9 @@ class EmulatedArmLinkTest {
                 worstSubmitNs = Math.max(worstSubmitNs, System.nanoTime() - t0);
                 Thread.sleep(10);
             }
-            assertTrue(worstSubmitNs < 50_000_000, "a submit took " + worstSubmitNs / 1_000_000 + " ms");
+            // A submit that waited on the gone device would take the 500 ms reply timeout or more;
+            // the bound sits well below that and well above a loaded machine's scheduling delays.
+            assertTrue(worstSubmitNs < 250_000_000, "a submit took " + worstSubmitNs / 1_000_000 + " ms");
             board = new EmulatedBoard(link, dir.resolve("eeprom.bin"), 10);
             EmulatedBoard restarted = board;
             await("reconnected", () -> armLink.stats().reconnects() >= 1);
