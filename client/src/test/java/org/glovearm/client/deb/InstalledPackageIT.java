@@ -1,0 +1,204 @@
+package org.glovearm.client.deb;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNotEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.BufferedReader;
+import java.io.InputStreamReader;
+import java.io.PrintWriter;
+import java.net.InetAddress;
+import java.net.Socket;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.time.Duration;
+import java.util.List;
+import java.util.Set;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
+import org.glovearm.client.deb.EmulatedService.Stopped;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/**
+ * Installs each Debian package the build made into a {@link ThrowawayRoot} (an overlay of this
+ * machine, discarded afterwards) with {@code dpkg -i}, so its maintainer scripts really run; starts
+ * and stops the service as its installed unit says; then {@code dpkg -r} and {@code dpkg -P}.
+ *
+ * <p>systemd is not PID 1 on this machine, so {@code systemctl start} cannot work: the start and
+ * stop here <b>emulate</b> systemd's ({@link EmulatedService}: the unit's user, groups, environment,
+ * working and state directories, ExecStart, KillSignal, TimeoutStopSec, SuccessExitStatus); systemd
+ * itself never runs, and its sandboxing settings are not applied. That the maintainer scripts cope
+ * with no running systemd, and still enable the unit for the next boot, is tested for real.
+ *
+ * <p>The service user is left on purge, as Debian does for system users (its files may live on
+ * elsewhere, and a reused uid would inherit them); the test checks that decision.
+ */
+class InstalledPackageIT {
+    private static final Duration START_TIMEOUT = Duration.ofSeconds(30);
+    private static final Pattern CLIENT_WAITING = Pattern.compile("retrying");
+    private static final Pattern SERVER_PORT = Pattern.compile("glovearm server on port (\\d+)");
+    private static final Pattern OBSERVER_TOKEN = Pattern.compile("^\\s+observer = (\\S+)$");
+    private static final String WANTS = "/etc/systemd/system/multi-user.target.wants/";
+    private static final String ENABLED = "/var/lib/systemd/deb-systemd-helper-enabled/";
+
+    @TempDir
+    Path tmp;
+
+    @Test
+    void theClientPackageInstallsRunsAsItsUnitSaysStopsOnSigtermAndPurges() throws Exception {
+        DebianPackage deb = new DebianPackage("glovearm.deb");
+        try (ThrowawayRoot root = ThrowawayRoot.open(tmp)) {
+            install(root, deb, "glovearm-client");
+            String[] user = root.check("getent", "passwd", "glovearm").strip().split(":");
+            assertEquals("/var/lib/glovearm-client", user[5]);
+            assertEquals("/usr/sbin/nologin", user[6]);
+            assertTrue(Integer.parseInt(user[2]) < 1000, "a system user: " + String.join(":", user));
+            List<String> groups = List.of(root.check("id", "-Gn", "glovearm").strip().split(" "));
+            assertTrue(groups.containsAll(List.of("glovearm", "video", "dialout")), groups.toString());
+            assertEquals("root:root 644", stat(root, "/etc/glovearm/client.properties"));
+            assertEquals(Files.readString(Path.of("src/deb/client.properties")),
+                    root.read("/etc/glovearm/client.properties"));
+            assertEquals("root:root 755", stat(root, "/usr/bin/glovearm-client"));
+            assertEquals("glovearm:glovearm 755", stat(root, "/var/lib/glovearm-client"));
+            assertEnabled(root, "glovearm-client.service");
+
+            SystemdUnit unit = SystemdUnit.parse(root.read("/lib/systemd/system/glovearm-client.service"));
+            int uid = Integer.parseInt(user[2]);
+            Set<Integer> videoAndDialout = Set.of(gid(root, "video"), gid(root, "dialout"));
+            // As shipped, on a machine with no camera and no board: the service comes up, holds the
+            // arm and retries, and stops on SIGTERM, draining its links, as `systemctl stop` would.
+            try (EmulatedService client = EmulatedService.start(root, unit, "glovearm-client")) {
+                client.awaitLine(CLIENT_WAITING, START_TIMEOUT);
+                client.assertRunsAs(uid, Integer.parseInt(user[3]), videoAndDialout);
+                assertCleanStop(unit, client.stop());
+            }
+            // Its config pointed at a recording, as an admin would edit the conffile: the service
+            // tracks the glove in every frame as that user (OpenCV loaded with the unit's lean JVM).
+            root.copyIn(Path.of("../test-videos/rest_640x480.avi"), "/var/lib/glovearm-client/rest.avi");
+            root.check("sh", "-c", "printf 'video=/var/lib/glovearm-client/rest.avi\\nvideo.fast=true\\n'"
+                    + " >> /etc/glovearm/client.properties");
+            try (EmulatedService client = EmulatedService.start(root, unit, "glovearm-client-video")) {
+                Stopped run = client.awaitExit(Duration.ofSeconds(60));
+                assertEquals(0, run.status(), run.output());
+                assertTrue(run.output().contains("client: frames 60 (ok 60,"), run.output());
+            }
+            removeAndPurge(root, "glovearm-client", "/etc/glovearm/client.properties", "/var/lib/glovearm-client",
+                    List.of("/usr/bin/glovearm-client", "/usr/share/glovearm-client",
+                            "/lib/systemd/system/glovearm-client.service", "/usr/share/doc/glovearm-client"));
+            assertFalse(root.exists("/etc/glovearm"), "purge leaves no /etc/glovearm");
+            assertEquals(String.join(":", user), root.check("getent", "passwd", "glovearm").strip(),
+                    "the system user stays after purge");
+        }
+    }
+
+    @Test
+    void theServerPackageInstallsAnswersAHelloAsItsUserStopsOnSigtermAndPurges() throws Exception {
+        DebianPackage deb = new DebianPackage("glovearm.server.deb");
+        try (ThrowawayRoot root = ThrowawayRoot.open(tmp)) {
+            install(root, deb, "glovearm-server");
+            String[] user = root.check("getent", "passwd", "glovearm-server").strip().split(":");
+            assertEquals("/var/lib/glovearm-server", user[5]);
+            assertTrue(Integer.parseInt(user[2]) < 1000, "a system user: " + String.join(":", user));
+            assertEquals("root:root 644", stat(root, "/etc/default/glovearm-server"));
+            assertEquals("root:root 755", stat(root, "/usr/bin/glovearm-server"));
+            assertEnabled(root, "glovearm-server.service");
+
+            // The admin's edit of the conffile the unit reads (EnvironmentFile=): loopback only and
+            // any free port, so the test talks to 127.0.0.1 alone and collides with nothing.
+            root.check("sh", "-c", "echo 'GLOVEARM_SERVER_ARGS=\"--bind 127.0.0.1 --port 0\"'"
+                    + " > /etc/default/glovearm-server");
+            SystemdUnit unit = SystemdUnit.parse(root.read("/lib/systemd/system/glovearm-server.service"));
+            try (EmulatedService server = EmulatedService.start(root, unit, "glovearm-server")) {
+                int port = Integer.parseInt(server.awaitLine(SERVER_PORT, START_TIMEOUT).group(1));
+                server.assertRunsAs(Integer.parseInt(user[2]), Integer.parseInt(user[3]), Set.of());
+                String token = server.awaitLine(OBSERVER_TOKEN, START_TIMEOUT).group(1);
+                assertEquals("glovearm-server:glovearm-server 600",
+                        stat(root, "/var/lib/glovearm-server/tokens.properties"), "the service user wrote its tokens");
+                String welcome = hello(port, token);
+                assertTrue(welcome != null && welcome.startsWith("welcome v=1 name=package-test role=observer "),
+                        welcome);
+                assertCleanStop(unit, server.stop());
+            }
+            removeAndPurge(root, "glovearm-server", "/etc/default/glovearm-server", "/var/lib/glovearm-server",
+                    List.of("/usr/bin/glovearm-server", "/usr/share/glovearm-server",
+                            "/lib/systemd/system/glovearm-server.service", "/usr/share/doc/glovearm-server"));
+            assertEquals(String.join(":", user), root.check("getent", "passwd", "glovearm-server").strip(),
+                    "the system user stays after purge");
+        }
+    }
+
+    /** dpkg -i of the package as built; its scripts run with no systemd running. */
+    private static void install(ThrowawayRoot root, DebianPackage deb, String name) throws Exception {
+        assertFalse(root.exists("/run/systemd/system"), "systemd is not running in the root");
+        assertNotEquals(0, root.run("getent", "passwd", name.equals("glovearm-client") ? "glovearm" : name).status(),
+                "no service user before the install");
+        root.copyIn(deb.file, "/tmp/" + name + ".deb");
+        String out = root.check("dpkg", "-i", "/tmp/" + name + ".deb");
+        assertFalse(out.toLowerCase().contains("warning"), out);
+        assertTrue(root.check("dpkg-query", "-W", "-f", "${Status}", name).equals("install ok installed"));
+    }
+
+    /** Enabled for the next boot, though no systemd runs: deb-systemd-helper's link and record. */
+    private static void assertEnabled(ThrowawayRoot root, String unit) throws Exception {
+        assertEquals("root:root 644", stat(root, "/lib/systemd/system/" + unit));
+        assertEquals("/lib/systemd/system/" + unit, root.check("readlink", WANTS + unit).strip());
+        // deb-systemd-helper refuses to run outside dpkg, so its record is read directly.
+        assertEquals(WANTS + unit, root.read(ENABLED + unit + ".dsh-also").strip(), "deb-systemd-helper's record");
+    }
+
+    /** Exited within TimeoutStopSec (stop() fails otherwise) with a status the unit counts as success. */
+    private static void assertCleanStop(SystemdUnit unit, Stopped stopped) {
+        assertTrue(unit.successExitStatuses().contains(stopped.status()),
+                "exit status " + stopped.status() + " is a success for the unit " + unit.successExitStatuses() + ":\n"
+                        + stopped.output());
+        assertTrue(stopped.took().compareTo(unit.stopTimeout()) < 0, stopped.took().toString());
+    }
+
+    private static void removeAndPurge(ThrowawayRoot root, String name, String conffile, String stateDir,
+            List<String> files) throws Exception {
+        String unit = name + ".service";
+        root.check("dpkg", "-r", name);
+        for (String f : files) {
+            assertFalse(root.exists(f), f + " is gone after remove");
+        }
+        assertTrue(root.exists(conffile), "remove keeps the conffile " + conffile);
+        assertEquals("deinstall ok config-files", root.check("dpkg-query", "-W", "-f", "${Status}", name));
+        // Masked while only its config is left: its enable link now points at a unit that is gone.
+        assertEquals("/dev/null", root.check("readlink", "/etc/systemd/system/" + unit).strip());
+
+        root.check("dpkg", "-P", name);
+        assertFalse(root.exists(conffile), "purge removes " + conffile);
+        assertFalse(root.exists(stateDir), "purge removes " + stateDir);
+        assertFalse(root.exists(WANTS + unit), "purge removes the enable link");
+        assertFalse(root.exists("/etc/systemd/system/" + unit), "no mask left after purge");
+        assertEquals("", root.check("find", "/var/lib/systemd", "-name", unit + "*"),
+                "deb-systemd-helper keeps no record of " + unit);
+        assertNotEquals(0, root.run("dpkg-query", "-W", name).status(), name + " is unknown to dpkg after purge");
+    }
+
+    /** The server's versioned handshake as an observer, from this JVM over loopback. */
+    private static String hello(int port, String token) throws Exception {
+        try (Socket s = new Socket(InetAddress.getLoopbackAddress(), port)) {
+            s.setSoTimeout(5_000);
+            PrintWriter out = new PrintWriter(s.getOutputStream(), true, StandardCharsets.UTF_8);
+            BufferedReader in = new BufferedReader(new InputStreamReader(s.getInputStream(), StandardCharsets.UTF_8));
+            out.print("hello v=1 role=observer name=package-test token=" + token + "\n");
+            out.flush();
+            String welcome = in.readLine();
+            out.print("bye\n");
+            out.flush();
+            return welcome;
+        }
+    }
+
+    private static String stat(ThrowawayRoot root, String path) throws Exception {
+        return root.check("stat", "-c", "%U:%G %a", path).strip();
+    }
+
+    private static int gid(ThrowawayRoot root, String group) throws Exception {
+        return Integer.parseInt(root.check("getent", "group", group).split(":")[2]);
+    }
+}
