@@ -38,7 +38,7 @@ import org.junit.jupiter.api.io.TempDir;
  */
 class InstalledPackageIT {
     private static final Duration START_TIMEOUT = Duration.ofSeconds(30);
-    private static final Pattern CLIENT_WAITING = Pattern.compile("retrying");
+    private static final Pattern CLIENT_WAITING = Pattern.compile("camera 0.*retrying in");
     private static final Pattern SERVER_PORT = Pattern.compile("glovearm server on port (\\d+)");
     private static final Pattern OBSERVER_TOKEN = Pattern.compile("^\\s+observer = (\\S+)$");
     private static final String WANTS = "/etc/systemd/system/multi-user.target.wants/";
@@ -73,7 +73,10 @@ class InstalledPackageIT {
             try (EmulatedService client = EmulatedService.start(root, unit, "glovearm-client")) {
                 client.awaitLine(CLIENT_WAITING, START_TIMEOUT);
                 client.assertRunsAs(uid, Integer.parseInt(user[3]), videoAndDialout);
-                assertCleanStop(unit, client.stop());
+                Stopped stopped = client.stop();
+                assertCleanStop(unit, stopped);
+                assertTrue(stopped.output().contains("\nclient: frames 0 "), "the run ended and reported: "
+                        + stopped.output());
             }
             // Its config pointed at a recording, as an admin would edit the conffile: the service
             // tracks the glove in every frame as that user (OpenCV loaded with the unit's lean JVM).
