@@ -23,7 +23,7 @@ final class SystemdUnit {
     /** systemd's DefaultTimeoutStopSec. */
     static final Duration DEFAULT_STOP_TIMEOUT = Duration.ofSeconds(90);
     private static final Pattern SECTION = Pattern.compile("\\[([^\\]]+)\\]");
-    private static final Pattern TIME_PART = Pattern.compile("(\\d+)\\s*(ms|s|sec|m|min|h)?\\s*");
+    private static final Pattern TIME_PART = Pattern.compile("(\\d+)\\s*(ms|min|sec|s|m|h)?\\s*");
     private static final Pattern VARIABLE = Pattern.compile("\\$\\{([A-Za-z_][A-Za-z0-9_]*)\\}|\\$\\$");
     private static final Pattern WHOLE_WORD_VARIABLE = Pattern.compile("\\$([A-Za-z_][A-Za-z0-9_]*)");
 
