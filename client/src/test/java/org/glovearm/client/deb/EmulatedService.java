@@ -30,10 +30,12 @@ import java.util.regex.Pattern;
  * {@code User=}/{@code Group=}; a clean environment of PATH, HOME, USER, LOGNAME, SHELL and
  * STATE_DIRECTORY, then {@code Environment=}, then {@code EnvironmentFile=} (which wins); the
  * user's own groups (initgroups) plus {@code SupplementaryGroups=}; {@code NoNewPrivileges=};
- * {@code WorkingDirectory=}; then {@code ExecStart=} with its variables expanded. The sandboxing
- * settings (ProtectSystem=, ProtectHome=) are not emulated; PrivateTmp= is approximated by the
- * root's fresh /tmp. Stop: {@code KillSignal=} to the main process, then at most
- * {@code TimeoutStopSec=} for it to exit with a status the unit counts as success.
+ * {@code WorkingDirectory=}; then {@code ExecStart=} with its variables expanded. The service gets
+ * a mount namespace of its own for {@code ProtectSystem=} (strict: all read-only but /dev, /proc,
+ * /sys, the state directory and {@code ReadWritePaths=}), {@code ProtectHome=yes} (/home, /root
+ * and /run/user empty and inaccessible) and {@code PrivateTmp=yes} (a fresh /tmp); other
+ * sandboxing settings are not emulated. Stop: {@code KillSignal=} to the main process, then at
+ * most {@code TimeoutStopSec=} for it to exit with a status the unit counts as success.
  */
 final class EmulatedService implements AutoCloseable {
     private final SystemdUnit unit;
@@ -61,26 +63,10 @@ final class EmulatedService implements AutoCloseable {
         for (String dir : unit.serviceWords("StateDirectory")) {
             root.check("install", "-d", "-o", user, "-g", group, "-m", "0755", "/var/lib/" + dir);
         }
-        Map<String, String> env = new LinkedHashMap<>();
-        env.put("PATH", ThrowawayRoot.PATH);
-        env.put("HOME", passwd[5]);
-        env.put("USER", user);
-        env.put("LOGNAME", user);
-        env.put("SHELL", passwd[6]);
-        if (!unit.serviceWords("StateDirectory").isEmpty()) {
-            env.put("STATE_DIRECTORY", "/var/lib/" + unit.serviceWords("StateDirectory").get(0));
-        }
-        env.putAll(unit.environment());
-        env.putAll(unit.environmentFiles(root::read));
-
-        Set<String> groups = new LinkedHashSet<>(List.of(root.check("id", "-Gn", user).strip().split("\\s+")));
-        groups.addAll(unit.serviceWords("SupplementaryGroups"));
-        List<String> command = new ArrayList<>(List.of("setpriv", "--reuid=" + user, "--regid=" + group,
-                "--groups=" + String.join(",", groups)));
-        if (unit.serviceValue("NoNewPrivileges", "no").equals("yes")) {
-            command.add("--no-new-privs");
-        }
+        List<String> command = new ArrayList<>(sandbox(unit));
+        command.addAll(credentials(root, unit, user, group));
         command.addAll(List.of("--", "env", "-i", "--chdir=" + workingDirectory(unit, passwd[5])));
+        Map<String, String> env = environment(root, unit, passwd);
         env.forEach((k, v) -> command.add(k + "=" + v));
         List<String> argv = unit.execStart(env);
         assertTrue(!argv.isEmpty() && !argv.get(0).contains("="), "ExecStart names a program: " + argv);
@@ -116,6 +102,21 @@ final class EmulatedService implements AutoCloseable {
         }
         assertTrue(groups.containsAll(supplementaryGids), "groups " + groups + " include " + supplementaryGids);
         assertEquals("NoNewPrivs:\t1", line(status, "NoNewPrivs:"), status);
+    }
+
+    /**
+     * The mount options ("rw", "ro", ...) of the mount at {@code path} as the running service sees
+     * it (/proc/PID/mountinfo: mount points relative to its root; the last of stacked mounts wins).
+     */
+    String mountOptions(String path) throws IOException {
+        String options = null;
+        for (String line : Files.readAllLines(Path.of("/proc", Long.toString(process.pid()), "mountinfo"))) {
+            String[] f = line.split(" ");
+            if (f[4].equals(path)) {
+                options = f[5];
+            }
+        }
+        return options;
     }
 
     /** Stops the service as {@code systemctl stop} would; fails if it outlives TimeoutStopSec. */
@@ -165,6 +166,86 @@ final class EmulatedService implements AutoCloseable {
 
     private String exitStatus() {
         return process.isAlive() ? "running" : "status " + process.exitValue();
+    }
+
+    /** systemd's base environment for a service with User=, then the unit's own variables. */
+    private static Map<String, String> environment(ThrowawayRoot root, SystemdUnit unit, String[] passwd) {
+        Map<String, String> env = new LinkedHashMap<>();
+        env.put("PATH", ThrowawayRoot.PATH);
+        env.put("HOME", passwd[5]);
+        env.put("USER", passwd[0]);
+        env.put("LOGNAME", passwd[0]);
+        env.put("SHELL", passwd[6]);
+        List<String> stateDirs = unit.serviceWords("StateDirectory");
+        if (!stateDirs.isEmpty()) {
+            env.put("STATE_DIRECTORY", "/var/lib/" + stateDirs.get(0));
+        }
+        env.putAll(unit.environment());
+        env.putAll(unit.environmentFiles(root::read));
+        return env;
+    }
+
+    /** setpriv to the unit's user and group, the user's own groups plus SupplementaryGroups=. */
+    private static List<String> credentials(ThrowawayRoot root, SystemdUnit unit, String user, String group)
+            throws IOException, InterruptedException {
+        Set<String> groups = new LinkedHashSet<>(List.of(root.check("id", "-Gn", user).strip().split("\\s+")));
+        groups.addAll(unit.serviceWords("SupplementaryGroups"));
+        List<String> setpriv = new ArrayList<>(List.of("setpriv", "--reuid=" + user, "--regid=" + group,
+                "--groups=" + String.join(",", groups)));
+        if (unit.serviceValue("NoNewPrivileges", "no").equals("yes")) {
+            setpriv.add("--no-new-privs");
+        }
+        return setpriv;
+    }
+
+    /**
+     * A prefix that gives the command its own mount namespace set up as the unit's sandboxing
+     * settings say, then execs the command (so the service keeps the process id).
+     */
+    private static List<String> sandbox(SystemdUnit unit) {
+        List<String> writable = new ArrayList<>();
+        unit.serviceWords("StateDirectory").forEach(d -> writable.add("/var/lib/" + d));
+        writable.addAll(unit.serviceWords("ReadWritePaths"));
+        String protectSystem = unit.serviceValue("ProtectSystem", "no");
+        List<String> readOnly = switch (protectSystem) {
+            case "strict" -> List.of("/");
+            case "full" -> List.of("/usr", "/boot", "/etc");
+            case "yes", "true" -> List.of("/usr", "/boot");
+            case "no", "false" -> List.of();
+            default -> throw new IllegalArgumentException("ProtectSystem=" + protectSystem + " is not emulated");
+        };
+        StringBuilder script = new StringBuilder("set -e\n");
+        // Writable paths become mounts of their own first, so that the read-only remounts skip them.
+        for (String p : writable) {
+            if (p.contains("'")) {
+                throw new IllegalArgumentException("a path with a quote: " + p);
+            }
+            script.append(String.format("mount --bind '%s' '%s'%n", p, p));
+        }
+        for (String p : readOnly) {
+            if (p.contains("'")) {
+                throw new IllegalArgumentException("a path with a quote: " + p);
+            }
+            // A bind mount over the root itself would lie above the chroot, out of the service's sight:
+            // a path that is a mount point already (the root is) has its own flags changed instead.
+            script.append(String.format("if [ -d '%s' ]; then%n"
+                    + "    mountpoint -q '%s' || mount --bind '%s' '%s'%n"
+                    + "    mount -o remount,bind,ro '%s'%n"
+                    + "fi%n", p, p, p, p, p));
+        }
+        String protectHome = unit.serviceValue("ProtectHome", "no");
+        if (protectHome.equals("yes") || protectHome.equals("true")) {
+            script.append("for d in /home /root /run/user; do\n"
+                    + "    if [ -d $d ]; then mount -t tmpfs -o ro,mode=000 tmpfs $d; fi\n"
+                    + "done\n");
+        } else if (!protectHome.equals("no") && !protectHome.equals("false")) {
+            throw new IllegalArgumentException("ProtectHome=" + protectHome + " is not emulated");
+        }
+        if (unit.serviceValue("PrivateTmp", "no").equals("yes")) {
+            script.append("mount -t tmpfs -o mode=1777 tmpfs /tmp\n");
+        }
+        script.append("exec \"$@\"\n");
+        return List.of("unshare", "--mount", "--propagation", "private", "sh", "-c", script.toString(), "sandbox");
     }
 
     private static String workingDirectory(SystemdUnit unit, String home) {

@@ -73,6 +73,7 @@ class InstalledPackageIT {
             try (EmulatedService client = EmulatedService.start(root, unit, "glovearm-client")) {
                 client.awaitLine(CLIENT_WAITING, START_TIMEOUT);
                 client.assertRunsAs(uid, Integer.parseInt(user[3]), videoAndDialout);
+                assertSandboxed(client, "/var/lib/glovearm-client");
                 Stopped stopped = client.stop();
                 assertCleanStop(unit, stopped);
                 assertTrue(stopped.output().contains("\nclient: frames 0 "), "the run ended and reported: "
@@ -117,6 +118,7 @@ class InstalledPackageIT {
             try (EmulatedService server = EmulatedService.start(root, unit, "glovearm-server")) {
                 int port = Integer.parseInt(server.awaitLine(SERVER_PORT, START_TIMEOUT).group(1));
                 server.assertRunsAs(Integer.parseInt(user[2]), Integer.parseInt(user[3]), Set.of());
+                assertSandboxed(server, "/var/lib/glovearm-server");
                 String token = server.awaitLine(OBSERVER_TOKEN, START_TIMEOUT).group(1);
                 assertEquals("glovearm-server:glovearm-server 600",
                         stat(root, "/var/lib/glovearm-server/tokens.properties"), "the service user wrote its tokens");
@@ -150,6 +152,14 @@ class InstalledPackageIT {
         assertEquals("/lib/systemd/system/" + unit, root.check("readlink", WANTS + unit).strip());
         // deb-systemd-helper refuses to run outside dpkg, so its record is read directly.
         assertEquals(WANTS + unit, root.read(ENABLED + unit + ".dsh-also").strip(), "deb-systemd-helper's record");
+    }
+
+    /** ProtectSystem=strict, ProtectHome=yes and PrivateTmp=yes, as the running service sees its mounts. */
+    private static void assertSandboxed(EmulatedService service, String stateDir) throws Exception {
+        assertTrue(service.mountOptions("/").startsWith("ro,"), "/ read-only: " + service.mountOptions("/"));
+        assertTrue(service.mountOptions(stateDir).startsWith("rw,"), stateDir + ": " + service.mountOptions(stateDir));
+        assertTrue(service.mountOptions("/home").startsWith("ro,"), "/home: " + service.mountOptions("/home"));
+        assertTrue(service.mountOptions("/tmp").startsWith("rw,"), "/tmp: " + service.mountOptions("/tmp"));
     }
 
     /** Exited within TimeoutStopSec (stop() fails otherwise) with a status the unit counts as success. */
