@@ -25,7 +25,8 @@ import org.junit.jupiter.api.io.TempDir;
 /**
  * Installs each Debian package the build made into a {@link ThrowawayRoot} (an overlay of this
  * machine, discarded afterwards) with {@code dpkg -i}, so its maintainer scripts really run; starts
- * and stops the service as its installed unit says; then {@code dpkg -r} and {@code dpkg -P}.
+ * and stops the service as its installed unit says; then {@code dpkg -r}, {@code dpkg -i} again and
+ * {@code dpkg -P}.
  *
  * <p>systemd is not PID 1 on this machine, so {@code systemctl start} cannot work: the start and
  * stop here <b>emulate</b> systemd's ({@link EmulatedService}: the unit's user, groups, environment,
@@ -89,7 +90,7 @@ class InstalledPackageIT {
                 assertEquals(0, run.status(), run.output());
                 assertTrue(run.output().contains("client: frames 60 (ok 60,"), run.output());
             }
-            removeAndPurge(root, "glovearm-client", "/etc/glovearm/client.properties", "/var/lib/glovearm-client",
+            removeReinstallAndPurge(root, "glovearm-client", "/etc/glovearm/client.properties", "/var/lib/glovearm-client",
                     List.of("/usr/bin/glovearm-client", "/usr/share/glovearm-client",
                             "/lib/systemd/system/glovearm-client.service", "/usr/share/doc/glovearm-client"));
             assertFalse(root.exists("/etc/glovearm"), "purge leaves no /etc/glovearm");
@@ -107,6 +108,8 @@ class InstalledPackageIT {
             assertEquals("/var/lib/glovearm-server", user[5]);
             assertTrue(Integer.parseInt(user[2]) < 1000, "a system user: " + String.join(":", user));
             assertEquals("root:root 644", stat(root, "/etc/default/glovearm-server"));
+            assertEquals(Files.readString(Path.of("../server/src/deb/glovearm-server.default")),
+                    root.read("/etc/default/glovearm-server"));
             assertEquals("root:root 755", stat(root, "/usr/bin/glovearm-server"));
             assertEnabled(root, "glovearm-server.service");
 
@@ -127,7 +130,7 @@ class InstalledPackageIT {
                         welcome);
                 assertCleanStop(unit, server.stop());
             }
-            removeAndPurge(root, "glovearm-server", "/etc/default/glovearm-server", "/var/lib/glovearm-server",
+            removeReinstallAndPurge(root, "glovearm-server", "/etc/default/glovearm-server", "/var/lib/glovearm-server",
                     List.of("/usr/bin/glovearm-server", "/usr/share/glovearm-server",
                             "/lib/systemd/system/glovearm-server.service", "/usr/share/doc/glovearm-server"));
             assertEquals(String.join(":", user), root.check("getent", "passwd", "glovearm-server").strip(),
@@ -141,9 +144,13 @@ class InstalledPackageIT {
         assertNotEquals(0, root.run("getent", "passwd", name.equals("glovearm-client") ? "glovearm" : name).status(),
                 "no service user before the install");
         root.copyIn(deb.file, "/tmp/" + name + ".deb");
+        dpkgInstall(root, name);
+    }
+
+    private static void dpkgInstall(ThrowawayRoot root, String name) throws Exception {
         String out = root.check("dpkg", "-i", "/tmp/" + name + ".deb");
         assertFalse(out.toLowerCase().contains("warning"), out);
-        assertTrue(root.check("dpkg-query", "-W", "-f", "${Status}", name).equals("install ok installed"));
+        assertEquals("install ok installed", root.check("dpkg-query", "-W", "-f", "${Status}", name));
     }
 
     /** Enabled for the next boot, though no systemd runs: deb-systemd-helper's link and record. */
@@ -170,17 +177,27 @@ class InstalledPackageIT {
         assertTrue(stopped.took().compareTo(unit.stopTimeout()) < 0, stopped.took().toString());
     }
 
-    private static void removeAndPurge(ThrowawayRoot root, String name, String conffile, String stateDir,
+    /**
+     * dpkg -r (files gone, conffile kept, unit masked), dpkg -i again (unmasked and enabled again,
+     * the admin's conffile edit kept), then dpkg -P (everything of the package gone).
+     */
+    private static void removeReinstallAndPurge(ThrowawayRoot root, String name, String conffile, String stateDir,
             List<String> files) throws Exception {
         String unit = name + ".service";
+        String config = root.read(conffile);
         root.check("dpkg", "-r", name);
         for (String f : files) {
             assertFalse(root.exists(f), f + " is gone after remove");
         }
-        assertTrue(root.exists(conffile), "remove keeps the conffile " + conffile);
+        assertEquals(config, root.read(conffile), "remove keeps the conffile " + conffile);
         assertEquals("deinstall ok config-files", root.check("dpkg-query", "-W", "-f", "${Status}", name));
         // Masked while only its config is left: its enable link now points at a unit that is gone.
         assertEquals("/dev/null", root.check("readlink", "/etc/systemd/system/" + unit).strip());
+
+        dpkgInstall(root, name);
+        assertFalse(root.exists("/etc/systemd/system/" + unit), "reinstalling unmasks " + unit);
+        assertEnabled(root, unit);
+        assertEquals(config, root.read(conffile), "reinstalling keeps the admin's " + conffile);
 
         root.check("dpkg", "-P", name);
         assertFalse(root.exists(conffile), "purge removes " + conffile);

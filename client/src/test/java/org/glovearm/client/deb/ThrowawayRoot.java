@@ -50,6 +50,7 @@ final class ThrowawayRoot implements AutoCloseable {
     static ThrowawayRoot open(Path dir) throws IOException, InterruptedException {
         assumeTrue(((Integer) Files.getAttribute(Path.of("/proc/self"), "unix:uid")) == 0,
                 "installing packages into a throw-away root needs root (to mount and chroot); not root here");
+        assumeTrue(hasCapSysAdmin(), "mounting needs CAP_SYS_ADMIN, which this root lacks (an unprivileged container?)");
         assumeTrue(Files.readString(Path.of("/proc/filesystems")).contains("\toverlay\n"),
                 "the kernel has no overlay file system (/proc/filesystems), so there is no throw-away root");
         ProcessBuilder pb = new ProcessBuilder("unshare", "--mount", "--propagation", "private", "sh", script(),
@@ -135,6 +136,13 @@ final class ThrowawayRoot implements AutoCloseable {
         String rest = new String(keeper.getInputStream().readAllBytes(), StandardCharsets.UTF_8);
         keeper.destroyForcibly();
         assertTrue(ended && keeper.exitValue() == 0, "throwaway-root.sh unmounted the root:\n" + rest);
+    }
+
+    /** CAP_SYS_ADMIN (capability 21) in this process's effective set, from /proc/self/status. */
+    private static boolean hasCapSysAdmin() throws IOException {
+        String capEff = Files.readAllLines(Path.of("/proc/self/status")).stream().filter(l -> l.startsWith("CapEff:"))
+                .findFirst().orElseThrow().substring("CapEff:".length()).strip();
+        return (Long.parseUnsignedLong(capEff, 16) & (1L << 21)) != 0;
     }
 
     private static String script() {
