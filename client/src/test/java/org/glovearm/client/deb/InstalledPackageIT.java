@@ -52,6 +52,7 @@ class InstalledPackageIT {
     void theClientPackageInstallsRunsAsItsUnitSaysStopsOnSigtermAndPurges() throws Exception {
         DebianPackage deb = new DebianPackage("glovearm.deb");
         try (ThrowawayRoot root = ThrowawayRoot.open(tmp)) {
+            assertFalse(root.exists("/run/systemd/system"), "no systemd running, as on this machine");
             install(root, deb, "glovearm-client");
             String[] user = root.check("getent", "passwd", "glovearm").strip().split(":");
             assertEquals("/var/lib/glovearm-client", user[5]);
@@ -103,6 +104,7 @@ class InstalledPackageIT {
     void theServerPackageInstallsAnswersAHelloAsItsUserStopsOnSigtermAndPurges() throws Exception {
         DebianPackage deb = new DebianPackage("glovearm.server.deb");
         try (ThrowawayRoot root = ThrowawayRoot.open(tmp)) {
+            assertFalse(root.exists("/run/systemd/system"), "no systemd running, as on this machine");
             install(root, deb, "glovearm-server");
             String[] user = root.check("getent", "passwd", "glovearm-server").strip().split(":");
             assertEquals("/var/lib/glovearm-server", user[5]);
@@ -138,9 +140,53 @@ class InstalledPackageIT {
         }
     }
 
-    /** dpkg -i of the package as built; its scripts run with no systemd running. */
+    /**
+     * With systemd running, the maintainer scripts start the service on install, stop it before an
+     * upgrade and restart it after, and stop it before removal. "Running" is pretended: the root
+     * gets /run/systemd/system and a systemctl that records its calls; the real deb-systemd-invoke
+     * sits between the scripts and it. This machine's Docker-style policy-rc.d (which forbids every
+     * start) is removed from the root, as a Raspberry Pi has none.
+     */
+    @Test
+    void withSystemdRunningTheScriptsStartStopAndRestartTheServiceThroughSystemctl() throws Exception {
+        for (String property : List.of("glovearm.deb", "glovearm.server.deb")) {
+            DebianPackage deb = new DebianPackage(property);
+            String name = deb.info().lines().filter(l -> l.startsWith(" Package: ")).findFirst().orElseThrow()
+                    .substring(" Package: ".length());
+            String unit = name + ".service";
+            try (ThrowawayRoot root = ThrowawayRoot.open(Files.createDirectory(tmp.resolve(name)))) {
+                root.copyIn(Path.of(ThrowawayRoot.class.getResource("recording-systemctl.sh").toURI()),
+                        "/usr/bin/systemctl");
+                root.check("sh", "-c", "chmod 755 /usr/bin/systemctl && rm -f /usr/sbin/policy-rc.d"
+                        + " && mkdir -p /run/systemd/system");
+                install(root, deb, name);
+                assertEquals(List.of("--root=/ --system --preset-mode=enable-only preset " + unit,
+                        "--quiet --system restart " + unit), actions(root),
+                        "enabled (deb-systemd-helper asks systemctl), then started");
+                dpkgInstall(root, name);
+                assertEquals(List.of("stop " + unit, "--quiet --system restart " + unit), actions(root),
+                        "an upgrade stops the old service before its jars are replaced, then restarts it");
+                root.check("dpkg", "-r", name);
+                assertEquals(List.of("stop " + unit), actions(root), "stopped before its files go");
+                root.check("dpkg", "-P", name);
+                assertEquals(List.of(), actions(root), "purge starts and stops nothing");
+            }
+        }
+    }
+
+    /**
+     * The systemctl calls that act on a unit since the last call of this (not the queries, nor the
+     * daemon-reloads that the scripts and deb-systemd-helper make around them); clears the log.
+     */
+    private static List<String> actions(ThrowawayRoot root) throws Exception {
+        String log = root.read("/run/systemctl.log");
+        root.check("rm", "-f", "/run/systemctl.log");
+        return log == null ? List.of() : log.lines()
+                .filter(l -> !l.matches(".*(--version|is-enabled|is-active|list-units|daemon-reload).*")).toList();
+    }
+
+    /** The first dpkg -i of the package as built, into a root where it has never been. */
     private static void install(ThrowawayRoot root, DebianPackage deb, String name) throws Exception {
-        assertFalse(root.exists("/run/systemd/system"), "systemd is not running in the root");
         assertNotEquals(0, root.run("getent", "passwd", name.equals("glovearm-client") ? "glovearm" : name).status(),
                 "no service user before the install");
         root.copyIn(deb.file, "/tmp/" + name + ".deb");
