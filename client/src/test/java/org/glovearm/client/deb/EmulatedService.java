@@ -190,8 +190,9 @@ final class EmulatedService implements AutoCloseable {
             throws IOException, InterruptedException {
         Set<String> groups = new LinkedHashSet<>(List.of(root.check("id", "-Gn", user).strip().split("\\s+")));
         groups.addAll(unit.serviceWords("SupplementaryGroups"));
+        // The parent-death signal: if the test JVM dies, the service dies with it and the root can go.
         List<String> setpriv = new ArrayList<>(List.of("setpriv", "--reuid=" + user, "--regid=" + group,
-                "--groups=" + String.join(",", groups)));
+                "--groups=" + String.join(",", groups), "--pdeathsig=KILL"));
         if (unit.serviceValue("NoNewPrivileges", "no").equals("yes")) {
             setpriv.add("--no-new-privs");
         }

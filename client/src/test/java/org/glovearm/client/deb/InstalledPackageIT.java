@@ -16,7 +16,6 @@ import java.nio.file.Path;
 import java.time.Duration;
 import java.util.List;
 import java.util.Set;
-import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 import org.glovearm.client.deb.EmulatedService.Stopped;
 import org.junit.jupiter.api.Test;
@@ -30,9 +29,10 @@ import org.junit.jupiter.api.io.TempDir;
  *
  * <p>systemd is not PID 1 on this machine, so {@code systemctl start} cannot work: the start and
  * stop here <b>emulate</b> systemd's ({@link EmulatedService}: the unit's user, groups, environment,
- * working and state directories, ExecStart, KillSignal, TimeoutStopSec, SuccessExitStatus); systemd
- * itself never runs, and its sandboxing settings are not applied. That the maintainer scripts cope
- * with no running systemd, and still enable the unit for the next boot, is tested for real.
+ * working and state directories, ProtectSystem/ProtectHome/PrivateTmp, ExecStart, KillSignal,
+ * TimeoutStopSec, SuccessExitStatus); systemd itself never runs. That the maintainer scripts cope
+ * with no running systemd, and still enable the unit for the next boot, is tested for real; what
+ * they ask of a running systemd is checked against a recording stand-in for systemctl.
  *
  * <p>The service user is left on purge, as Debian does for system users (its files may live on
  * elsewhere, and a reused uid would inherit them); the test checks that decision.
@@ -91,8 +91,8 @@ class InstalledPackageIT {
                 assertEquals(0, run.status(), run.output());
                 assertTrue(run.output().contains("client: frames 60 (ok 60,"), run.output());
             }
-            removeReinstallAndPurge(root, "glovearm-client", "/etc/glovearm/client.properties", "/var/lib/glovearm-client",
-                    List.of("/usr/bin/glovearm-client", "/usr/share/glovearm-client",
+            removeReinstallAndPurge(root, "glovearm-client", "/etc/glovearm/client.properties",
+                    "/var/lib/glovearm-client", List.of("/usr/bin/glovearm-client", "/usr/share/glovearm-client",
                             "/lib/systemd/system/glovearm-client.service", "/usr/share/doc/glovearm-client"));
             assertFalse(root.exists("/etc/glovearm"), "purge leaves no /etc/glovearm");
             assertEquals(String.join(":", user), root.check("getent", "passwd", "glovearm").strip(),
@@ -132,8 +132,8 @@ class InstalledPackageIT {
                         welcome);
                 assertCleanStop(unit, server.stop());
             }
-            removeReinstallAndPurge(root, "glovearm-server", "/etc/default/glovearm-server", "/var/lib/glovearm-server",
-                    List.of("/usr/bin/glovearm-server", "/usr/share/glovearm-server",
+            removeReinstallAndPurge(root, "glovearm-server", "/etc/default/glovearm-server",
+                    "/var/lib/glovearm-server", List.of("/usr/bin/glovearm-server", "/usr/share/glovearm-server",
                             "/lib/systemd/system/glovearm-server.service", "/usr/share/doc/glovearm-server"));
             assertEquals(String.join(":", user), root.check("getent", "passwd", "glovearm-server").strip(),
                     "the system user stays after purge");

@@ -38,7 +38,8 @@ class SystemdUnitTest {
         assertEquals("svc", unit.serviceValue("User", "root"));
         assertEquals("root", unit.serviceValue("Group", "root"));
         assertEquals(List.of("video", "dialout"), unit.serviceWords("SupplementaryGroups"));
-        assertEquals(Map.of("JAVA_OPTS", "-Xmx64m -Xss512k", "PLAIN", "1", "MALLOC_ARENA_MAX", "2"), unit.environment());
+        assertEquals(Map.of("JAVA_OPTS", "-Xmx64m -Xss512k", "PLAIN", "1", "MALLOC_ARENA_MAX", "2"),
+                unit.environment());
         Map<String, String> env = unit.environmentFiles(FILES::get);
         assertEquals(Map.of("ARGS", "--bind 127.0.0.1  --port 0", "NAME", "glove one", "EMPTY", ""), env);
         assertEquals(List.of("/usr/bin/svc", "--data-dir", "/var/lib/my dir", "--bind", "127.0.0.1", "--port", "0",

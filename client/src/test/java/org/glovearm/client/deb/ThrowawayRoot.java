@@ -26,12 +26,14 @@ import org.glovearm.client.deb.DebianPackage.Output;
  * JVM's own namespace, so nothing can be left mounted: {@link #close()} ends the script, which
  * unmounts; if the JVM dies instead, the script sees its input close and does the same.
  *
- * <p>Needs root and the kernel's overlay file system; without either, the calling test is skipped
- * (not passed) and says why.
+ * <p>Needs root with CAP_SYS_ADMIN and the kernel's overlay file system; without any of these, the
+ * calling test is skipped (not passed) and says why.
  */
 final class ThrowawayRoot implements AutoCloseable {
     /** Bounds every command run in the root (dpkg -i of the client package takes about a second). */
     private static final long COMMAND_TIMEOUT_S = 60;
+    /** Bounds the mounting (a few milliseconds here). */
+    private static final long MOUNT_TIMEOUT_MS = 30_000;
     /** A plain root PATH: dpkg wants the sbin directories (ldconfig, start-stop-daemon). */
     static final String PATH = "/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin";
 
@@ -50,7 +52,8 @@ final class ThrowawayRoot implements AutoCloseable {
     static ThrowawayRoot open(Path dir) throws IOException, InterruptedException {
         assumeTrue(((Integer) Files.getAttribute(Path.of("/proc/self"), "unix:uid")) == 0,
                 "installing packages into a throw-away root needs root (to mount and chroot); not root here");
-        assumeTrue(hasCapSysAdmin(), "mounting needs CAP_SYS_ADMIN, which this root lacks (an unprivileged container?)");
+        assumeTrue(hasCapSysAdmin(),
+                "mounting needs CAP_SYS_ADMIN, which this root lacks (an unprivileged container?)");
         assumeTrue(Files.readString(Path.of("/proc/filesystems")).contains("\toverlay\n"),
                 "the kernel has no overlay file system (/proc/filesystems), so there is no throw-away root");
         ProcessBuilder pb = new ProcessBuilder("unshare", "--mount", "--propagation", "private", "sh", script(),
@@ -58,11 +61,16 @@ final class ThrowawayRoot implements AutoCloseable {
         pb.environment().put("PATH", PATH);
         Process keeper = pb.start();
         BufferedReader out = new BufferedReader(new InputStreamReader(keeper.getInputStream(), StandardCharsets.UTF_8));
-        String ready = out.readLine();
+        long deadlineNs = System.nanoTime() + TimeUnit.MILLISECONDS.toNanos(MOUNT_TIMEOUT_MS);
+        while (!out.ready() && keeper.isAlive() && System.nanoTime() < deadlineNs) {
+            Thread.sleep(10);
+        }
+        String ready = out.ready() || !keeper.isAlive() ? out.readLine() : null;
         if (ready == null || !ready.startsWith("ready ")) {
-            keeper.waitFor(10, TimeUnit.SECONDS);
             keeper.destroyForcibly();
-            throw new AssertionError("throwaway-root.sh did not mount the root: " + ready + "\n" + readRest(out));
+            keeper.waitFor(10, TimeUnit.SECONDS);
+            throw new AssertionError("throwaway-root.sh did not mount the root within " + MOUNT_TIMEOUT_MS + " ms: "
+                    + ready + "\n" + readRest(out));
         }
         return new ThrowawayRoot(keeper, ready.substring("ready ".length()));
     }
