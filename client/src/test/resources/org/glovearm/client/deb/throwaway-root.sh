@@ -10,7 +10,8 @@ set -eu
 dir=$1
 mount -t tmpfs -o size=1g,mode=0700 glovearm-throwaway "$dir"
 mkdir "$dir/upper" "$dir/work" "$dir/root"
-# The upper layer sits on tmpfs, not under /: overlayfs refuses an upper dir inside its lower one.
+# The upper layer sits on a tmpfs of its own: in memory, not inside the lower layer (where it would
+# show up in its own overlay), and gone with this namespace even if the unmounting below never runs.
 mount -t overlay glovearm-throwaway -o "lowerdir=/,upperdir=$dir/upper,workdir=$dir/work" "$dir/root"
 root=$dir/root
 mount -t proc proc "$root/proc"
