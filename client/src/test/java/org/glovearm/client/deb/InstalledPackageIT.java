@@ -239,6 +239,7 @@ class InstalledPackageIT {
         assertEquals("deinstall ok config-files", root.check("dpkg-query", "-W", "-f", "${Status}", name));
         // Masked while only its config is left: its enable link now points at a unit that is gone.
         assertEquals("/dev/null", root.check("readlink", "/etc/systemd/system/" + unit).strip());
+        assertTrue(root.exists(WANTS + unit), "the enable link stays until purge");
 
         dpkgInstall(root, name);
         assertFalse(root.exists("/etc/systemd/system/" + unit), "reinstalling unmasks " + unit);
