@@ -41,21 +41,38 @@ java $java_opts -Djava.library.path=/usr/lib/jni -jar client/target/client-0.1.0
   --trace "$out/trace.csv" --realtime-priority "$rt_priority" --quiet >"$out/client.out" 2>"$out/client.err" &
 client=$!
 pids+=($client)
+# Beside it, in the same minutes and at the same priority, the machine's own tail (NoiseFloor).
+noise_s=$(( frames / 30 ))
+if [ "$rt_priority" -gt 0 ]; then noise_rt=(chrt --rr "$rt_priority"); else noise_rt=(); fi
+"${noise_rt[@]}" java -Xmx16m -cp client/target/test-classes org.glovearm.client.bench.NoiseFloor \
+  "$noise_s" 33.333 400 256 >"$out/noise.out" 2>&1 &
+noise=$!
+pids+=($noise)
 peak_kb=0
 samples=()
+fault_samples=()
 while kill -0 "$client" 2>/dev/null; do
   rss_kb=$(awk '/^VmRSS:/ {print $2}' "/proc/$client/status" 2>/dev/null || true)
-  if [ -n "$rss_kb" ]; then
+  # Minor page faults (field 10 of stat): memory touched for the first time, which is costly
+  # inside a virtual machine whose host backs guest memory lazily.
+  faults=$(awk '{print $10}' "/proc/$client/stat" 2>/dev/null || true)
+  if [ -n "$rss_kb" ] && [ -n "$faults" ]; then
+    fault_samples+=("$faults")
     samples+=("$rss_kb")
     [ "$rss_kb" -gt "$peak_kb" ] && peak_kb=$rss_kb
   fi
   sleep 1
 done
 wait "$client"
+wait "$noise" || true
 grep '^client: ' "$out/client.out"
+cat "$out/noise.out"
 n=${#samples[@]}
 echo "benchmark: JVM options: $java_opts; capture thread real-time priority $rt_priority (0: none), simulated arm and server at nice $rig_nice"
 grep '^client: capture thread' "$out/client.err" || true
 echo "benchmark: resident memory (VmRSS, sampled each second, $n samples): after 5 s $(( ${samples[4]:-0} / 1024 )) MB," \
   "at the end $(( ${samples[$((n - 1))]:-0} / 1024 )) MB, peak $(( peak_kb / 1024 )) MB"
+if [ "$n" -gt 6 ]; then
+  echo "benchmark: minor page faults from 5 s to the end: $(( fault_samples[n - 1] - fault_samples[4] )) in $(( n - 5 )) s"
+fi
 echo "benchmark: trace in $out/trace.csv"
