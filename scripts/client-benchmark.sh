@@ -4,12 +4,19 @@
 # and into the server on loopback, writes its trace (with per-frame latencies) and prints p50/p99
 # and its resident memory, sampled every second from /proc.
 # Needs `mvn -B -q -DskipTests package` first. Environment: FRAMES (default 1800 = 60 s),
-# JAVA_OPTS (default -Xmx64m; the systemd unit's lean set is in client/src/deb/glovearm-client.service).
+# JAVA_OPTS and REALTIME_PRIORITY (default: those of client/src/deb/glovearm-client.service),
+# RIG_NICE (default 10).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 frames=${FRAMES:-1800}
-java_opts=${JAVA_OPTS:--Xmx64m}
+# The client runs as its systemd unit runs it: the unit's JAVA_OPTS and other Environment= lines
+# (JAVA_OPTS set here replaces the unit's; e.g. JAVA_OPTS=-Xmx64m for the JVM's defaults).
+unit=client/src/deb/glovearm-client.service
+java_opts=${JAVA_OPTS:-$(sed -n 's/^Environment="JAVA_OPTS=\(.*\)"$/\1/p' "$unit")}
+while IFS= read -r assignment; do
+  export "${assignment?}"
+done < <(sed -n 's/^Environment=\([A-Z_][A-Z0-9_]*=[^" ]*\)$/\1/p' "$unit")
 out=build/client-bench
 mkdir -p "$out"
 run=$(mktemp -d /tmp/glovearm-bench.XXXXXX)
@@ -33,7 +40,7 @@ token=$source_token
 
 # The capture thread runs at the real-time priority its systemd unit gives it (ExecStart's
 # --realtime-priority, allowed there by LimitRTPRIO=; here root may set it).
-rt_priority=$(sed -n 's/^ExecStart=.*--realtime-priority[= ]\([0-9]*\).*/\1/p' client/src/deb/glovearm-client.service)
+rt_priority=$(sed -n 's/^ExecStart=.*--realtime-priority[= ]\([0-9]*\).*/\1/p' "$unit")
 rt_priority=${REALTIME_PRIORITY:-${rt_priority:-0}}
 # shellcheck disable=SC2086 # JAVA_OPTS is a list of options
 java $java_opts -Djava.library.path=/usr/lib/jni -jar client/target/client-0.1.0-SNAPSHOT.jar \
@@ -68,7 +75,7 @@ wait "$noise" || true
 grep '^client: ' "$out/client.out"
 cat "$out/noise.out"
 n=${#samples[@]}
-echo "benchmark: JVM options: $java_opts; capture thread real-time priority $rt_priority (0: none), simulated arm and server at nice $rig_nice"
+echo "benchmark: JVM options: $java_opts; MALLOC_ARENA_MAX=${MALLOC_ARENA_MAX:-unset}; capture thread real-time priority $rt_priority (0: none), simulated arm and server at nice $rig_nice"
 grep '^client: capture thread' "$out/client.err" || true
 echo "benchmark: resident memory (VmRSS, sampled each second, $n samples): after 5 s $(( ${samples[4]:-0} / 1024 )) MB," \
   "at the end $(( ${samples[$((n - 1))]:-0} / 1024 )) MB, peak $(( peak_kb / 1024 )) MB"

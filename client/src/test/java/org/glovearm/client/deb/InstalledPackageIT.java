@@ -74,6 +74,11 @@ class InstalledPackageIT {
             // arm and retries, and stops on SIGTERM, draining its links, as `systemctl stop` would.
             try (EmulatedService client = EmulatedService.start(root, unit, "glovearm-client")) {
                 client.awaitLine(CLIENT_WAITING, START_TIMEOUT);
+                // The unit asks for a real-time capture thread; whether the kernel grants it
+                // depends on LimitRTPRIO, which only a real systemd applies: either way the
+                // client says what it got and runs on.
+                client.awaitLine(Pattern.compile("client: capture thread at (real-time|normal) priority.*"),
+                        START_TIMEOUT);
                 client.assertRunsAs(uid, Integer.parseInt(user[3]), videoAndDialout);
                 assertSandboxed(client, "/var/lib/glovearm-client");
                 Stopped stopped = client.stop();
