@@ -1,71 +1,58 @@
 package org.glovearm.client.vision;
 
 import java.util.ArrayList;
-import java.util.Arrays;
 import java.util.Comparator;
 import java.util.List;
+import org.opencv.core.Core;
+import org.opencv.core.Mat;
 
 /**
- * The default detector's circle search: the 8-connected regions of the bright pixels (at or above
- * a level) of a grey window of the frame, instead of the Hough transform. It gives every region
- * exactly once (no duplicate or grid-snapped circles) and finds LEDs of any size, down to a single
- * pixel. Only regions far too long to be a LED, even a motion-blurred one, are dropped here: blur
- * draws a LED as a streak of any direction, so a stricter shape test would lose LEDs exactly when
- * the hand moves fast. Which of the rest are the glove is decided later, by size and by the
- * hand's shape.
+ * The default detector's circle search: the 8-connected white regions of the binary image instead
+ * of the Hough transform. It gives every region exactly once (no duplicate or grid-snapped
+ * circles) and finds LEDs of any size, down to a single pixel. Only regions far too long to be a
+ * LED, even a motion-blurred one, are dropped here: blur draws a LED as a streak of any direction,
+ * so a stricter shape test would lose LEDs exactly when the hand moves fast. Which of the rest are
+ * the glove is decided later, by size and by the hand's shape.
  *
- * <p>Pure Java over a copy of the window that the detector takes with one native call: OpenCV's
- * contour tracing needed several native calls and objects per region, and on a machine where the
- * 30 fps loop finds its caches cold each frame that cost about 100 us a frame against about 15 us
- * back to back (docs/benchmarks.md, "Client application"). Only the few bright pixels are
- * visited twice; the rest are read once. A region inside a hole of another is reported as a
- * region of its own (contour tracing of outer borders skipped it): an LED's disc has no hole.
- * Keeps its work arrays between frames: one instance per camera.
+ * <p>How: OpenCV lists the white pixels ({@code findNonZero}, a vectorised sweep), and the
+ * regions are joined in Java over that short list (a frame of LEDs has a few hundred white pixels
+ * among hundreds of thousands). Two native calls a frame, whatever the number of regions: the
+ * contour tracing used before needed several native calls and objects per region, which on a
+ * 30 fps loop that finds its caches cold at every frame cost about 100 us a frame
+ * (docs/benchmarks.md). The regions, boxes and areas are those of OpenCV's outer contours (a
+ * test keeps them equal), except that a region inside another region's hole is reported too;
+ * a LED's disc has no hole. Keeps its work arrays between frames: one instance per camera.
  */
-public final class BlobSearch {
+public final class BlobSearch implements AutoCloseable {
     /**
      * Motion blur stretches a disc into a capsule (at 30 fps a fast hand smears a small LED over
      * five diameters); longer than this it is an edge or a line, not a LED.
      */
     static final double MAX_ASPECT_RATIO = 10.0;
 
-    /** 1 for a bright pixel already given to a region; cleared for each window. */
-    private byte[] taken = new byte[0];
-    /** Flood-fill stack of pixel indices; a region can be the whole window. */
-    private int[] stack = new int[0];
+    private final Mat whitePoints = new Mat();
+    /** x, y of each white pixel, row by row (as findNonZero lists them). */
+    private int[] xy = new int[0];
+    /** Union-find parent of each white pixel. */
+    private int[] parent = new int[0];
 
     /**
-     * Finds the round bright regions of {@code pixels}, a {@code widthPx x heightPx} window of
-     * the frame stored row by row, whose top-left pixel is {@code (offsetXPx, offsetYPx)} in the
-     * frame; boxes are returned in frame pixels. A pixel is bright when its value (unsigned) is at
-     * least {@code levelDn}. A region's area is the bright pixels in its box (a neighbour reaching
-     * into the box counts too: the area only compares sizes).
+     * Finds the round regions of {@code binary}, a window of the frame whose top-left pixel is
+     * {@code (offsetXPx, offsetYPx)}; boxes are returned in frame pixels. A region's area is the
+     * white pixels in its box (a neighbour reaching into the box counts too: the area only
+     * compares sizes).
      *
      * @param maxBlobs bound on the regions returned, the largest kept (a frame full of noise
      *                 must not cost unbounded time later)
      */
-    public List<Blob> find(byte[] pixels, int widthPx, int heightPx, int levelDn, int offsetXPx, int offsetYPx,
-            int maxBlobs) {
-        int n = widthPx * heightPx;
-        if (pixels.length < n) {
-            throw new IllegalArgumentException(pixels.length + " pixels for a " + widthPx + "x" + heightPx + " window");
-        }
-        if (taken.length < n) {
-            taken = new byte[n];
-            stack = new int[n];
-        } else {
-            Arrays.fill(taken, 0, n, (byte) 0);
-        }
-        List<int[]> boxes = new ArrayList<>();
-        for (int p = 0; p < n; p++) {
-            if (taken[p] == 0 && (pixels[p] & 0xff) >= levelDn) {
-                boxes.add(fill(pixels, widthPx, heightPx, levelDn, p));
-            }
-        }
+    public List<Blob> find(Mat binary, int offsetXPx, int offsetYPx, int maxBlobs) {
+        int n = readWhitePixels(binary);
+        join(n);
+        List<int[]> boxes = boxes(n);
         List<Blob> found = new ArrayList<>(boxes.size());
         for (int[] box : boxes) {
             Blob b = new Blob(box[0] + offsetXPx, box[1] + offsetYPx, box[2] - box[0] + 1, box[3] - box[1] + 1,
-                    brightIn(pixels, widthPx, levelDn, box));
+                    whiteIn(box, n));
             if (isRound(b)) {
                 found.add(b);
             }
@@ -77,52 +64,129 @@ public final class BlobSearch {
         return found;
     }
 
-    /** Takes the region of bright pixel {@code seed}; returns its box {x0, y0, x1, y1}, inclusive. */
-    private int[] fill(byte[] pixels, int widthPx, int heightPx, int levelDn, int seed) {
-        int x0 = widthPx;
-        int y0 = heightPx;
-        int x1 = -1;
-        int y1 = -1;
-        int top = 0;
-        stack[top++] = seed;
-        taken[seed] = 1;
-        while (top > 0) {
-            int p = stack[--top];
-            int y = p / widthPx;
-            int x = p - y * widthPx;
-            x0 = Math.min(x0, x);
-            x1 = Math.max(x1, x);
-            y0 = Math.min(y0, y);
-            y1 = Math.max(y1, y);
-            for (int ny = Math.max(0, y - 1); ny <= Math.min(heightPx - 1, y + 1); ny++) {
-                for (int nx = Math.max(0, x - 1); nx <= Math.min(widthPx - 1, x + 1); nx++) {
-                    int q = ny * widthPx + nx;
-                    if (taken[q] == 0 && (pixels[q] & 0xff) >= levelDn) {
-                        taken[q] = 1;
-                        stack[top++] = q;
-                    }
-                }
-            }
+    /** Lists the white pixels into {@link #xy}; returns how many. */
+    private int readWhitePixels(Mat binary) {
+        Core.findNonZero(binary, whitePoints);
+        int n = whitePoints.rows();
+        if (xy.length < 2 * n) {
+            xy = new int[2 * n];
+            parent = new int[n];
         }
-        return new int[] {x0, y0, x1, y1};
+        if (n > 0) {
+            whitePoints.get(0, 0, xy);
+        }
+        return n;
     }
 
-    /** The bright pixels in {@code box} {x0, y0, x1, y1}. */
-    private static int brightIn(byte[] pixels, int widthPx, int levelDn, int[] box) {
+    /** Joins each white pixel with its white neighbours to the left and in the row above. */
+    private void join(int n) {
+        int rowStart = 0; // first pixel of this row
+        int aboveStart = 0; // first pixel of the row above, if it is y - 1
+        int aboveEnd = 0;
+        for (int i = 0; i < n; i++) {
+            parent[i] = i;
+            int x = xy[2 * i];
+            int y = xy[2 * i + 1];
+            if (i > 0 && xy[2 * i - 1] != y) { // a new row; the last one is above it only if it is y - 1
+                aboveStart = xy[2 * i - 1] == y - 1 ? rowStart : i;
+                aboveEnd = i;
+                rowStart = i;
+            }
+            if (i > rowStart && xy[2 * i - 2] == x - 1) {
+                union(i, i - 1);
+            }
+            for (int j = firstAtOrAfter(aboveStart, aboveEnd, x - 1); j < aboveEnd && xy[2 * j] <= x + 1; j++) {
+                union(i, j);
+            }
+        }
+    }
+
+    /** The first pixel in [from, to) of one row whose x is at least {@code x}. */
+    private int firstAtOrAfter(int from, int to, int x) {
+        int lo = from;
+        int hi = to;
+        while (lo < hi) {
+            int mid = (lo + hi) >>> 1;
+            if (xy[2 * mid] < x) {
+                lo = mid + 1;
+            } else {
+                hi = mid;
+            }
+        }
+        return lo;
+    }
+
+    private int root(int i) {
+        while (parent[i] != i) {
+            parent[i] = parent[parent[i]]; // path halving keeps the trees flat
+            i = parent[i];
+        }
+        return i;
+    }
+
+    private void union(int a, int b) {
+        int ra = root(a);
+        int rb = root(b);
+        if (ra != rb) {
+            parent[Math.max(ra, rb)] = Math.min(ra, rb);
+        }
+    }
+
+    /** Each region's box {x0, y0, x1, y1} (inclusive), in the order of its first pixel. */
+    private List<int[]> boxes(int n) {
+        List<int[]> boxes = new ArrayList<>();
+        int[] boxOfRoot = new int[n];
+        for (int i = 0; i < n; i++) {
+            int r = root(i);
+            int x = xy[2 * i];
+            int y = xy[2 * i + 1];
+            if (r == i) {
+                boxOfRoot[i] = boxes.size();
+                boxes.add(new int[] {x, y, x, y});
+            } else {
+                int[] box = boxes.get(boxOfRoot[r]);
+                box[0] = Math.min(box[0], x);
+                box[2] = Math.max(box[2], x);
+                box[3] = Math.max(box[3], y);
+            }
+        }
+        return boxes;
+    }
+
+    /** The white pixels inside {@code box}, any region's. */
+    private int whiteIn(int[] box, int n) {
         int count = 0;
-        for (int y = box[1]; y <= box[3]; y++) {
-            int row = y * widthPx;
-            for (int x = box[0]; x <= box[2]; x++) {
-                if ((pixels[row + x] & 0xff) >= levelDn) {
-                    count++;
-                }
+        for (int i = firstRowAtOrAfter(n, box[1]); i < n && xy[2 * i + 1] <= box[3]; i++) {
+            int x = xy[2 * i];
+            if (x >= box[0] && x <= box[2]) {
+                count++;
             }
         }
         return count;
     }
 
+    /** The first white pixel whose row is at least {@code y}. */
+    private int firstRowAtOrAfter(int n, int y) {
+        int lo = 0;
+        int hi = n;
+        while (lo < hi) {
+            int mid = (lo + hi) >>> 1;
+            if (xy[2 * mid + 1] < y) {
+                lo = mid + 1;
+            } else {
+                hi = mid;
+            }
+        }
+        return lo;
+    }
+
     /** True for regions a round light, sharp or motion-blurred, can make. */
     static boolean isRound(Blob b) {
         return b.aspectRatio() <= MAX_ASPECT_RATIO;
+    }
+
+    @Override
+    public void close() {
+        whitePoints.release();
     }
 }

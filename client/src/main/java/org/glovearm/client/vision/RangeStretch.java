@@ -16,19 +16,10 @@ public final class RangeStretch {
     private RangeStretch() {
     }
 
-    /**
-     * The darkest and brightest of the first {@code n} values of {@code pixels} (8-bit grey,
-     * unsigned), without writing a stretched image; a flat range when {@code n} is 0.
-     */
-    public static Range rangeOf(byte[] pixels, int n) {
-        int minDn = 255;
-        int maxDn = 0;
-        for (int i = 0; i < n; i++) {
-            int v = pixels[i] & 0xff;
-            minDn = Math.min(minDn, v);
-            maxDn = Math.max(maxDn, v);
-        }
-        return n == 0 ? new Range(0, 0) : new Range(minDn, maxDn);
+    /** The darkest and brightest value of {@code src} (8-bit grey), without writing a stretched image. */
+    public static Range rangeOf(Mat src) {
+        Core.MinMaxLocResult mm = Core.minMaxLoc(src);
+        return new Range(mm.minVal, mm.maxVal);
     }
 
     /** Stretches {@code src} (8-bit grey) into {@code dst}; returns the range it found. */

@@ -12,10 +12,9 @@ import org.opencv.core.Scalar;
  * The default detector: the paper's stages in the paper's order, made accurate and robust.
  * <ol>
  *   <li>{@link RangeStretch}: the darkest and brightest pixel of the searched area;</li>
- *   <li>{@link BrightPass}: the pixels that the stretch puts at or above {@link #LOW_DN}, as the
- *       raw level {@link BrightPass#rawThreshold} they must reach (the stretched image is never
- *       written);</li>
- *   <li>circle search by {@link BlobSearch} (the 8-connected bright regions), each
+ *   <li>{@link BrightPass}: the pixels that the stretch puts at or above {@link #LOW_DN}, computed
+ *       on the raw frame in one sweep (the stretched image is never written);</li>
+ *   <li>circle search by {@link BlobSearch} (outer contours of the white regions), each
  *       centre refined to sub-pixel by {@link SubPixelCentre}, which also drops spots that do
  *       not stand out of their surroundings as a light source does;</li>
  *   <li>the five LEDs by {@link HandChooser} (size, compactness, consistency with the last pose,
@@ -28,9 +27,6 @@ import org.opencv.core.Scalar;
  * the window (it was searched there and is hidden). Anything else (fewer LEDs, a poor fit, a hidden
  * LED near the window's edge, no last pose) falls back to a full-frame search in the same frame, so
  * a window never loses a hand nor invents one.
- *
- * <p>Stages 1-3 run in Java on one copy of the searched area, taken with a single native call;
- * the binary image (Fig. 2) is drawn only when {@link #lastBinary()} asks for it.
  */
 public final class RobustDetector implements HandDetector {
     /**
@@ -45,10 +41,8 @@ public final class RobustDetector implements HandDetector {
     /** A window covering more than this part of the frame saves nothing: search it all. */
     private static final double MAX_WINDOW_FRACTION = 0.6;
 
+    private final Mat binary = new Mat();
     private final Mat fullBinary = new Mat();
-    /** The last searched area's grey pixels, row by row, and the raw level its LEDs reach. */
-    private byte[] areaPx = new byte[0];
-    private int areaLevelDn = BrightPass.HIGH_DN + 1;
     private final BlobSearch blobs = new BlobSearch();
     private final SubPixelCentre centres = new SubPixelCentre();
     private final HandChooser chooser = new HandChooser();
@@ -103,33 +97,20 @@ public final class RobustDetector implements HandDetector {
 
     /** Stages 1-3 over {@code area} of the frame: the refined round bright spots in it. */
     private List<LedSpot> candidates(Mat gray, Rect area) {
-        copyArea(gray, area);
-        int n = area.width * area.height;
-        areaLevelDn = (int) BrightPass.rawThreshold(RangeStretch.rangeOf(areaPx, n), LOW_DN);
-        if (areaLevelDn > BrightPass.HIGH_DN) {
-            return List.of(); // a flat area holds no light
-        }
-        List<Blob> found = blobs.find(areaPx, area.width, area.height, areaLevelDn, area.x, area.y, MAX_CANDIDATES);
-        List<LedSpot> spots = new ArrayList<>(found.size());
-        for (Blob b : found) {
-            LedSpot s = centres.refine(gray, b, halfGapPx(b, found));
-            if (s != null) {
-                spots.add(s);
-            }
-        }
-        return spots;
-    }
-
-    /** Copies {@code area} of the frame into {@link #areaPx}, row by row, in one native call. */
-    private void copyArea(Mat gray, Rect area) {
         lastSearch = area;
-        int n = area.width * area.height;
-        if (areaPx.length < n) {
-            areaPx = new byte[n];
-        }
         Mat roi = gray.submat(area);
         try {
-            roi.get(0, 0, areaPx);
+            RangeStretch.Range range = RangeStretch.rangeOf(roi);
+            BrightPass.applyRaw(roi, range, LOW_DN, binary);
+            List<Blob> found = blobs.find(binary, area.x, area.y, MAX_CANDIDATES);
+            List<LedSpot> spots = new ArrayList<>(found.size());
+            for (Blob b : found) {
+                LedSpot s = centres.refine(gray, b, halfGapPx(b, found));
+                if (s != null) {
+                    spots.add(s);
+                }
+            }
+            return spots;
         } finally {
             roi.release();
         }
@@ -214,14 +195,9 @@ public final class RobustDetector implements HandDetector {
     public Mat lastBinary() {
         fullBinary.create(frameHeightPx, frameWidthPx, CvType.CV_8U);
         fullBinary.setTo(new Scalar(0));
-        int n = lastSearch.width * lastSearch.height;
-        if (n > 0) {
-            byte[] white = new byte[n];
-            for (int i = 0; i < n; i++) {
-                white[i] = (areaPx[i] & 0xff) >= areaLevelDn ? (byte) 255 : 0;
-            }
+        if (!binary.empty() && lastSearch.width == binary.cols() && lastSearch.height == binary.rows()) {
             Mat target = fullBinary.submat(lastSearch);
-            target.put(0, 0, white);
+            binary.copyTo(target);
             target.release();
         }
         return fullBinary;
@@ -229,7 +205,9 @@ public final class RobustDetector implements HandDetector {
 
     @Override
     public void close() {
+        binary.release();
         fullBinary.release();
+        blobs.close();
     }
 
     private static int clamp(int v, int limit) {

@@ -108,11 +108,13 @@ class CircleAndBlobSearchTest {
         }
     }
 
-    /** The regions of a binary image (white = 255) through the search's own entry: its pixels, row by row. */
     private List<Blob> blobs(Mat bin, int offsetXPx, int offsetYPx, int maxBlobs) {
-        byte[] px = new byte[bin.rows() * bin.cols()];
-        bin.get(0, 0, px);
-        return search.find(px, bin.cols(), bin.rows(), 255, offsetXPx, offsetYPx, maxBlobs);
+        return search.find(bin, offsetXPx, offsetYPx, maxBlobs);
+    }
+
+    @org.junit.jupiter.api.AfterEach
+    void close() {
+        search.close();
     }
 
     /**
@@ -165,7 +167,7 @@ class CircleAndBlobSearchTest {
                         expected.add(b);
                     }
                 }
-                java.util.Set<Blob> found = new java.util.HashSet<>(search.find(px, w, h, level, 7, 3, 1000));
+                java.util.Set<Blob> found = new java.util.HashSet<>(search.find(bin, 7, 3, 1000));
                 if (regionInAHole(bin, contours.size())) {
                     continue; // a region in another's hole: the two searches differ by design (see BlobSearch)
                 }
@@ -212,11 +214,5 @@ class CircleAndBlobSearchTest {
         } finally {
             bin.release();
         }
-    }
-
-    @Test
-    void aWindowSmallerThanItsPixelsIsRefused() {
-        org.junit.jupiter.api.Assertions.assertThrows(IllegalArgumentException.class,
-                () -> search.find(new byte[10], 4, 4, 1, 0, 0, 9));
     }
 }

@@ -1,7 +1,6 @@
 package org.glovearm.client.vision;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
-import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.SplittableRandom;
 import org.junit.jupiter.api.BeforeAll;
@@ -10,7 +9,6 @@ import org.opencv.core.Core;
 import org.opencv.core.CvType;
 import org.opencv.core.Mat;
 import org.opencv.core.Scalar;
-import org.opencv.imgproc.Imgproc;
 
 /** Stages 1 and 2: the dynamic range stretch and the 240..255 bright pass (and its one-sweep form). */
 class RangeStretchAndBrightPassTest {
@@ -33,7 +31,7 @@ class RangeStretchAndBrightPassTest {
             assertEquals(0, out[0] & 0xff);
             assertEquals(Math.round((100 - 40) * 255.0 / 160), out[1] & 0xff);
             assertEquals(255, out[2] & 0xff);
-            assertEquals(r, RangeStretch.rangeOf(new byte[] {40, 100, (byte) 200, 0}, 3), "the first n values only");
+            assertEquals(r, RangeStretch.rangeOf(src));
         } finally {
             src.release();
             dst.release();
@@ -50,8 +48,8 @@ class RangeStretchAndBrightPassTest {
             assertEquals(0, Core.countNonZero(dst));
             BrightPass.apply(dst, bin);
             assertEquals(0, Core.countNonZero(bin));
-            assertTrue(BrightPass.rawThreshold(r, BrightPass.LOW_DN) > BrightPass.HIGH_DN,
-                    "a flat white frame holds no LED");
+            BrightPass.applyRaw(src, r, BrightPass.LOW_DN, bin);
+            assertEquals(0, Core.countNonZero(bin), "a flat white frame holds no LED");
         } finally {
             src.release();
             dst.release();
@@ -81,7 +79,7 @@ class RangeStretchAndBrightPassTest {
         }
     }
 
-    /** Pixels at or above the raw threshold are exactly those the stretch puts at or above the level. */
+    /** The one-sweep pass equals stretch-then-pass for every value, range and level. */
     @Test
     void rawPassEqualsStretchThenPass() {
         SplittableRandom rnd = new SplittableRandom(5);
@@ -101,7 +99,7 @@ class RangeStretchAndBrightPassTest {
                 int level = rnd.nextInt(1, 256);
                 RangeStretch.Range r = RangeStretch.apply(src, stretched);
                 Core.inRange(stretched, new Scalar(level), new Scalar(255), viaStretch);
-                Imgproc.threshold(src, viaRaw, BrightPass.rawThreshold(r, level) - 1, 255, Imgproc.THRESH_BINARY);
+                BrightPass.applyRaw(src, r, level, viaRaw);
                 Core.compare(viaStretch, viaRaw, viaStretch, Core.CMP_NE);
                 assertEquals(0, Core.countNonZero(viaStretch), "range " + lo + ".." + hi + ", level " + level);
             }
