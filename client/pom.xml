@@ -101,7 +101,8 @@
               <src>${project.basedir}/src/deb/client.properties</src>
               <type>file</type>
               <conffile>true</conffile>
-              <mapper><type>perm</type><prefix>/etc/glovearm</prefix><filemode>644</filemode></mapper>
+              <!-- It may hold the server token: root only until postinst gives it to the group glovearm. -->
+              <mapper><type>perm</type><prefix>/etc/glovearm</prefix><filemode>640</filemode></mapper>
             </data>
             <data>
               <src>${project.basedir}/../README.md</src>

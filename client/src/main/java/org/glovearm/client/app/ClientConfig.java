@@ -71,8 +71,15 @@ public final class ClientConfig {
     /** Defaults, then the file's values. */
     public static ClientConfig load(Path file) throws IOException {
         ClientConfig c = new ClientConfig();
+        if (!Files.exists(file)) {
+            throw new IOException("config file " + file + " does not exist");
+        }
         if (!Files.isReadable(file)) {
-            throw new IOException("config file " + file + " does not exist or is not readable");
+            // The installed file holds the server token, so the package lets only root and the
+            // group glovearm read it.
+            throw new IOException("config file " + file + " is not readable by this user (it may hold the server"
+                    + " token: the package gives it to root and the group glovearm; `sudo adduser $USER glovearm`,"
+                    + " log in again, or pass --config FILE)");
         }
         Properties p = new Properties();
         try (Reader r = Files.newBufferedReader(file, StandardCharsets.UTF_8)) {

@@ -60,7 +60,13 @@ class InstalledPackageIT {
             assertTrue(Integer.parseInt(user[2]) < 1000, "a system user: " + String.join(":", user));
             List<String> groups = List.of(root.check("id", "-Gn", "glovearm").strip().split(" "));
             assertTrue(groups.containsAll(List.of("glovearm", "video", "dialout")), groups.toString());
-            assertEquals("root:root 644", stat(root, "/etc/glovearm/client.properties"));
+            // It may hold the server token: root and the group glovearm only.
+            assertEquals("root:glovearm 640", stat(root, "/etc/glovearm/client.properties"));
+            DebianPackage.Output stranger = root.run("setpriv", "--reuid=nobody", "--regid=nogroup", "--clear-groups",
+                    "/usr/bin/glovearm-client", "doctor");
+            assertNotEquals(0, stranger.status(), stranger.text());
+            assertTrue(stranger.text().contains("is not readable by this user")
+                    && stranger.text().contains("adduser $USER glovearm"), stranger.text());
             assertEquals(Files.readString(Path.of("src/deb/client.properties")),
                     root.read("/etc/glovearm/client.properties"));
             assertEquals("root:root 755", stat(root, "/usr/bin/glovearm-client"));
@@ -100,6 +106,8 @@ class InstalledPackageIT {
                     "/var/lib/glovearm-client", List.of("/usr/bin/glovearm-client", "/usr/share/glovearm-client",
                             "/lib/systemd/system/glovearm-client.service", "/usr/share/doc/glovearm-client"));
             assertFalse(root.exists("/etc/glovearm"), "purge leaves no /etc/glovearm");
+            assertEquals("", root.run("dpkg-statoverride", "--list", "/etc/glovearm/*").text(),
+                    "purge drops the config's owner and mode override");
             assertEquals(String.join(":", user), root.check("getent", "passwd", "glovearm").strip(),
                     "the system user stays after purge");
         }
