@@ -62,8 +62,21 @@ class RecordingTest {
                 long t0 = System.nanoTime();
                 ctl.send("replay wave arm-1");
                 assertEquals("ok replay wave arm-1 lines=5 duration_ms=" + durationMs, ctl.read());
+                // Each arm's outbox keeps the latest value: on a starved machine a step may be
+                // replaced by the next before it is written, but the order holds and the last
+                // step always arrives.
+                List<String> steps = new java.util.ArrayList<>();
                 for (int i = 0; i < 5; i++) {
-                    assertEquals("cmd wave (" + (i * 10) + ",90,90)", arm.read());
+                    steps.add("cmd wave (" + (i * 10) + ",90,90)");
+                }
+                int next = 0;
+                for (String line = arm.read(); ; line = arm.read()) {
+                    int at = steps.subList(next, 5).indexOf(line);
+                    assertTrue(at >= 0, line + " is not a later step of " + steps);
+                    next += at + 1;
+                    if (next == 5) {
+                        break;
+                    }
                 }
                 long elapsedMs = (System.nanoTime() - t0) / 1_000_000;
                 assertTrue(elapsedMs >= durationMs, "a replay never runs ahead of the recording: " + elapsedMs);

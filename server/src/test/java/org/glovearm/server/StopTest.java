@@ -7,7 +7,6 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.List;
 import org.glovearm.protocol.net.ClientStatus;
 import org.glovearm.protocol.net.Role;
@@ -91,15 +90,15 @@ class StopTest {
              LineClient ctl = LineClient.hello(server, Role.CONTROLLER, "panel", null)) {
             ctl.send("replay slow arm-1");
             assertTrue(ctl.read().startsWith("ok replay slow arm-1 lines=40"));
-            assertEquals("cmd slow (0,90,90)", arm.read());
-            assertEquals("cmd slow (1,90,90)", arm.read());
+            // The arm's outbox keeps the latest value: a starved machine may skip a step.
+            int lastStep = step(arm.read());
+            lastStep = Math.max(lastStep, step(arm.read())); // two steps: the replay is running
             ctl.send("stop arm-1");
             assertEquals("ok stop arm-1", ctl.read());
-            List<String> after = new ArrayList<>();
             for (String line = arm.read(); !line.equals("stop"); line = arm.read()) {
-                after.add(line); // a step already written before the stop took effect
+                lastStep = step(line); // a step already written before the stop took effect
             }
-            assertTrue(2 + after.size() < 40, "the stop cut the replay short: " + after);
+            assertTrue(lastStep < 39, "the stop cut the replay short: its last step was " + lastStep);
             assertNull(arm.poll(400), "no replay step after the stop");
 
             ctl.send("resume arm-1");
@@ -202,5 +201,12 @@ class StopTest {
             glove.send("(1,1,1)");
             assertEquals("cmd glove-1 (1,1,1)", arm.read(), "refused stops stopped nothing");
         }
+    }
+
+    /** The step number of a replayed line {@code cmd slow (N,90,90)}. */
+    private static int step(String line) {
+        java.util.regex.Matcher m = java.util.regex.Pattern.compile("cmd slow \\(([0-9]+),90,90\\)").matcher(line);
+        assertTrue(m.matches(), "a replay step: " + line);
+        return Integer.parseInt(m.group(1));
     }
 }
