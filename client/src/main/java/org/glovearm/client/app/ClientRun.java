@@ -149,6 +149,11 @@ final class ClientRun {
         if (priority == 0) {
             return;
         }
+        if (config.path("video") != null && config.flag("video.fast")) {
+            // A replay as fast as possible never sleeps: under SCHED_RR it would hold a core.
+            err.println("client: capture thread at normal priority: a replay as fast as possible is no real-time job");
+            return;
+        }
         String refused = RealtimePriority.applyToCurrentThread(priority);
         if (refused == null) {
             err.println("client: capture thread at real-time priority " + priority + " (SCHED_RR)");

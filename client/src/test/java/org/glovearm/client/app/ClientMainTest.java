@@ -104,6 +104,17 @@ class ClientMainTest {
     }
 
     @Test
+    void aReplayAsFastAsPossibleKeepsNormalPriorityWhateverIsAsked() {
+        Outcome o = run("run", "--video", ROOT.resolve("test-videos/rest_640x480.avi").toString(), "--fast",
+                "--realtime-priority", "10", "--quiet");
+
+        assertEquals(0, o.status(), o.err());
+        assertTrue(o.err().contains("client: capture thread at normal priority: a replay as fast as possible"),
+                o.err());
+        assertTrue(o.out().contains("client: frames 60 "), o.out());
+    }
+
+    @Test
     void aTypoInTheConfigFileIsOnePlainLine() throws IOException {
         Path config = dir.resolve("bad.properties");
         Files.writeString(config, "camera.fsp=30\n");
