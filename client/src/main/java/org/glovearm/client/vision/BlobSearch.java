@@ -35,6 +35,8 @@ public final class BlobSearch implements AutoCloseable {
     private int[] xy = new int[0];
     /** Union-find parent of each white pixel. */
     private int[] parent = new int[0];
+    /** For a region's first pixel (its root), the index of its box. */
+    private int[] boxOfRoot = new int[0];
 
     /**
      * Finds the round regions of {@code binary}, a window of the frame whose top-left pixel is
@@ -71,6 +73,7 @@ public final class BlobSearch implements AutoCloseable {
         if (xy.length < 2 * n) {
             xy = new int[2 * n];
             parent = new int[n];
+            boxOfRoot = new int[n];
         }
         if (n > 0) {
             whitePoints.get(0, 0, xy);
@@ -135,7 +138,6 @@ public final class BlobSearch implements AutoCloseable {
     /** Each region's box {x0, y0, x1, y1} (inclusive), in the order of its first pixel. */
     private List<int[]> boxes(int n) {
         List<int[]> boxes = new ArrayList<>();
-        int[] boxOfRoot = new int[n];
         for (int i = 0; i < n; i++) {
             int r = root(i);
             int x = xy[2 * i];
