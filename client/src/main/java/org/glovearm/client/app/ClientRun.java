@@ -143,15 +143,29 @@ final class ClientRun {
         return ok ? 0 : 1;
     }
 
-    /** The state machine runs on this thread: it alone gets the configured real-time priority. */
-    private void raiseCapturePriority() {
+    /**
+     * The configured real-time priority, or 0: none asked, or a replay as fast as possible, which
+     * never sleeps, so under SCHED_RR it would hold a core.
+     */
+    private int realtimePriority() {
         int priority = config.integer("realtime.priority");
-        if (priority == 0) {
-            return;
+        if (priority != 0) {
+            RealtimePriority.requireInRange(priority);
         }
-        if (config.path("video") != null && config.flag("video.fast")) {
-            // A replay as fast as possible never sleeps: under SCHED_RR it would hold a core.
-            err.println("client: capture thread at normal priority: a replay as fast as possible is no real-time job");
+        boolean fastReplay = config.path("video") != null && config.flag("video.fast");
+        return fastReplay ? 0 : priority;
+    }
+
+    /**
+     * The state machine runs on this thread: it gets the configured real-time priority, as do the
+     * serial link's threads (see {@link #openLinks}); other threads keep normal priority.
+     */
+    private void raiseCapturePriority() {
+        int priority = realtimePriority();
+        if (priority == 0) {
+            if (config.integer("realtime.priority") != 0) {
+                err.println("client: capture thread at normal priority: a replay as fast as possible is no real-time job");
+            }
             return;
         }
         String refused = RealtimePriority.applyToCurrentThread(priority);
@@ -172,8 +186,13 @@ final class ClientRun {
     private void openLinks() {
         if (config.isSet("serial.port")) {
             String port = config.string("serial.port");
+            int priority = realtimePriority();
+            // The link's threads share the capture thread's priority; the capture thread reports
+            // whether the kernel granted it, so a refusal here is not repeated.
+            Runnable threadSetup = priority == 0 ? () -> { } : () -> RealtimePriority.applyToCurrentThread(priority);
             links.put("serial", new SerialArmLink(latency.wrap("serial",
-                    new SerialPortOpener(port, config.integer("serial.baud"))), SerialArmLink.Timing.DEFAULT));
+                    new SerialPortOpener(port, config.integer("serial.baud"))), SerialArmLink.Timing.DEFAULT,
+                    threadSetup));
         }
         if (config.isSet("server.host")) {
             String token = config.isSet("server.token") ? config.string("server.token") : null;

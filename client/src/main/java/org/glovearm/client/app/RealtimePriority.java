@@ -35,9 +35,7 @@ final class RealtimePriority {
      * not, in words for the log.
      */
     static String applyToCurrentThread(int priority) {
-        if (priority < MIN || priority > MAX) {
-            throw new IllegalArgumentException("real-time priority " + priority + " is outside " + MIN + ".." + MAX);
-        }
+        requireInRange(priority);
         String tid;
         try {
             tid = Files.readSymbolicLink(Path.of("/proc/thread-self")).getFileName().toString();
@@ -46,6 +44,13 @@ final class RealtimePriority {
         }
         // Reset on fork: threads this one starts later (a preview window's, say) stay normal.
         return run(List.of("chrt", "--rr", "--reset-on-fork", "--pid", Integer.toString(priority), tid));
+    }
+
+    /** Refuses a priority the kernel's policy does not have, before any thread runs with it. */
+    static void requireInRange(int priority) {
+        if (priority < MIN || priority > MAX) {
+            throw new IllegalArgumentException("real-time priority " + priority + " is outside " + MIN + ".." + MAX);
+        }
     }
 
     private static String run(List<String> command) {

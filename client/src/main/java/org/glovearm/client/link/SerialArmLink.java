@@ -146,10 +146,22 @@ public final class SerialArmLink implements ArmLink {
     private final AtomicLong boardResets = new AtomicLong();
     private final AtomicLong droppedWhileStopped = new AtomicLong();
     private final AtomicLong strayReplies = new AtomicLong();
+    private final Runnable threadSetup;
 
     public SerialArmLink(DeviceConnection.Opener opener, Timing timing) {
+        this(opener, timing, () -> { });
+    }
+
+    /**
+     * As {@link #SerialArmLink(DeviceConnection.Opener, Timing)}, with {@code threadSetup} run
+     * first on each of the link's own threads (the io thread, and each connection's reader): the
+     * client raises their priority with it, as it does the capture thread's, since the reader's
+     * {@code ok} is what frees the window for the capture thread's next line.
+     */
+    public SerialArmLink(DeviceConnection.Opener opener, Timing timing, Runnable threadSetup) {
         this.opener = opener;
         this.timing = timing;
+        this.threadSetup = threadSetup;
         this.ioThread = new Thread(this::runIo, "arm-link-io");
         ioThread.setDaemon(true);
         ioThread.start();
@@ -338,6 +350,7 @@ public final class SerialArmLink implements ArmLink {
     // ---- the io thread: connect, answer the FIFO's head, time out, resynchronise, reconnect
 
     private void runIo() {
+        threadSetup.run();
         long backoffMs = timing.minBackoffMs();
         boolean everConnected = false;
         while (!closed) {
@@ -561,6 +574,7 @@ public final class SerialArmLink implements ArmLink {
         }
 
         private void read() {
+            threadSetup.run();
             LineFramer framer = new LineFramer(MAX_REPLY_BYTES);
             LineFramer.Sink sink = LineFramer.Sink.of(lines::add,
                     dropped -> log.warn("arm link: dropped a {}-byte line from the device", dropped));

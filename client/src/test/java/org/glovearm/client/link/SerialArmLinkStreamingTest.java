@@ -33,6 +33,21 @@ class SerialArmLinkStreamingTest {
     }
 
     @Test
+    void theThreadSetupRunsFirstOnTheIoThreadAndOnEachConnectionsReader() throws Exception {
+        ScriptedBoard board = new ScriptedBoard();
+        java.util.Queue<String> setUp = new java.util.concurrent.ConcurrentLinkedQueue<>();
+        try (SerialArmLink link = new SerialArmLink(board, TIMING, () -> setUp.add(Thread.currentThread().getName()))) {
+            await("connected", link::isConnected);
+            await("both threads set up", () -> setUp.size() == 2);
+            assertEquals(java.util.Set.of("arm-link-io", "arm-link-reader"), java.util.Set.copyOf(setUp));
+            board.vanish();
+            await("the reader of the next connection set up too", () -> setUp.size() == 3);
+            assertEquals("arm-link-reader", List.copyOf(setUp).get(2));
+            assertEquals(2, board.opens());
+        }
+    }
+
+    @Test
     void submitOnAnIdleLinkWritesOnTheCallersThreadBeforeReturning() throws Exception {
         ScriptedBoard board = new ScriptedBoard();
         try (SerialArmLink link = connected(board)) {
