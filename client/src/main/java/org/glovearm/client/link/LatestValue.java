@@ -26,14 +26,19 @@ public final class LatestValue<T> {
         }
     }
 
-    /** Stores {@code v} only when the slot is empty: a resend must not replace a newer command. */
-    public void putIfEmpty(T v) {
+    /**
+     * Stores {@code v} only when the slot is empty (a resend must not replace a newer command);
+     * returns whether it did.
+     */
+    public boolean putIfEmpty(T v) {
         lock.lock();
         try {
-            if (value == null) {
-                value = v;
-                filled.signal();
+            if (value != null) {
+                return false;
             }
+            value = v;
+            filled.signal();
+            return true;
         } finally {
             lock.unlock();
         }

@@ -169,8 +169,8 @@ public final class ServerLink implements ArmLink {
     /** The last command written goes out first on a new connection, unless a newer one waits. */
     private void queueResend() {
         synchronized (sendLock) {
-            if (lastSent != null && pending.isEmpty()) {
-                pending.put(new Pending(lastSent, ++lastSeq));
+            if (lastSent != null && pending.putIfEmpty(new Pending(lastSent, lastSeq + 1))) {
+                lastSeq++;
             }
         }
     }
@@ -239,9 +239,7 @@ public final class ServerLink implements ArmLink {
     /** Puts an unwritten command back in the mailbox, unless a newer one waits there. */
     private void park(Pending p) {
         synchronized (sendLock) {
-            if (pending.isEmpty()) {
-                pending.put(p);
-            } else {
+            if (!pending.putIfEmpty(p)) {
                 superseded.incrementAndGet();
             }
         }
