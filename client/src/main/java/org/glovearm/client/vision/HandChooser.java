@@ -37,10 +37,13 @@ public final class HandChooser {
     private static final int[] IDENTITY_5 = {0, 1, 2, 3, 4};
     private static final int[][] PERMUTATIONS_5 = permutations(5);
     private static final int[][] PERMUTATIONS_4 = permutations(4);
+    /** For each LED, the other four in order: the template points of a fit with that LED hidden. */
+    private static final int[][] ALL_BUT = allBut(LEDS);
 
     private final double[] templateX = new double[LEDS];
     private final double[] templateY = new double[LEDS];
     private boolean hasTemplate;
+    private final Similarity.PairingScore pairing = new Similarity.PairingScore(LEDS);
 
     /**
      * What the chooser made of a frame.
@@ -89,23 +92,25 @@ public final class HandChooser {
         double[] qy = ys(candidates);
         int[] best = null;
         double bestRms = Double.POSITIVE_INFINITY;
-        int[] qIndex = new int[LEDS];
+        pairing.centreTemplate(templateX, templateY, IDENTITY_5, LEDS);
         for (int[] subset : subsets(candidates.size(), LEDS)) {
             if (!similarSizes(candidates, subset)) {
                 continue;
             }
+            pairing.centreCandidates(qx, qy, subset, LEDS);
             for (int[] perm : PERMUTATIONS_5) {
-                for (int k = 0; k < LEDS; k++) {
-                    qIndex[perm[k]] = subset[k];
-                }
-                Similarity.Fit fit = Similarity.fit(templateX, templateY, IDENTITY_5, qx, qy, qIndex, LEDS);
-                if (fit.rmsPx() < bestRms && plausible(fit)) {
-                    bestRms = fit.rmsPx();
-                    best = qIndex.clone();
+                // template LED k is candidate subset[perm[k]]
+                double rms = pairing.rmsPx(perm);
+                if (rms < bestRms && plausible(pairing.scale(), pairing.angleRad())) {
+                    bestRms = rms;
+                    best = new int[LEDS];
+                    for (int k = 0; k < LEDS; k++) {
+                        best[k] = subset[perm[k]];
+                    }
                 }
             }
         }
-        if (best == null || bestRms > tolerancePx()) {
+        if (best == null || Similarity.fit(templateX, templateY, IDENTITY_5, qx, qy, best, LEDS).rmsPx() > tolerancePx()) {
             return null;
         }
         List<LedSpot> seen = new ArrayList<>(LEDS);
@@ -127,35 +132,36 @@ public final class HandChooser {
         }
         double[] qx = xs(candidates);
         double[] qy = ys(candidates);
-        int[] pIndex = new int[LEDS - 1];
-        int[] qIndex = new int[LEDS - 1];
         int[] bestP = null;
         int[] bestQ = null;
-        Similarity.Fit bestFit = null;
+        double bestRms = Double.POSITIVE_INFINITY;
         for (int[] subset : subsets(candidates.size(), LEDS - 1)) {
             if (!similarSizes(candidates, subset)) {
                 continue;
             }
+            pairing.centreCandidates(qx, qy, subset, LEDS - 1);
             for (int missing = 0; missing < LEDS; missing++) {
-                for (int k = 0, led = 0; led < LEDS; led++) {
-                    if (led != missing) {
-                        pIndex[k++] = led;
-                    }
-                }
+                int[] pIndex = ALL_BUT[missing];
+                pairing.centreTemplate(templateX, templateY, pIndex, LEDS - 1);
                 for (int[] perm : PERMUTATIONS_4) {
-                    for (int k = 0; k < LEDS - 1; k++) {
-                        qIndex[k] = subset[perm[k]];
-                    }
-                    Similarity.Fit fit = Similarity.fit(templateX, templateY, pIndex, qx, qy, qIndex, LEDS - 1);
-                    if ((bestFit == null || fit.rmsPx() < bestFit.rmsPx()) && plausible(fit)) {
-                        bestFit = fit;
-                        bestP = pIndex.clone();
-                        bestQ = qIndex.clone();
+                    // template LED pIndex[k] is candidate subset[perm[k]]
+                    double rms = pairing.rmsPx(perm);
+                    if (rms < bestRms && plausible(pairing.scale(), pairing.angleRad())) {
+                        bestRms = rms;
+                        bestP = pIndex;
+                        bestQ = new int[LEDS - 1];
+                        for (int k = 0; k < LEDS - 1; k++) {
+                            bestQ[k] = subset[perm[k]];
+                        }
                     }
                 }
             }
         }
-        if (bestFit == null || bestFit.rmsPx() > tolerancePx()) {
+        if (bestP == null) {
+            return null;
+        }
+        Similarity.Fit bestFit = Similarity.fit(templateX, templateY, bestP, qx, qy, bestQ, LEDS - 1);
+        if (bestFit.rmsPx() > tolerancePx()) {
             return null;
         }
         double[] lx = new double[LEDS];
@@ -238,10 +244,9 @@ public final class HandChooser {
         return RESIDUAL_BASE_PX + RESIDUAL_OF_EXTENT * extent;
     }
 
-    private static boolean plausible(Similarity.Fit fit) {
-        double s = fit.transform().scale();
-        return s <= MAX_SCALE_CHANGE && s >= 1 / MAX_SCALE_CHANGE
-                && Math.abs(fit.transform().angleRad()) <= MAX_ROLL_CHANGE_RAD;
+
+    private static boolean plausible(double scale, double angleRad) {
+        return scale <= MAX_SCALE_CHANGE && scale >= 1 / MAX_SCALE_CHANGE && Math.abs(angleRad) <= MAX_ROLL_CHANGE_RAD;
     }
 
     private static boolean similarSizes(List<LedSpot> c, int[] subset) {
@@ -311,6 +316,18 @@ public final class HandChooser {
             idx[i]++;
             for (int j = i + 1; j < k; j++) {
                 idx[j] = idx[j - 1] + 1;
+            }
+        }
+        return out;
+    }
+
+    private static int[][] allBut(int n) {
+        int[][] out = new int[n][n - 1];
+        for (int missing = 0; missing < n; missing++) {
+            for (int k = 0, i = 0; i < n; i++) {
+                if (i != missing) {
+                    out[missing][k++] = i;
+                }
             }
         }
         return out;

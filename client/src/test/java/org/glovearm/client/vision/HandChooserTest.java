@@ -7,6 +7,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Random;
 import org.glovearm.client.control.TrackingStatus;
 import org.junit.jupiter.api.Test;
 
@@ -126,5 +127,148 @@ class HandChooserTest {
         assertEquals(126, HandChooser.subsets(9, 5).size());
         assertEquals(0, HandChooser.subsets(3, 5).size());
         assertEquals(120, HandChooser.permutations(5).length);
+    }
+
+    @Test
+    void pairingScoreAgreesWithTheFitOnRandomPointSets() {
+        Random rnd = new Random(11);
+        Similarity.PairingScore score = new Similarity.PairingScore(5);
+        for (int trial = 0; trial < 500; trial++) {
+            int n = 2 + rnd.nextInt(4);
+            double[] px = randomCoordinates(rnd, n);
+            double[] py = randomCoordinates(rnd, n);
+            double[] qx = randomCoordinates(rnd, n);
+            double[] qy = randomCoordinates(rnd, n);
+            int[] identity = HandChooser.permutations(n)[0];
+            int[] order = HandChooser.permutations(n)[rnd.nextInt(HandChooser.permutations(n).length)];
+            score.centreTemplate(px, py, identity, n);
+            score.centreCandidates(qx, qy, identity, n);
+            double rms = score.rmsPx(order);
+            Similarity.Fit fit = Similarity.fit(px, py, identity, qx, qy, order, n);
+            // The closed form subtracts two sums of ~1e6 px^2: near an exact fit its residual is
+            // ~1e-5 px instead of ~1e-14; a residual is only ever compared with others and with a
+            // tolerance of at least a pixel.
+            assertEquals(fit.rmsPx(), rms, 1e-4);
+            assertEquals(fit.transform().scale(), score.scale(), 1e-9);
+            assertEquals(fit.transform().angleRad(), score.angleRad(), 1e-9);
+        }
+    }
+
+    /**
+     * The chooser's template search against the plain search it replaced (a transform built and
+     * its residual summed for every pairing): the same spots in the same LED order, on hands
+     * moved, turned, scaled, jittered, with a finger hidden and with strays of the same size.
+     */
+    @Test
+    void templateSearchPicksWhatAFullFitOfEveryPairingPicks() {
+        Random rnd = new Random(5);
+        int agreedOk = 0;
+        int agreedPartial = 0;
+        for (int trial = 0; trial < 300; trial++) {
+            List<LedSpot> first = hand(300, 300, 80, 0, 4.5);
+            HandChooser chooser = new HandChooser();
+            chooser.choose(first);
+            List<LedSpot> next = new ArrayList<>();
+            for (LedSpot s : hand(300 + 40 * rnd.nextGaussian(), 300 + 40 * rnd.nextGaussian(),
+                    80 * (1 + 0.2 * rnd.nextGaussian()), 25 * rnd.nextGaussian(), 4.5)) {
+                next.add(new LedSpot(s.xPx() + 2 * rnd.nextGaussian(), s.yPx() + 2 * rnd.nextGaussian(), 4.5));
+            }
+            if (rnd.nextBoolean()) {
+                next.remove(rnd.nextInt(next.size()));
+            }
+            for (int strays = rnd.nextInt(4); strays > 0; strays--) {
+                next.add(rnd.nextInt(next.size() + 1), new LedSpot(200 + 200 * rnd.nextDouble(), 200 + 200 * rnd.nextDouble(), 4.5));
+            }
+            int[] expectedFive = bruteForce(first, next, 5);
+            int[] expectedFour = bruteForce(first, next, 4);
+            HandChooser.Choice five = chooser.chooseByTemplate(next);
+            chooser = new HandChooser();
+            chooser.choose(first);
+            HandChooser.Choice four = chooser.chooseFourByTemplate(next);
+            assertEquals(expectedFive == null, five == null, "trial " + trial);
+            assertEquals(expectedFour == null, four == null, "trial " + trial);
+            if (five != null) {
+                for (int led = 0; led < 5; led++) {
+                    assertEquals(next.get(expectedFive[led]), five.seen().get(led), "trial " + trial);
+                }
+                agreedOk++;
+            }
+            if (four != null) {
+                assertEquals(expectedFour.length - 1, four.seen().size());
+                for (int k = 0; k < 4; k++) {
+                    assertEquals(next.get(expectedFour[k + 1]), four.seen().get(k), "trial " + trial);
+                }
+                assertEquals(expectedFour[0], four.estimatedLed(), "trial " + trial);
+                agreedPartial++;
+            }
+        }
+        assertTrue(agreedOk > 50 && agreedPartial > 100, agreedOk + " five, " + agreedPartial + " four");
+    }
+
+    /**
+     * The reference: every subset of {@code m} spots, every pairing with the template (every
+     * template LED hidden in turn when m is 4), a full fit for each; the least residual among
+     * plausible fits within the tolerance. Returns the candidate index per template LED (m = 5)
+     * or {missing LED, then the candidate of each other LED in order} (m = 4); null for none.
+     */
+    private static int[] bruteForce(List<LedSpot> template, List<LedSpot> candidates, int m) {
+        double[] tx = new double[5];
+        double[] ty = new double[5];
+        double extentPx = 0;
+        for (int i = 0; i < 5; i++) {
+            tx[i] = template.get(i).xPx();
+            ty[i] = template.get(i).yPx();
+            for (int j = 0; j < i; j++) {
+                extentPx = Math.max(extentPx, Math.hypot(tx[i] - tx[j], ty[i] - ty[j]));
+            }
+        }
+        double[] qx = new double[candidates.size()];
+        double[] qy = new double[candidates.size()];
+        for (int i = 0; i < qx.length; i++) {
+            qx[i] = candidates.get(i).xPx();
+            qy[i] = candidates.get(i).yPx();
+        }
+        int[] best = null;
+        double bestRms = Double.POSITIVE_INFINITY;
+        for (int[] subset : HandChooser.subsets(candidates.size(), m)) {
+            for (int missing = m == 5 ? -1 : 0; missing < (m == 5 ? 0 : 5); missing++) {
+                int[] p = new int[m];
+                for (int k = 0, led = 0; led < 5; led++) {
+                    if (led != missing) {
+                        p[k++] = led;
+                    }
+                }
+                for (int[] perm : HandChooser.permutations(m)) {
+                    int[] q = new int[m];
+                    for (int k = 0; k < m; k++) {
+                        q[k] = subset[perm[k]];
+                    }
+                    Similarity.Fit fit = Similarity.fit(tx, ty, p, qx, qy, q, m);
+                    double scale = fit.transform().scale();
+                    boolean plausible = scale <= HandChooser.MAX_SCALE_CHANGE && scale >= 1 / HandChooser.MAX_SCALE_CHANGE
+                            && Math.abs(fit.transform().angleRad()) <= HandChooser.MAX_ROLL_CHANGE_RAD;
+                    if (plausible && fit.rmsPx() < bestRms) {
+                        bestRms = fit.rmsPx();
+                        best = new int[m == 5 ? 5 : 5];
+                        if (m == 5) {
+                            System.arraycopy(q, 0, best, 0, 5);
+                        } else {
+                            best[0] = missing;
+                            System.arraycopy(q, 0, best, 1, 4);
+                        }
+                    }
+                }
+            }
+        }
+        double tolerancePx = HandChooser.RESIDUAL_BASE_PX + HandChooser.RESIDUAL_OF_EXTENT * extentPx;
+        return bestRms <= tolerancePx ? best : null;
+    }
+
+    private static double[] randomCoordinates(Random rnd, int n) {
+        double[] v = new double[n];
+        for (int i = 0; i < n; i++) {
+            v[i] = 640 * rnd.nextDouble();
+        }
+        return v;
     }
 }
