@@ -31,6 +31,7 @@ public final class SubPixelCentre {
     private int[] ringCol = new int[0];
     private int[] ringRow = new int[0];
     private double[] residuals = new double[0];
+    private final int[] histogram = new int[256];
     private double planeA;
     private double planeB;
     private double planeC;
@@ -151,27 +152,27 @@ public final class SubPixelCentre {
         for (int i = 0; i < n; i++) {
             residual[i] = Math.abs(ring[i] - (planeA + planeB * ringCol[i] + planeC * ringRow[i]));
         }
-        java.util.Arrays.sort(residual, 0, n);
-        double mad = n % 2 == 1 ? residual[n / 2] : (residual[n / 2 - 1] + residual[n / 2]) / 2;
+        double mad = median(residual, n);
         marginDn = Math.max(MIN_STEP_DN, NOISE_SIGMAS * MAD_TO_SIGMA * mad);
     }
 
     /**
      * Leaves out ring pixels lit by a neighbouring spot: those above the ring's median by more
      * than four MAD-sigmas (plus 2 DN for a flat, noiseless ring). Keeps the ring order compact.
+     * Ring values and their distances from a ring value are whole DN in 0..255, so both order
+     * statistics come from a histogram: no sort.
      */
     private int dropBrightOutliers(int n) {
-        double[] sorted = residuals.length >= n ? residuals : (residuals = new double[ring.length]);
+        java.util.Arrays.fill(histogram, 0);
         for (int i = 0; i < n; i++) {
-            sorted[i] = ring[i];
+            histogram[ring[i]]++;
         }
-        java.util.Arrays.sort(sorted, 0, n);
-        double median = sorted[n / 2];
+        int median = valueOfRank(n / 2);
+        java.util.Arrays.fill(histogram, 0);
         for (int i = 0; i < n; i++) {
-            sorted[i] = Math.abs(ring[i] - median);
+            histogram[Math.abs(ring[i] - median)]++;
         }
-        java.util.Arrays.sort(sorted, 0, n);
-        double limit = median + 2 + 4 * MAD_TO_SIGMA * sorted[n / 2];
+        double limit = median + 2 + 4 * MAD_TO_SIGMA * valueOfRank(n / 2);
         int kept = 0;
         for (int i = 0; i < n; i++) {
             if (ring[i] <= limit) {
@@ -182,6 +183,68 @@ public final class SubPixelCentre {
             }
         }
         return kept;
+    }
+
+    /** The value of rank {@code rank} (0 = smallest) among those counted in {@link #histogram}. */
+    private int valueOfRank(int rank) {
+        int seen = 0;
+        for (int v = 0; v < histogram.length; v++) {
+            seen += histogram[v];
+            if (seen > rank) {
+                return v;
+            }
+        }
+        throw new IllegalStateException("rank " + rank + " of " + seen + " values");
+    }
+
+    /**
+     * The median of {@code v[0..n)} (the mean of the middle two for even n), by selection rather
+     * than a sort: this runs for every spot of every frame. Reorders {@code v}.
+     */
+    static double median(double[] v, int n) {
+        int upper = n / 2;
+        select(v, n, upper);
+        if (n % 2 == 1) {
+            return v[upper];
+        }
+        double lowerMiddle = v[0];
+        for (int i = 1; i < upper; i++) {
+            lowerMiddle = Math.max(lowerMiddle, v[i]); // select left the smaller half below upper
+        }
+        return (lowerMiddle + v[upper]) / 2;
+    }
+
+    /** Puts the value of rank k at v[k], smaller ones before it and larger ones after (Hoare). */
+    private static void select(double[] v, int n, int k) {
+        int lo = 0;
+        int hi = n - 1;
+        while (lo < hi) {
+            double pivot = v[(lo + hi) >>> 1];
+            int i = lo;
+            int j = hi;
+            while (i <= j) {
+                while (v[i] < pivot) {
+                    i++;
+                }
+                while (v[j] > pivot) {
+                    j--;
+                }
+                if (i <= j) {
+                    double t = v[i];
+                    v[i] = v[j];
+                    v[j] = t;
+                    i++;
+                    j--;
+                }
+            }
+            if (k <= j) {
+                hi = j;
+            } else if (k >= i) {
+                lo = i;
+            } else {
+                return;
+            }
+        }
     }
 
     private int addRing(int n, int col, int row, int w) {

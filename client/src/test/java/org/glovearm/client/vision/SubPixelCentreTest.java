@@ -3,6 +3,8 @@ package org.glovearm.client.vision;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.util.Arrays;
+import java.util.Random;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.opencv.core.Mat;
@@ -83,6 +85,23 @@ class SubPixelCentreTest {
             assertTrue(s.xPx() >= 0 && s.xPx() < 2, "x " + s.xPx());
         } finally {
             gray.release();
+        }
+    }
+
+    @Test
+    void medianBySelectionEqualsTheMedianOfTheSortedValues() {
+        Random rnd = new Random(3);
+        for (int trial = 0; trial < 2000; trial++) {
+            int n = 1 + rnd.nextInt(90);
+            double[] v = new double[n + rnd.nextInt(5)]; // longer than n, as the reused buffers are
+            for (int i = 0; i < v.length; i++) {
+                // few distinct values half the time: ties are the hard case for a partition
+                v[i] = trial % 2 == 0 ? rnd.nextInt(4) : rnd.nextGaussian() * 10;
+            }
+            double[] sorted = Arrays.copyOf(v, n);
+            Arrays.sort(sorted);
+            double expected = n % 2 == 1 ? sorted[n / 2] : (sorted[n / 2 - 1] + sorted[n / 2]) / 2;
+            assertEquals(expected, SubPixelCentre.median(v, n), 0, "n = " + n);
         }
     }
 }
