@@ -30,7 +30,14 @@ public final class BlobSearch implements AutoCloseable {
      */
     static final double MAX_ASPECT_RATIO = 10.0;
 
+    /** Above this many pixels, bands of rows are counted before white pixels are listed. */
+    static final int BAND_MIN_PIXELS = 100_000;
+    /** Rows per counted band: about one LED's height at 1280x720. */
+    static final int BAND_ROWS = 16;
+
     private final Mat whitePoints = new Mat();
+    /** findNonZero's output for one run of bands, before it is shifted into {@link #xy}. */
+    private int[] readBuffer = new int[0];
     /** x, y of each white pixel, row by row (as findNonZero lists them). */
     private int[] xy = new int[0];
     /** Union-find parent of each white pixel. */
@@ -66,19 +73,66 @@ public final class BlobSearch implements AutoCloseable {
         return found;
     }
 
-    /** Lists the white pixels into {@link #xy}; returns how many. */
+    /**
+     * Lists the white pixels into {@link #xy}, row by row; returns how many. On a large image
+     * (a full frame) OpenCV's {@code findNonZero} is a scalar loop, 0.3 ns a pixel, while
+     * {@code countNonZero} is vectorised: bands of rows are counted first and only runs of bands
+     * that hold white are listed (about a fifth of a frame with a hand in it, none of a dark
+     * one). A region never spans two runs: the bands it touches all hold white.
+     */
     private int readWhitePixels(Mat binary) {
-        Core.findNonZero(binary, whitePoints);
-        int n = whitePoints.rows();
-        if (xy.length < 2 * n) {
-            xy = new int[2 * n];
-            parent = new int[n];
-            boxOfRoot = new int[n];
+        int rows = binary.rows();
+        if (binary.total() < BAND_MIN_PIXELS) {
+            return appendWhite(binary, 0, rows, 0);
         }
-        if (n > 0) {
-            whitePoints.get(0, 0, xy);
+        int n = 0;
+        int runStart = -1;
+        for (int y0 = 0; y0 < rows; y0 += BAND_ROWS) {
+            int y1 = Math.min(rows, y0 + BAND_ROWS);
+            Mat band = binary.rowRange(y0, y1);
+            boolean white = Core.countNonZero(band) > 0;
+            band.release();
+            if (white && runStart < 0) {
+                runStart = y0;
+            } else if (!white && runStart >= 0) {
+                n = appendWhite(binary, runStart, y0, n);
+                runStart = -1;
+            }
         }
-        return n;
+        return runStart >= 0 ? appendWhite(binary, runStart, rows, n) : n;
+    }
+
+    /** Appends the white pixels of rows [y0, y1) to {@link #xy} after the first n; returns the new count. */
+    private int appendWhite(Mat binary, int y0, int y1, int n) {
+        boolean all = y0 == 0 && y1 == binary.rows();
+        Mat rows = all ? binary : binary.rowRange(y0, y1);
+        try {
+            Core.findNonZero(rows, whitePoints);
+        } finally {
+            if (!all) {
+                rows.release();
+            }
+        }
+        int added = whitePoints.rows();
+        int total = n + added;
+        if (xy.length < 2 * total) {
+            xy = java.util.Arrays.copyOf(xy, 2 * total);
+            parent = new int[total];
+            boxOfRoot = new int[total];
+        }
+        if (added > 0 && n == 0 && y0 == 0) {
+            whitePoints.get(0, 0, xy); // already row by row, in frame rows
+        } else if (added > 0) {
+            if (readBuffer.length < 2 * added) {
+                readBuffer = new int[2 * added];
+            }
+            whitePoints.get(0, 0, readBuffer);
+            for (int i = 0; i < added; i++) {
+                xy[2 * (n + i)] = readBuffer[2 * i];
+                xy[2 * (n + i) + 1] = readBuffer[2 * i + 1] + y0;
+            }
+        }
+        return total;
     }
 
     /** Joins each white pixel with its white neighbours to the left and in the row above. */

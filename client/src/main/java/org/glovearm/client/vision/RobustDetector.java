@@ -11,7 +11,7 @@ import org.opencv.core.Scalar;
 /**
  * The default detector: the paper's stages in the paper's order, made accurate and robust.
  * <ol>
- *   <li>{@link RangeStretch}: the darkest and brightest pixel of the searched area;</li>
+ *   <li>{@link RangeStretch.Finder}: the darkest and brightest pixel of the searched area;</li>
  *   <li>{@link BrightPass}: the pixels that the stretch puts at or above {@link #LOW_DN}, computed
  *       on the raw frame in one sweep (the stretched image is never written);</li>
  *   <li>circle search by {@link BlobSearch} (outer contours of the white regions), each
@@ -41,8 +41,17 @@ public final class RobustDetector implements HandDetector {
     /** A window covering more than this part of the frame saves nothing: search it all. */
     private static final double MAX_WINDOW_FRACTION = 0.6;
 
-    private final Mat binary = new Mat();
+    /**
+     * The bright pass of a window and of the full frame, kept apart: one image for both would be
+     * reallocated (a frame's worth of fresh pages to fault in) on every frame that falls back from
+     * the window to a full search, the frames that already cost the most.
+     */
+    private final Mat windowBinary = new Mat();
+    private final Mat frameBinary = new Mat();
+    /** The one of the two that holds the last search. */
+    private Mat binary = windowBinary;
     private final Mat fullBinary = new Mat();
+    private final RangeStretch.Finder ranges = new RangeStretch.Finder();
     private final BlobSearch blobs = new BlobSearch();
     private final SubPixelCentre centres = new SubPixelCentre();
     private final HandChooser chooser = new HandChooser();
@@ -100,7 +109,8 @@ public final class RobustDetector implements HandDetector {
         lastSearch = area;
         Mat roi = gray.submat(area);
         try {
-            RangeStretch.Range range = RangeStretch.rangeOf(roi);
+            RangeStretch.Range range = ranges.of(roi);
+            binary = area.width == frameWidthPx && area.height == frameHeightPx ? frameBinary : windowBinary;
             BrightPass.applyRaw(roi, range, LOW_DN, binary);
             List<Blob> found = blobs.find(binary, area.x, area.y, MAX_CANDIDATES);
             List<LedSpot> spots = new ArrayList<>(found.size());
@@ -205,9 +215,11 @@ public final class RobustDetector implements HandDetector {
 
     @Override
     public void close() {
-        binary.release();
+        windowBinary.release();
+        frameBinary.release();
         fullBinary.release();
         blobs.close();
+        ranges.close();
     }
 
     private static int clamp(int v, int limit) {

@@ -101,8 +101,34 @@ class CircleAndBlobSearchTest {
     @Test
     void anEmptyImageHasNoBlobs() {
         Mat bin = new Mat(10, 10, CvType.CV_8UC1, new Scalar(0));
+        Mat frame = new Mat(720, 1280, CvType.CV_8UC1, new Scalar(0));
         try {
             assertTrue(blobs(bin, 0, 0, 9).isEmpty());
+            assertTrue(blobs(frame, 0, 0, 9).isEmpty(), "a dark full frame, searched in bands");
+        } finally {
+            bin.release();
+            frame.release();
+        }
+    }
+
+    /**
+     * A full frame is searched in bands of rows: a region across a band's edge, one across many
+     * bands, one in the last (short) band and one alone in its band are each one region, with
+     * their true box and area.
+     */
+    @Test
+    void regionsAcrossBandsOfAFullFrameAreWhole() {
+        Mat bin = new Mat(721, 1280, CvType.CV_8UC1, new Scalar(0));
+        int band = BlobSearch.BAND_ROWS;
+        try {
+            Imgproc.rectangle(bin, new Point(100, band - 2), new Point(104, band + 2), new Scalar(255), -1);
+            Imgproc.rectangle(bin, new Point(300, 2 * band + 3), new Point(306, 5 * band + 3), new Scalar(255), -1);
+            Imgproc.rectangle(bin, new Point(600, 718), new Point(603, 720), new Scalar(255), -1);
+            Imgproc.rectangle(bin, new Point(900, 8 * band + 5), new Point(901, 8 * band + 6), new Scalar(255), -1);
+            java.util.Set<Blob> expected = java.util.Set.of(new Blob(100, band - 2, 5, 5, 25),
+                    new Blob(300, 2 * band + 3, 7, 3 * band + 1, 7 * (3 * band + 1)), new Blob(600, 718, 4, 3, 12),
+                    new Blob(900, 8 * band + 5, 2, 2, 4));
+            assertEquals(expected, new java.util.HashSet<>(blobs(bin, 0, 0, 9)));
         } finally {
             bin.release();
         }
@@ -127,13 +153,15 @@ class CircleAndBlobSearchTest {
         SplittableRandom r = new SplittableRandom(11);
         int compared = 0;
         for (int scene = 0; scene < 40; scene++) {
-            int w = r.nextInt(20, 200);
-            int h = r.nextInt(20, 160);
+            // every fourth scene large enough to be searched in bands of rows (BlobSearch)
+            boolean large = scene % 4 == 3;
+            int w = large ? r.nextInt(320, 800) : r.nextInt(20, 200);
+            int h = large ? r.nextInt(BlobSearch.BAND_MIN_PIXELS / 320 + 1, 500) : r.nextInt(20, 160);
             Mat grey = new Mat(h, w, CvType.CV_8UC1, new Scalar(0));
             Mat bin = new Mat();
             Mat hierarchy = new Mat();
             try {
-                for (int k = 0; k < r.nextInt(1, 12); k++) {
+                for (int k = 0; k < r.nextInt(1, large ? 30 : 12); k++) {
                     Point c = new Point(r.nextInt(w), r.nextInt(h));
                     int value = r.nextInt(100, 256);
                     switch (r.nextInt(3)) {
@@ -148,7 +176,7 @@ class CircleAndBlobSearchTest {
                 byte[] px = new byte[w * h];
                 grey.get(0, 0, px);
                 for (int i = 0; i < px.length; i++) {
-                    if (r.nextInt(300) == 0) {
+                    if (r.nextInt(large ? 30_000 : 300) == 0) { // sparse on large scenes: bands without white
                         px[i] = (byte) 255; // speckle
                     }
                 }
@@ -167,12 +195,17 @@ class CircleAndBlobSearchTest {
                         expected.add(b);
                     }
                 }
-                java.util.Set<Blob> found = new java.util.HashSet<>(search.find(bin, 7, 3, 1000));
+                java.util.Set<Blob> found = new java.util.HashSet<>(search.find(bin, 7, 3, Integer.MAX_VALUE));
                 if (regionInAHole(bin, contours.size())) {
                     continue; // a region in another's hole: the two searches differ by design (see BlobSearch)
                 }
                 compared++;
-                assertEquals(expected, found, "scene " + scene + " (" + w + "x" + h + ", level " + level + ")");
+                java.util.Set<Blob> missing = new java.util.HashSet<>(expected);
+                missing.removeAll(found);
+                java.util.Set<Blob> extra = new java.util.HashSet<>(found);
+                extra.removeAll(expected);
+                assertEquals(java.util.Set.of(), missing, "missed, scene " + scene + " (" + w + "x" + h + ", level " + level + ")");
+                assertEquals(java.util.Set.of(), extra, "not regions, scene " + scene + " (" + w + "x" + h + ", level " + level + ")");
             } finally {
                 grey.release();
                 bin.release();

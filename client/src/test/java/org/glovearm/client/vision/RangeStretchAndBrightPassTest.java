@@ -110,4 +110,37 @@ class RangeStretchAndBrightPassTest {
             viaRaw.release();
         }
     }
+
+    /**
+     * The folding range finder against minMaxLoc: windows below its folding size and frames above
+     * it, odd and even row counts, submatrices (not continuous), the extremes anywhere (also in the
+     * middle row of an odd fold and in the last rows).
+     */
+    @Test
+    void foldedRangeIsTheRangeMinMaxLocFinds() {
+        SplittableRandom r = new SplittableRandom(7);
+        try (RangeStretch.Finder finder = new RangeStretch.Finder()) {
+            for (int trial = 0; trial < 60; trial++) {
+                int w = r.nextInt(1, 1300);
+                int h = trial % 3 == 0 ? r.nextInt(1, 40) : r.nextInt(RangeStretch.Finder.FOLD_MIN_PIXELS / w + 1, RangeStretch.Finder.FOLD_MIN_PIXELS / w + 800);
+                Mat frame = new Mat(h + 3, w + 5, CvType.CV_8UC1);
+                Core.randu(frame, 60, 200);
+                Mat area = frame.submat(1, 1 + h, 2, 2 + w);
+                try {
+                    area.put(r.nextInt(h), r.nextInt(w), new byte[] {(byte) r.nextInt(0, 60)});
+                    area.put(r.nextInt(h), r.nextInt(w), new byte[] {(byte) r.nextInt(200, 256)});
+                    if (trial % 4 == 1) {
+                        area.put(h / 2, r.nextInt(w), new byte[] {(byte) 255});
+                    }
+                    if (trial % 4 == 2) {
+                        area.put(h - 1, r.nextInt(w), new byte[] {0});
+                    }
+                    assertEquals(RangeStretch.rangeOf(area), finder.of(area), "trial " + trial + ": " + w + "x" + h);
+                } finally {
+                    area.release();
+                    frame.release();
+                }
+            }
+        }
+    }
 }
