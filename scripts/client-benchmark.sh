@@ -5,7 +5,7 @@
 # and its resident memory, sampled every second from /proc.
 # Needs `mvn -B -q -DskipTests package` first. Environment: FRAMES (default 1800 = 60 s),
 # JAVA_OPTS and REALTIME_PRIORITY (default: those of client/src/deb/glovearm-client.service),
-# RIG_NICE (default 10).
+# RIG_NICE (default 10), CLIENT_ARGS (more options for the client, e.g. --warmup-frames 0).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
@@ -42,10 +42,11 @@ token=$source_token
 # --realtime-priority, allowed there by LimitRTPRIO=; here root may set it).
 rt_priority=$(sed -n 's/^ExecStart=.*--realtime-priority[= ]\([0-9]*\).*/\1/p' "$unit")
 rt_priority=${REALTIME_PRIORITY:-${rt_priority:-0}}
-# shellcheck disable=SC2086 # JAVA_OPTS is a list of options
+# shellcheck disable=SC2086 # JAVA_OPTS and CLIENT_ARGS are lists of options
 java $java_opts -Djava.library.path=/usr/lib/jni -jar client/target/client-0.1.0-SNAPSHOT.jar \
   --video "$video" --serial "$run/client" --server "127.0.0.1:$port" --token "$token" \
-  --trace "$out/trace.csv" --realtime-priority "$rt_priority" --quiet >"$out/client.out" 2>"$out/client.err" &
+  --trace "$out/trace.csv" --realtime-priority "$rt_priority" ${CLIENT_ARGS:-} --quiet \
+  >"$out/client.out" 2>"$out/client.err" &
 client=$!
 pids+=($client)
 # Beside it, in the same minutes and at the same priority, the machine's own tail (NoiseFloor).
@@ -76,7 +77,7 @@ grep '^client: ' "$out/client.out"
 cat "$out/noise.out"
 n=${#samples[@]}
 echo "benchmark: JVM options: $java_opts; MALLOC_ARENA_MAX=${MALLOC_ARENA_MAX:-unset}; capture thread real-time priority $rt_priority (0: none), simulated arm and server at nice $rig_nice"
-grep '^client: capture thread' "$out/client.err" || true
+grep -E '^client: (capture thread|warmed up)' "$out/client.err" || true
 echo "benchmark: resident memory (VmRSS, sampled each second, $n samples): after 5 s $(( ${samples[4]:-0} / 1024 )) MB," \
   "at the end $(( ${samples[$((n - 1))]:-0} / 1024 )) MB, peak $(( peak_kb / 1024 )) MB"
 if [ "$n" -gt 6 ]; then

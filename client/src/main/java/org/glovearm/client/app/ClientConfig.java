@@ -50,6 +50,7 @@ public final class ClientConfig {
         d.put("server.token", "");
         d.put("trace", "");
         d.put("realtime.priority", "0");
+        d.put("warmup.frames", "300");
         d.put("preview", "false");
         d.put("preview.record", "");
         d.put("calibration.leds", "");

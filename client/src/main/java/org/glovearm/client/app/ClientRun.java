@@ -71,6 +71,7 @@ final class ClientRun {
         }, "client-shutdown");
         Runtime.getRuntime().addShutdownHook(stopper);
         try {
+            warmUpFrames(); // a bad count is refused before any link opens
             openLinks();
             return runAndReport();
         } finally {
@@ -85,9 +86,11 @@ final class ClientRun {
         FrameSourceFactory sources = video != null
                 ? VideoFileSource.factory(video, !config.flag("video.fast"), clock)
                 : WebcamSource.factory(config.camera(), clock);
-        double[] info = video != null ? videoInfo(video) : new double[] {config.camera().fps(), -1};
+        double[] info = video != null ? videoInfo(video)
+                : new double[] {config.camera().fps(), -1, config.camera().widthPx(), config.camera().heightPx()};
         double fps = info[0];
         long totalFrames = (long) info[1];
+        warmUp((int) info[2], (int) info[3]);
         RunSummary summary = new RunSummary();
         Path tracePath = config.path("trace");
         List<String> linkNames = new ArrayList<>(links.keySet());
@@ -176,10 +179,35 @@ final class ClientRun {
         }
     }
 
-    /** {fps, frames} of a recording. */
+    private int warmUpFrames() {
+        int frames = config.integer("warmup.frames");
+        if (frames < 0) {
+            throw new IllegalArgumentException("warmup.frames must be 0 or more, not " + frames);
+        }
+        return frames;
+    }
+
+    /** {fps, frames, width, height} of a recording. */
     private static double[] videoInfo(Path video) throws IOException {
         try (VideoFileSource s = new VideoFileSource(video)) {
-            return new double[] {s.fps(), s.frameCount()};
+            return new double[] {s.fps(), s.frameCount(), s.widthPx(), s.heightPx()};
+        }
+    }
+
+    /**
+     * Runs the configured number of synthetic frames through a detector and a controller of the
+     * configured kinds (then thrown away), so that the first real frames find the per-frame code
+     * compiled ({@link WarmUp}).
+     */
+    private void warmUp(int widthPx, int heightPx) throws IOException {
+        int frames = warmUpFrames();
+        if (frames == 0 || widthPx <= 0 || heightPx <= 0) {
+            return;
+        }
+        try (HandDetector detector = Detectors.create(config.string("vision.detector"))) {
+            WarmUp.Result r = WarmUp.run(detector, controller(), widthPx, heightPx, frames, clock);
+            err.printf("client: warmed up on %d synthetic %dx%d frames in %d ms (the glove found in %d)%n",
+                    r.frames(), widthPx, heightPx, r.elapsedNs() / 1_000_000, r.handFrames());
         }
     }
 

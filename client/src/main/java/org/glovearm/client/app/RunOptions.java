@@ -41,6 +41,9 @@ public final class RunOptions {
     @Option(names = "--realtime-priority", paramLabel = "N", description = "Run the capture thread under SCHED_RR at priority N (1..99; needs root or LimitRTPRIO); 0 keeps normal priority. [realtime.priority, default 0]")
     Integer realtimePriority;
 
+    @Option(names = "--warmup-frames", paramLabel = "N", description = "Synthetic frames run through a throwaway detector and controller before the first real one, so the first seconds are not run by the interpreter; 0 for none. [warmup.frames, default 300]")
+    Integer warmupFrames;
+
     @Option(names = "--quiet", description = "Do not print each command (a replay then shows a progress bar on stderr).")
     boolean quiet;
 
@@ -49,7 +52,7 @@ public final class RunOptions {
         c.override("serial.port", serialPath).override("serial.baud", baud).override("server.name", name)
                 .override("server.token", token).override("trace", trace).override("preview", preview)
                 .override("preview.record", recordPreview).override("control.rules", rules)
-                .override("realtime.priority", realtimePriority);
+                .override("realtime.priority", realtimePriority).override("warmup.frames", warmupFrames);
         if (server != null) {
             int colon = server.lastIndexOf(':');
             if (colon < 1 || colon == server.length() - 1) {

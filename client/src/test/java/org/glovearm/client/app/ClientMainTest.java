@@ -112,6 +112,20 @@ class ClientMainTest {
         assertTrue(o.err().contains("client: capture thread at normal priority: a replay as fast as possible"),
                 o.err());
         assertTrue(o.out().contains("client: frames 60 "), o.out());
+        assertTrue(o.err().matches("(?s).*client: warmed up on 300 synthetic 640x480 frames in [0-9]+ ms"
+                + " \\(the glove found in 288\\).*"), o.err());
+    }
+
+    @Test
+    void noWarmUpWhenAskedForNoneAndANegativeCountIsRefused() {
+        Outcome none = run("run", "--video", ROOT.resolve("test-videos/rest_640x480.avi").toString(), "--fast",
+                "--warmup-frames", "0", "--quiet");
+        assertEquals(0, none.status(), none.err());
+        assertTrue(!none.err().contains("warmed up"), none.err());
+        Outcome negative = run("run", "--video", ROOT.resolve("test-videos/rest_640x480.avi").toString(), "--fast",
+                "--warmup-frames", "-1", "--quiet");
+        assertEquals(2, negative.status(), negative.err());
+        assertTrue(negative.err().contains("warmup.frames must be 0 or more, not -1"), negative.err());
     }
 
     @Test
