@@ -38,6 +38,12 @@ public final class SoakMain {
                     detector.lastBinary();
                 }
                 if (k >= warmup && (k - warmup + 1) % sampleEvery == 0) {
+                    // A released Mat's native header (about 100 bytes) is freed by its finalizer,
+                    // that is after a garbage collection; the detector now allocates so little
+                    // that none runs in 16,000 frames, and the headers of its submatrices would
+                    // read as growth. Collecting first measures what the process keeps.
+                    System.gc();
+                    System.runFinalization();
                     System.out.println("rss " + (k + 1) + " " + residentKb());
                 }
             }

@@ -20,9 +20,11 @@ import org.junit.jupiter.api.Test;
  * No per-frame growth of native memory: {@link SoakMain} replays 6,000 frames through the default
  * detector (after a 10,000-frame warm-up that lets the JIT finish compiling; its Fig. 2 image
  * drawn every 100th frame) in a JVM of its own with a fixed, pre-touched 96 MB heap, reading
- * VmRSS every 500 frames. The resident set may grow by at most {@link #BOUND_KB} between the
- * first and the last reading: one leaked 640x480 Mat a frame would add 1.8 GB. Measured here:
- * within +-2 MB, flat by the end (a shorter warm-up shows the JIT still growing the code cache).
+ * VmRSS every 500 frames, each time after a garbage collection and finalization (OpenCV's Java
+ * bindings free a released Mat's native header only in its finalizer). The resident set may grow
+ * by at most {@link #BOUND_KB} between the first and the last reading: one leaked 640x480 Mat a
+ * frame would add 1.8 GB. Measured here: +0.3 MB (without the collection, +4.4 MB, all of it
+ * headers waiting for a collection that never came).
  */
 class NativeMemorySoakTest {
     static final long BOUND_KB = 4 * 1024;
