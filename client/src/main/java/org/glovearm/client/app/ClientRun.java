@@ -9,6 +9,7 @@ import java.util.List;
 import java.util.Map;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
+import org.glovearm.client.capture.CameraSettings;
 import org.glovearm.client.capture.Clock;
 import org.glovearm.client.capture.FrameSourceFactory;
 import org.glovearm.client.capture.VideoFileSource;
@@ -47,6 +48,7 @@ final class ClientRun {
     private final Clock clock = Clock.SYSTEM;
     private final Map<String, ArmLink> links = new LinkedHashMap<>();
     private final LatencyRecorder latency = new LatencyRecorder(clock);
+    private final int warmUpFrames;
     /** Set by the shutdown hook (SIGTERM): the machine is asked to stop as soon as it exists. */
     private volatile boolean stopping;
     private volatile ClientStateMachine running;
@@ -56,6 +58,11 @@ final class ClientRun {
         this.options = options;
         this.out = out;
         this.err = err;
+        // Read here, so that a bad count is refused before any link opens.
+        this.warmUpFrames = config.integer("warmup.frames");
+        if (warmUpFrames < 0) {
+            throw new IllegalArgumentException("warmup.frames must be 0 or more, not " + warmUpFrames);
+        }
     }
 
     int execute() throws IOException, InterruptedException {
@@ -71,7 +78,6 @@ final class ClientRun {
         }, "client-shutdown");
         Runtime.getRuntime().addShutdownHook(stopper);
         try {
-            warmUpFrames(); // a bad count is refused before any link opens
             openLinks();
             return runAndReport();
         } finally {
@@ -86,11 +92,10 @@ final class ClientRun {
         FrameSourceFactory sources = video != null
                 ? VideoFileSource.factory(video, !config.flag("video.fast"), clock)
                 : WebcamSource.factory(config.camera(), clock);
-        double[] info = video != null ? videoInfo(video)
-                : new double[] {config.camera().fps(), -1, config.camera().widthPx(), config.camera().heightPx()};
-        double fps = info[0];
-        long totalFrames = (long) info[1];
-        warmUp((int) info[2], (int) info[3]);
+        SourceInfo info = video != null ? SourceInfo.of(video) : SourceInfo.of(config.camera());
+        double fps = info.fps();
+        long totalFrames = info.frames();
+        warmUp(info.widthPx(), info.heightPx());
         RunSummary summary = new RunSummary();
         Path tracePath = config.path("trace");
         List<String> linkNames = new ArrayList<>(links.keySet());
@@ -179,18 +184,16 @@ final class ClientRun {
         }
     }
 
-    private int warmUpFrames() {
-        int frames = config.integer("warmup.frames");
-        if (frames < 0) {
-            throw new IllegalArgumentException("warmup.frames must be 0 or more, not " + frames);
+    /** A source's frame rate, frame count (-1 for a camera) and frame size, known before it runs. */
+    private record SourceInfo(double fps, long frames, int widthPx, int heightPx) {
+        static SourceInfo of(Path video) throws IOException {
+            try (VideoFileSource s = new VideoFileSource(video)) {
+                return new SourceInfo(s.fps(), s.frameCount(), s.widthPx(), s.heightPx());
+            }
         }
-        return frames;
-    }
 
-    /** {fps, frames, width, height} of a recording. */
-    private static double[] videoInfo(Path video) throws IOException {
-        try (VideoFileSource s = new VideoFileSource(video)) {
-            return new double[] {s.fps(), s.frameCount(), s.widthPx(), s.heightPx()};
+        static SourceInfo of(CameraSettings camera) {
+            return new SourceInfo(camera.fps(), -1, camera.widthPx(), camera.heightPx());
         }
     }
 
@@ -200,12 +203,11 @@ final class ClientRun {
      * compiled ({@link WarmUp}).
      */
     private void warmUp(int widthPx, int heightPx) throws IOException {
-        int frames = warmUpFrames();
-        if (frames == 0 || widthPx <= 0 || heightPx <= 0) {
+        if (warmUpFrames == 0 || widthPx <= 0 || heightPx <= 0) {
             return;
         }
         try (HandDetector detector = Detectors.create(config.string("vision.detector"))) {
-            WarmUp.Result r = WarmUp.run(detector, controller(), widthPx, heightPx, frames, clock);
+            WarmUp.Result r = WarmUp.run(detector, controller(), widthPx, heightPx, warmUpFrames, clock);
             err.printf("client: warmed up on %d synthetic %dx%d frames in %d ms (the glove found in %d)%n",
                     r.frames(), widthPx, heightPx, r.elapsedNs() / 1_000_000, r.handFrames());
         }

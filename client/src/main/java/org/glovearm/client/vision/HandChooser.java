@@ -244,7 +244,6 @@ public final class HandChooser {
         return RESIDUAL_BASE_PX + RESIDUAL_OF_EXTENT * extent;
     }
 
-
     private static boolean plausible(double scale, double angleRad) {
         return scale <= MAX_SCALE_CHANGE && scale >= 1 / MAX_SCALE_CHANGE && Math.abs(angleRad) <= MAX_ROLL_CHANGE_RAD;
     }

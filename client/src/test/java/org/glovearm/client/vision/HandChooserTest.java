@@ -249,7 +249,7 @@ class HandChooserTest {
                             && Math.abs(fit.transform().angleRad()) <= HandChooser.MAX_ROLL_CHANGE_RAD;
                     if (plausible && fit.rmsPx() < bestRms) {
                         bestRms = fit.rmsPx();
-                        best = new int[m == 5 ? 5 : 5];
+                        best = new int[5];
                         if (m == 5) {
                             System.arraycopy(q, 0, best, 0, 5);
                         } else {
