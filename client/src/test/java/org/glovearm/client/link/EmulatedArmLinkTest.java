@@ -239,13 +239,11 @@ class EmulatedArmLinkTest {
             }
             await("the glove published through the stop", () -> glove.isIdle() && glove.stats().sent() > publishedBefore + 5);
             Thread.sleep(300); // emulated 3 s at speed 10: any routed pose would have moved a servo by now
-            List<EmulatedBoard.Pulse> moved = board.pulsesSince(mark).stream()
-                    .filter(p -> p.channel() < 3)
-                    .filter(p -> Math.abs(p.widthUs() - expectedUs(new int[] {40, 80, 120}[p.channel()])) > TOLERANCE_US)
-                    .toList();
+            double[] heldUs = {expectedUs(40), expectedUs(80), expectedUs(120)};
+            List<EmulatedBoard.Pulse> moved = board.pulsesAwayFrom(mark, heldUs, TOLERANCE_US);
             assertTrue(moved.isEmpty(), "the pulses held at the stopped pose: " + moved);
             for (int ch = 0; ch < 3; ch++) {
-                assertEquals(expectedUs(new int[] {40, 80, 120}[ch]), board.widthUs(ch), TOLERANCE_US, "channel " + ch);
+                assertEquals(heldUs[ch], board.widthUs(ch), TOLERANCE_US, "channel " + ch);
             }
 
             assertEquals("ok resume arm-1", control(in, out, "resume arm-1"));

@@ -131,6 +131,19 @@ public final class EmulatedBoard implements AutoCloseable {
         return pulses.stream().filter(p -> p.seq() >= mark).toList();
     }
 
+    /**
+     * The reports since {@code mark} of channels {@code 0..expectedUs.length-1} whose width is more
+     * than {@code toleranceUs} from {@code expectedUs[channel]}: empty when those channels held
+     * their pose. A tolerance rather than "no report" because a ramp's last step may land after a
+     * wait within tolerance returned, and a width wobbles by a tick with its neighbour's edge.
+     */
+    synchronized List<Pulse> pulsesAwayFrom(long mark, double[] expectedUs, double toleranceUs) {
+        return pulsesSince(mark).stream()
+                .filter(p -> p.channel() < expectedUs.length)
+                .filter(p -> Math.abs(p.widthUs() - expectedUs[p.channel()]) > toleranceUs)
+                .toList();
+    }
+
     /** Waits until {@code channel}'s width is within {@code toleranceUs} of {@code expectedUs}. */
     void awaitWidth(int channel, double expectedUs, double toleranceUs, Duration timeout)
             throws InterruptedException {

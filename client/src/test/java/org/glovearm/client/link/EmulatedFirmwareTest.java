@@ -102,7 +102,10 @@ class EmulatedFirmwareTest {
         assertEquals("<run|A:10,20,30,90,90|C:1>", console.awaitLineStartingWith("<", 2_000));
         assertEquals("ok", console.command("$C"));
         Thread.sleep(100); // 1 s of board time: any change would have been measured
-        assertEquals(List.of(), board.pulsesSince(mark), "pulses changed after rejected or checked lines");
+        // Any rejected or checked line applied would move a channel by 9 degrees (93 us) or more.
+        double[] poseUs = {expectedUs(10), expectedUs(20), expectedUs(30), expectedUs(90), expectedUs(90)};
+        List<EmulatedBoard.Pulse> moved = board.pulsesAwayFrom(mark, poseUs, TOLERANCE_US);
+        assertEquals(List.of(), moved, "pulses moved after rejected or checked lines");
         awaitPose(10, 20, 30);
     }
 
