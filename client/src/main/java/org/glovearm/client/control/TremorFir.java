@@ -8,8 +8,11 @@ package org.glovearm.client.control;
  * squares, solved once at construction). A moving average of the same length delays by
  * (taps-1)/2 frames; asking for less trades some noise for lag, which is the point.
  *
- * <p>It counts samples, not milliseconds, so the caller resets it when frames were missed
- * (see {@link FuzzyArmController}).
+ * <p>It counts samples, not milliseconds: across a few dropped frames the hand's motion arrives
+ * as a one-sample step, and the filter's step response overshoots (by 18% with the default
+ * tuning's taps). The caller resets it only after a gap longer than {@code gapResetMs} (see
+ * {@link FuzzyArmController}); shorter drops are left to the stages after it, the One Euro filter
+ * and the rate limiter.
  */
 public final class TremorFir {
     private final double[] taps;

@@ -46,7 +46,8 @@ public final class BlobSearch implements AutoCloseable {
     private int[] boxOfRoot = new int[0];
 
     /**
-     * Finds the round regions of {@code binary}, a window of the frame whose top-left pixel is
+     * Finds the connected white regions of {@code binary} whose box is not a streak or a line
+     * (aspect ratio at most {@link #MAX_ASPECT_RATIO}; roundness proper is judged later), a window of the frame whose top-left pixel is
      * {@code (offsetXPx, offsetYPx)}; boxes are returned in frame pixels. A region's area is the
      * white pixels in its box (a neighbour reaching into the box counts too: the area only
      * compares sizes).

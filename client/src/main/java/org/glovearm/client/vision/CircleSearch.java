@@ -23,13 +23,18 @@ public final class CircleSearch implements AutoCloseable {
      */
     public List<LedSpot> find(Mat binary, int minRadiusPx, int maxRadiusPx, double minDistancePx) {
         Imgproc.GaussianBlur(binary, blurred, new Size(5, 5), 1.5);
+        // HoughCircles writes its output only when it found a circle: emptied first, a frame with
+        // none would otherwise return the previous frame's circles.
+        circles.release();
         Imgproc.HoughCircles(blurred, circles, Imgproc.HOUGH_GRADIENT, 1, minDistancePx,
                 100, 8, minRadiusPx, maxRadiusPx);
         List<LedSpot> found = new ArrayList<>();
         float[] c = new float[3];
         for (int i = 0; i < circles.cols(); i++) {
             circles.get(0, i, c);
-            found.add(new LedSpot(c[0], c[1], c[2]));
+            // OpenCV reports an accumulator cell's centre as (cell + 0.5) * dp; here a pixel's centre
+            // is at its index (LedSpot), so with dp = 1 the centre is half a pixel lower.
+            found.add(new LedSpot(c[0] - 0.5, c[1] - 0.5, c[2]));
         }
         return found;
     }

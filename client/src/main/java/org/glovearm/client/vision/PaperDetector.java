@@ -25,11 +25,12 @@ public final class PaperDetector implements HandDetector {
         // duplicate circles Hough reports on one LED without merging two LEDs.
         List<LedSpot> found = circles.find(binary, 1, maxRadius, Math.max(4, gray.rows() / 40.0));
         List<LedSpot> five = FiveCircleChooser.choose(found);
-        if (five.isEmpty()) {
-            return HandDetection.lost();
+        // Fig. 4's centre needs all five fingertips: from fewer it would jump with every LED
+        // hidden, and one stray light would make a hand. The paper has no estimate of a hidden one.
+        if (five.size() < FiveCircleChooser.LEDS) {
+            return new HandDetection(TrackingStatus.LOST, List.copyOf(five), Double.NaN, Double.NaN, Double.NaN);
         }
-        TrackingStatus status = five.size() == FiveCircleChooser.LEDS ? TrackingStatus.OK : TrackingStatus.PARTIAL;
-        return HandDetection.of(status, five);
+        return HandDetection.of(TrackingStatus.OK, five);
     }
 
     @Override

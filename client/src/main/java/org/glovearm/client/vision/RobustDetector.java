@@ -14,7 +14,7 @@ import org.opencv.core.Scalar;
  *   <li>{@link RangeStretch.Finder}: the darkest and brightest pixel of the searched area;</li>
  *   <li>{@link BrightPass}: the pixels that the stretch puts at or above {@link #LOW_DN}, computed
  *       on the raw frame in one sweep (the stretched image is never written);</li>
- *   <li>circle search by {@link BlobSearch} (outer contours of the white regions), each
+ *   <li>circle search by {@link BlobSearch} (the connected white regions, 8-connected), each
  *       centre refined to sub-pixel by {@link SubPixelCentre}, which also drops spots that do
  *       not stand out of their surroundings as a light source does;</li>
  *   <li>the five LEDs by {@link HandChooser} (size, compactness, consistency with the last pose,

@@ -39,11 +39,30 @@ class CircleAndBlobSearchTest {
             List<LedSpot> found = search.find(bin, 2, 12, 8);
             assertEquals(5, found.size(), found.toString());
             for (double[] c : CENTRES) {
-                assertTrue(found.stream().anyMatch(s -> Math.hypot(s.xPx() - c[0], s.yPx() - c[1]) < 1.0),
-                        "no circle near " + c[0] + "," + c[1] + " in " + found);
+                // Discs drawn at whole pixels are symmetric about that pixel's centre: found there.
+                assertTrue(found.stream().anyMatch(s -> Math.hypot(s.xPx() - c[0], s.yPx() - c[1]) < 0.25),
+                        "no circle within 0.25 px of " + c[0] + "," + c[1] + " in " + found);
             }
         } finally {
             bin.release();
+        }
+    }
+
+    @Test
+    void aFrameWithoutCirclesFindsNoneAfterOneWithFive() {
+        Mat discs = fiveDiscs(6);
+        Mat dark = new Mat(120, 240, CvType.CV_8UC1, new Scalar(0));
+        Mat line = dark.clone();
+        Imgproc.line(line, new Point(10, 10), new Point(200, 100), new Scalar(255), 2);
+        try (CircleSearch search = new CircleSearch()) {
+            assertEquals(5, search.find(discs, 2, 12, 8).size());
+            assertEquals(List.of(), search.find(dark, 2, 12, 8), "a dark frame");
+            assertEquals(5, search.find(discs, 2, 12, 8).size());
+            assertEquals(List.of(), search.find(line, 2, 12, 8), "a frame with a line only");
+        } finally {
+            discs.release();
+            dark.release();
+            line.release();
         }
     }
 

@@ -11,6 +11,7 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.Collections;
 import java.util.List;
 import java.util.concurrent.TimeUnit;
 import org.glovearm.client.bench.SoakMain;
@@ -40,21 +41,28 @@ class NativeMemorySoakTest {
                 "500");
         pb.redirectErrorStream(true);
         Process p = pb.start();
-        List<Long> samplesKb = new ArrayList<>();
-        List<String> output = new ArrayList<>();
-        try (BufferedReader r = new BufferedReader(new InputStreamReader(p.getInputStream(), StandardCharsets.UTF_8))) {
-            for (String line; (line = r.readLine()) != null; ) {
-                output.add(line);
-                if (line.startsWith("rss ")) {
-                    samplesKb.add(Long.parseLong(line.split(" ")[2]));
+        List<String> output = Collections.synchronizedList(new ArrayList<>());
+        // Read on a thread of its own so that a hung child is killed at the timeout rather than
+        // holding the build on a read that never ends.
+        Thread reader = new Thread(() -> {
+            try (BufferedReader r = new BufferedReader(new InputStreamReader(p.getInputStream(), StandardCharsets.UTF_8))) {
+                for (String line; (line = r.readLine()) != null; ) {
+                    output.add(line);
                 }
+            } catch (IOException ended) {
+                // the child was killed; its output so far is reported below
             }
-        } finally {
-            if (!p.waitFor(TIMEOUT_S, TimeUnit.SECONDS)) {
-                p.destroyForcibly();
-            }
+        }, "soak-output");
+        reader.start();
+        boolean finished = p.waitFor(TIMEOUT_S, TimeUnit.SECONDS);
+        if (!finished) {
+            p.destroyForcibly().waitFor();
         }
+        reader.join();
+        assertTrue(finished, "the soak did not end within " + TIMEOUT_S + " s: " + output);
         assertEquals(0, p.exitValue(), String.join("\n", output));
+        List<Long> samplesKb = output.stream().filter(line -> line.startsWith("rss "))
+                .map(line -> Long.parseLong(line.split(" ")[2])).toList();
         assertTrue(output.contains("ok 16000 of 16000"), "every frame shows the whole hand: " + output);
         assertEquals(12, samplesKb.size(), String.join("\n", output));
         long growthKb = samplesKb.get(samplesKb.size() - 1) - samplesKb.get(0);

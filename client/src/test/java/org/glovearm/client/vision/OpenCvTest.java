@@ -10,7 +10,7 @@ import org.opencv.core.Mat;
 
 class OpenCvTest {
     @Test
-    void loadsOnceAndOpenCvWorks() {
+    void loadingAgainIsHarmlessAndOpenCvWorks() {
         OpenCv.load();
         OpenCv.load();
         Mat m = Mat.zeros(3, 4, CvType.CV_8U);

@@ -32,8 +32,13 @@ class PaperStagesLogicTest {
         double meanX = (100 + 140 + 170 + 200 + 220) / 5.0;
         double meanY = (200 + 150 + 140 + 150 + 170) / 5.0;
         assertEquals((meanX - 160) - (meanY - 170), c.z(), 1e-12);
-        // The literal formula, sqrt((max - min)^2) / 2, is a half-width (60), not a position.
-        assertFalse(Math.abs(Math.sqrt(Math.pow(220 - 100, 2)) / 2 - c.cxPx()) < 1);
+        // A position, unlike the literal formula sqrt((max - min)^2) / 2 (a half-width, the same
+        // wherever the hand is): moving every LED by (d, e) moves the centre by (d, e) and keeps z.
+        HandGeometry.HandCentre moved = HandGeometry.centreOf(leds.stream()
+                .map(s -> new LedSpot(s.xPx() + 37.5, s.yPx() - 12.25, s.radiusPx())).toList());
+        assertEquals(c.cxPx() + 37.5, moved.cxPx(), 1e-12);
+        assertEquals(c.cyPx() - 12.25, moved.cyPx(), 1e-12);
+        assertEquals(c.z(), moved.z(), 1e-12);
         assertThrows(IllegalArgumentException.class, () -> HandGeometry.centreOf(List.of()));
     }
 
