@@ -9,6 +9,7 @@ import java.util.List;
 import java.util.Map;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
+import org.glovearm.client.link.Backoff;
 import org.glovearm.client.capture.CameraSettings;
 import org.glovearm.client.capture.Clock;
 import org.glovearm.client.capture.FrameSourceFactory;
@@ -40,6 +41,11 @@ final class ClientRun {
     /** Frames a trace row waits for its links to write (a link writes on its own thread). */
     private static final int LATENCY_LAG_FRAMES = 3;
     private static final long DRAIN_MS = 2_000;
+    /**
+     * How long the shutdown hook lets a stop take: one hold step of the state machine, the drain
+     * and each link's close (a join of 2 s at worst) fit, inside the unit's TimeoutStopSec=10.
+     */
+    private static final long SHUTDOWN_WAIT_MS = 8_000;
 
     private final ClientConfig config;
     private final RunOptions options;
@@ -58,15 +64,34 @@ final class ClientRun {
         this.options = options;
         this.out = out;
         this.err = err;
-        // Read here, so that a bad count is refused before any link opens.
         this.warmUpFrames = config.integer("warmup.frames");
         if (warmUpFrames < 0) {
             throw new IllegalArgumentException("warmup.frames must be 0 or more, not " + warmUpFrames);
         }
     }
 
+    /**
+     * Everything the config can get wrong (the source, the rule file, the detector's name, the
+     * links' settings) is read and refused before the first link opens: opening a serial port
+     * resets an Arduino-class board.
+     */
     int execute() throws IOException, InterruptedException {
         OpenCv.load();
+        Path video = config.path("video");
+        FrameSourceFactory sources = video != null
+                ? VideoFileSource.factory(video, !config.flag("video.fast"), clock)
+                : WebcamSource.factory(config.camera(), clock);
+        SourceInfo info = video != null ? SourceInfo.of(video) : SourceInfo.of(config.camera());
+        ArmController controller = controller();
+        ServerEndpoint endpoint = serverEndpoint();
+        int priority = realtimePriority();
+        try (HandDetector detector = Detectors.create(config.string("vision.detector"))) {
+            return execute(sources, info, controller, detector, endpoint, priority);
+        }
+    }
+
+    private int execute(FrameSourceFactory sources, SourceInfo info, ArmController controller, HandDetector detector,
+            ServerEndpoint endpoint, int priority) throws IOException, InterruptedException {
         CountDownLatch finished = new CountDownLatch(1);
         Thread stopper = new Thread(() -> {
             stopping = true;
@@ -78,21 +103,19 @@ final class ClientRun {
         }, "client-shutdown");
         Runtime.getRuntime().addShutdownHook(stopper);
         try {
-            openLinks();
-            return runAndReport();
+            openLinks(endpoint, priority);
+            return runAndReport(sources, info, controller, detector, priority);
         } finally {
+            closeLinks(); // those a failed run left open; a finished run has closed them
             // Only now may a stopping JVM halt: the hook waits for this, so the trace is complete.
             finished.countDown();
             removeHook(stopper);
         }
     }
 
-    private int runAndReport() throws IOException, InterruptedException {
-        Path video = config.path("video");
-        FrameSourceFactory sources = video != null
-                ? VideoFileSource.factory(video, !config.flag("video.fast"), clock)
-                : WebcamSource.factory(config.camera(), clock);
-        SourceInfo info = video != null ? SourceInfo.of(video) : SourceInfo.of(config.camera());
+    private int runAndReport(FrameSourceFactory sources, SourceInfo info, ArmController controller,
+            HandDetector detector, int priority) throws IOException, InterruptedException {
+        boolean video = config.path("video") != null;
         double fps = info.fps();
         long totalFrames = info.frames();
         warmUp(info.widthPx(), info.heightPx());
@@ -100,13 +123,12 @@ final class ClientRun {
         Path tracePath = config.path("trace");
         List<String> linkNames = new ArrayList<>(links.keySet());
         boolean ok;
-        try (HandDetector detector = Detectors.create(config.string("vision.detector"));
-             FigureWriter figureWriter = new FigureWriter();
+        try (FigureWriter figureWriter = new FigureWriter();
              TraceWriter trace = tracePath == null ? null : new TraceWriter(tracePath, LatencyLog.columns(linkNames));
              Preview preview = new Preview(config.flag("preview"), config.path("preview.record"), fps, figureWriter)) {
-            ClientPipeline pipeline = new ClientPipeline(detector, controller(), new ArrayList<>(links.values()));
+            ClientPipeline pipeline = new ClientPipeline(detector, controller, new ArrayList<>(links.values()));
             LatencyLog latencyLog = new LatencyLog(latency, linkNames, trace, LATENCY_LAG_FRAMES);
-            ProgressBar progress = video != null && options.quiet ? new ProgressBar(err, totalFrames, 200) : null;
+            ProgressBar progress = video && options.quiet ? new ProgressBar(err, totalFrames, 200) : null;
             ClientStateMachine machine = new ClientStateMachine(sources, pipeline, clock, new Backoff(200, 5_000),
                     (from, to, why) -> { }, (gray, r, t) -> {
                         summary.add(r);
@@ -132,7 +154,7 @@ final class ClientRun {
             if (stopping) {
                 machine.requestStop();
             }
-            raiseCapturePriority();
+            raiseCapturePriority(priority);
             try {
                 ok = machine.run();
                 if (progress != null) {
@@ -168,8 +190,7 @@ final class ClientRun {
      * The state machine runs on this thread: it gets the configured real-time priority, as do the
      * serial link's threads (see {@link #openLinks}); other threads keep normal priority.
      */
-    private void raiseCapturePriority() {
-        int priority = realtimePriority();
+    private void raiseCapturePriority(int priority) {
         if (priority == 0) {
             if (config.integer("realtime.priority") != 0) {
                 err.println("client: capture thread at normal priority: a replay as fast as possible is no real-time job");
@@ -213,10 +234,19 @@ final class ClientRun {
         }
     }
 
-    private void openLinks() {
+    /** The server link's endpoint as configured, null for none; checked before any link opens. */
+    private ServerEndpoint serverEndpoint() {
+        if (!config.isSet("server.host")) {
+            return null;
+        }
+        String token = config.isSet("server.token") ? config.string("server.token") : null;
+        return ServerEndpoint.plain(config.string("server.host"), config.integer("server.port"),
+                config.string("server.name"), token).withWrites(latency.serverWrites("server"));
+    }
+
+    private void openLinks(ServerEndpoint endpoint, int priority) {
         if (config.isSet("serial.port")) {
             String port = config.string("serial.port");
-            int priority = realtimePriority();
             // The link's threads share the capture thread's priority; the capture thread reports
             // whether the kernel granted it, so a refusal here is not repeated.
             Runnable threadSetup = priority == 0 ? () -> { } : () -> RealtimePriority.applyToCurrentThread(priority);
@@ -224,12 +254,14 @@ final class ClientRun {
                     new SerialPortOpener(port, config.integer("serial.baud"))), SerialArmLink.Timing.DEFAULT,
                     threadSetup));
         }
-        if (config.isSet("server.host")) {
-            String token = config.isSet("server.token") ? config.string("server.token") : null;
-            ServerEndpoint endpoint = ServerEndpoint.plain(config.string("server.host"), config.integer("server.port"),
-                    config.string("server.name"), token).withWrites(latency.serverWrites("server"));
+        if (endpoint != null) {
             links.put("server", new ServerLink(endpoint, ClientTiming.DEFAULT));
         }
+    }
+
+    private void closeLinks() {
+        links.values().forEach(ArmLink::close);
+        links.clear();
     }
 
     /** Gives each link a moment to deliver its last command, then prints its counters. */
@@ -246,11 +278,12 @@ final class ClientRun {
                     + " timeouts %d, reconnects %d%n", e.getKey(), s.submitted(), s.sent(), s.acknowledged(),
                     s.rejected(), s.superseded(), s.timeouts(), s.reconnects());
         }
+        links.clear();
     }
 
     private static void awaitQuietly(CountDownLatch finished) {
         try {
-            finished.await(DRAIN_MS + 1_000, TimeUnit.MILLISECONDS);
+            finished.await(SHUTDOWN_WAIT_MS, TimeUnit.MILLISECONDS);
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
         }

@@ -2,6 +2,7 @@ package org.glovearm.client.app;
 
 import java.io.IOException;
 import java.util.Optional;
+import org.glovearm.client.link.Backoff;
 import org.glovearm.client.capture.Clock;
 import org.glovearm.client.capture.FrameSource;
 import org.glovearm.client.capture.FrameSourceFactory;
@@ -225,9 +226,13 @@ public final class ClientStateMachine {
         }
     }
 
-    /** Waits {@code delayMs}, re-sending the last command every {@link #HOLD_PERIOD_MS} meanwhile. */
+    /**
+     * Waits {@code delayMs}, re-sending the last command every {@link #HOLD_PERIOD_MS} meanwhile;
+     * a stop request ends the wait at the next step, so a stop during a camera outage is not kept
+     * waiting for the back-off (up to 5 s) and fits in the shutdown hook's time.
+     */
     private void holdFor(long delayMs) throws InterruptedException {
-        for (long leftMs = delayMs; leftMs > 0; leftMs -= HOLD_PERIOD_MS) {
+        for (long leftMs = delayMs; leftMs > 0 && !stopRequested; leftMs -= HOLD_PERIOD_MS) {
             if (lastSent != null) {
                 pipeline.send(lastSent);
                 lastSentNs = clock.nowNs();

@@ -351,27 +351,39 @@ public final class SerialArmLink implements ArmLink {
 
     private void runIo() {
         threadSetup.run();
-        long backoffMs = timing.minBackoffMs();
+        Backoff backoff = new Backoff(timing.minBackoffMs(), timing.maxBackoffMs());
         boolean everConnected = false;
         while (!closed) {
+            long servedFromNs = 0;
+            String failure = null;
             try {
                 Session s = connect();
                 if (everConnected) {
                     reconnects.incrementAndGet();
                 }
                 everConnected = true;
-                backoffMs = timing.minBackoffMs();
+                servedFromNs = System.nanoTime();
                 serve(s);
             } catch (IOException e) {
-                log.warn("arm link {}: {}; retrying in {} ms", opener.describe(), e.getMessage(), backoffMs);
+                failure = e.getMessage();
             } catch (InterruptedException e) {
                 break;
+            } catch (RuntimeException e) {
+                // A bug here must not end the link for good: the arm would hold until a restart.
+                log.error("arm link {}: the session failed", opener.describe(), e);
+                failure = e.toString();
             }
             closeSession();
-            if (!sleepQuietly(backoffMs)) {
+            if (servedFromNs != 0) {
+                backoff.sessionEnded(TimeUnit.NANOSECONDS.toMillis(System.nanoTime() - servedFromNs));
+            }
+            long delayMs = backoff.nextDelayMs();
+            if (failure != null && !closed) {
+                log.warn("arm link {}: {}; retrying in {} ms", opener.describe(), failure, delayMs);
+            }
+            if (!sleepQuietly(delayMs)) {
                 break;
             }
-            backoffMs = Math.min(timing.maxBackoffMs(), backoffMs * 2);
         }
         closeSession();
     }

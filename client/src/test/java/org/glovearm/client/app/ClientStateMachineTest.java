@@ -16,6 +16,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.ArrayList;
 import java.util.List;
+import org.glovearm.client.link.Backoff;
 import org.glovearm.client.testing.LinearArmController;
 import org.glovearm.client.testing.FakeClock;
 import org.glovearm.client.testing.RecordingLink;
@@ -44,8 +45,12 @@ class ClientStateMachineTest {
     }
 
     private ClientStateMachine machine(ScriptedSources sources) {
+        return machine(sources, new Backoff(100, 400));
+    }
+
+    private ClientStateMachine machine(ScriptedSources sources, Backoff backoff) {
         ClientPipeline pipeline = new ClientPipeline(detector, new LinearArmController(180), List.of(link));
-        return new ClientStateMachine(sources, pipeline, clock, new Backoff(100, 400),
+        return new ClientStateMachine(sources, pipeline, clock, backoff,
                 (from, to, why) -> transitions.add(from + ">" + to),
                 (gray, r, t) -> {
                     frames.add(r);
@@ -224,5 +229,16 @@ class ClientStateMachineTest {
 
         assertEquals(CAPTURE + ">" + STOPPED, transitions.get(transitions.size() - 1));
         assertTrue(camera.closed());
+    }
+
+    @Test
+    void aStopDuringTheCameraBackoffEndsTheWaitAtTheNextHoldStep() throws Exception {
+        ClientStateMachine m = machine(new ScriptedSources(true).thenMissing(), new Backoff(5_000, 5_000));
+        clock.afterEachSleep(m::requestStop); // SIGTERM arrives during the first hold step
+
+        assertTrue(m.run(), "a stop request is not a failure");
+
+        assertEquals(List.of(250L), clock.sleepsMs(), "one hold step of the 5 s back-off, not all of it");
+        assertEquals(STOPPED, m.state());
     }
 }

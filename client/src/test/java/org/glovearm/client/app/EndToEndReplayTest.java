@@ -9,6 +9,7 @@ import java.nio.file.Path;
 import java.security.SecureRandom;
 import java.util.ArrayList;
 import java.util.List;
+import org.glovearm.client.link.Backoff;
 import org.glovearm.client.TestVideos;
 import org.glovearm.client.capture.Clock;
 import org.glovearm.client.capture.VideoFileSource;

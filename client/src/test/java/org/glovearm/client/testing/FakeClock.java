@@ -12,6 +12,7 @@ public final class FakeClock implements Clock {
     private long nowNs;
     private long sleptNs;
     private final List<Long> sleepsMs = new ArrayList<>();
+    private Runnable afterSleep = () -> { };
 
     @Override
     public synchronized long nowNs() {
@@ -24,7 +25,13 @@ public final class FakeClock implements Clock {
             sleepsMs.add(ns / 1_000_000);
             nowNs += ns;
             sleptNs += ns;
+            afterSleep.run();
         }
+    }
+
+    /** Runs {@code action} after every sleep, as another thread acting while this one sleeps. */
+    public synchronized void afterEachSleep(Runnable action) {
+        afterSleep = action;
     }
 
     @Override

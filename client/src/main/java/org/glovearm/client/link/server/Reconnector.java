@@ -2,7 +2,9 @@ package org.glovearm.client.link.server;
 
 import java.io.IOException;
 import java.net.SocketTimeoutException;
+import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicLong;
+import org.glovearm.client.link.Backoff;
 import org.glovearm.protocol.net.NetProtocolException;
 import org.glovearm.protocol.net.Role;
 import org.slf4j.Logger;
@@ -11,7 +13,8 @@ import org.slf4j.LoggerFactory;
 /**
  * The connect-serve-back-off loop shared by {@link ServerLink} and {@link ServerFeed}: opens a
  * greeted connection, hands it to the session body until it ends, then waits a back-off that
- * doubles from {@code minBackoffMs} to {@code maxBackoffMs} and resets after a good session.
+ * doubles from {@code minBackoffMs} to {@code maxBackoffMs} and resets after a good session, one
+ * that lasted {@code maxBackoffMs} ({@link Backoff}).
  */
 final class Reconnector {
     /** Serves one greeted connection until it ends; returns normally or by an I/O error. */
@@ -51,12 +54,13 @@ final class Reconnector {
     }
 
     private void run(Body body) {
-        long backoffMs = timing.minBackoffMs();
+        Backoff backoff = new Backoff(timing.minBackoffMs(), timing.maxBackoffMs());
         while (!closed) {
+            long servedFromNs = 0;
             try (ServerConnection c = ServerConnection.open(endpoint, role, follow, timing.connectTimeoutMs())) {
                 current = c;
                 sessions.incrementAndGet();
-                backoffMs = timing.minBackoffMs();
+                servedFromNs = System.nanoTime();
                 body.serve(c);
             } catch (SocketTimeoutException e) {
                 timeouts.incrementAndGet();
@@ -65,13 +69,18 @@ final class Reconnector {
                 LOG.debug("{}: {}", endpoint, e.toString());
             } catch (NetProtocolException e) {
                 LOG.warn("{}: {}", endpoint, e.getMessage());
+            } catch (RuntimeException e) {
+                // A bug in the session body (or a listener it calls) must not end the link for good.
+                LOG.error("{}: the session failed; reconnecting", endpoint, e);
             } finally {
                 current = null;
             }
-            if (closed || !sleep(backoffMs)) {
+            if (servedFromNs != 0) {
+                backoff.sessionEnded(TimeUnit.NANOSECONDS.toMillis(System.nanoTime() - servedFromNs));
+            }
+            if (closed || !sleep(backoff.nextDelayMs())) {
                 return;
             }
-            backoffMs = Math.min(timing.maxBackoffMs(), backoffMs * 2);
         }
     }
 

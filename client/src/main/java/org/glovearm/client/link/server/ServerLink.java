@@ -114,11 +114,21 @@ public final class ServerLink implements ArmLink {
         sent.incrementAndGet();
     }
 
-    /** Idle once the newest command has been handed to the kernel whole (the server sends no replies to them). */
+    /**
+     * Idle once the newest command has been handed to the kernel whole (the server sends no
+     * replies to them). Judged by sequence numbers, not by the mailbox being empty: the link's
+     * thread holds a command it took from the mailbox until it is written, over TLS for a whole
+     * blocking write, and the mailbox is empty meanwhile.
+     */
     @Override
     public boolean isIdle() {
+        synchronized (sendLock) {
+            if (writtenSeq != lastSeq) {
+                return false;
+            }
+        }
         ServerConnection c = ready;
-        return pending.isEmpty() && (c == null || c.backlogBytes() == 0);
+        return c == null || c.backlogBytes() == 0;
     }
 
     @Override

@@ -5,6 +5,8 @@ import java.io.InputStream;
 import java.io.OutputStream;
 import java.net.InetSocketAddress;
 import java.net.Socket;
+import javax.net.ssl.SSLParameters;
+import javax.net.ssl.SSLSocket;
 
 /**
  * A server connection on a blocking socket from the endpoint's factory, for TLS: the TLS engine
@@ -27,6 +29,13 @@ final class SocketConnection extends ServerConnection {
     static SocketConnection connect(ServerEndpoint endpoint, int timeoutMs) throws IOException {
         Socket socket = endpoint.sockets().createSocket();
         try {
+            if (socket instanceof SSLSocket tls) {
+                // An SSLSocket checks only that a trusted key signed the certificate; this also
+                // checks that it was issued to the host we meant to reach (its SAN), as HTTPS does.
+                SSLParameters p = tls.getSSLParameters();
+                p.setEndpointIdentificationAlgorithm("HTTPS");
+                tls.setSSLParameters(p);
+            }
             socket.connect(new InetSocketAddress(endpoint.host(), endpoint.port()), timeoutMs);
             socket.setTcpNoDelay(true);
             socket.setSoTimeout(timeoutMs);

@@ -2,6 +2,7 @@ package org.glovearm.client.link.server;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.ByteArrayOutputStream;
 import java.io.IOException;
@@ -19,6 +20,7 @@ import java.util.concurrent.CopyOnWriteArraySet;
 import java.util.concurrent.TimeUnit;
 import javax.net.SocketFactory;
 import javax.net.ssl.SSLContext;
+import javax.net.ssl.SSLSocket;
 import javax.net.ssl.TrustManagerFactory;
 import org.glovearm.protocol.ArmCommand;
 import org.glovearm.protocol.net.Role;
@@ -40,10 +42,15 @@ class ServerLinkTlsTest {
     Path dir;
 
     private Path keyStore() throws Exception {
-        Path ks = dir.resolve("server.p12");
+        return keyStore("ip:127.0.0.1");
+    }
+
+    /** A self-signed server key issued to {@code san} (keytool's SAN syntax). */
+    private Path keyStore(String san) throws Exception {
+        Path ks = dir.resolve("server-" + san.replace(':', '-') + ".p12");
         Process p = new ProcessBuilder(Path.of(System.getProperty("java.home"), "bin", "keytool").toString(),
                 "-genkeypair", "-alias", "glovearm", "-keyalg", "EC", "-groupname", "secp256r1", "-validity", "30",
-                "-dname", "CN=localhost", "-ext", "SAN=ip:127.0.0.1", "-storetype", "PKCS12",
+                "-dname", "CN=localhost", "-ext", "SAN=" + san, "-storetype", "PKCS12",
                 "-keystore", ks.toString(), "-storepass", new String(PASSWORD)).redirectErrorStream(true).start();
         String out = new String(p.getInputStream().readAllBytes(), StandardCharsets.UTF_8);
         if (!p.waitFor(30, TimeUnit.SECONDS) || p.exitValue() != 0) {
@@ -104,6 +111,33 @@ class ServerLinkTlsTest {
             assertEquals(Set.of("server-link-glove-1"), writers, "over TLS only the link's thread writes");
             assertFalse(plain.isConnected(), "plain TCP never gets a session on a TLS port");
             assertEquals(0, plain.stats().sent());
+        }
+    }
+
+    @Test
+    void aTrustedCertificateIssuedToAnotherHostIsRefused() throws Exception {
+        Path ks = keyStore("dns:elsewhere.example");
+        Tokens tokens = Tokens.generate(new SecureRandom());
+        try (GloveServer server = GloveServer.start(ServerConfig.builder(dir).tokens(tokens)
+                .tls(new TlsConfig(ks, PASSWORD)).handshakeTimeoutMs(1_000)
+                .announce(new PrintStream(new ByteArrayOutputStream())).build());
+             ServerLink glove = new ServerLink(new ServerEndpoint("127.0.0.1", server.port(), "glove-1",
+                     tokens.of(Role.SOURCE), trusting(ks).getSocketFactory()), FAST)) {
+            glove.submit(new ArmCommand(7, 8, 9));
+            // Several connection attempts at this timing's back-off; none may get a session.
+            long deadline = System.nanoTime() + TimeUnit.MILLISECONDS.toNanos(1_500);
+            while (System.nanoTime() < deadline) {
+                assertFalse(glove.isConnected(), "a certificate for elsewhere.example is not one for 127.0.0.1");
+                Thread.sleep(20);
+            }
+            assertEquals(0, glove.stats().sent());
+            // The certificate itself is trusted: a socket that skips the name check gets through,
+            // so what refused the link was the check of the name.
+            try (SSLSocket unchecked = (SSLSocket) trusting(ks).getSocketFactory().createSocket("127.0.0.1",
+                    server.port())) {
+                unchecked.startHandshake();
+                assertTrue(unchecked.getSession().getProtocol().startsWith("TLS"), unchecked.getSession().getProtocol());
+            }
         }
     }
 }
