@@ -140,6 +140,10 @@
             <systemPropertyVariables>
               <glovearm.repo.root>${maven.multiModuleProjectDirectory}</glovearm.repo.root>
             </systemPropertyVariables>
+            <environmentVariables>
+              <!-- Not the installed /etc/glovearm/client.properties: tests must not drive a real arm. -->
+              <GLOVEARM_SYSTEM_CONFIG>${project.build.directory}/no-system-config.properties</GLOVEARM_SYSTEM_CONFIG>
+            </environmentVariables>
           </configuration>
         </plugin>
         <plugin>

@@ -23,7 +23,8 @@ final class CalibrateCommand implements Callable<Integer> {
     @Mixin
     SourceOptions source;
 
-    @Option(names = "--save", description = "Write the result into the config file (--config, or /etc/glovearm/client.properties).")
+    @Option(names = "--save", description = {"Write the result into the config file (--config, or /etc/glovearm/client.properties),",
+        "with the camera options given here; --video, --fast and --detector are not saved."})
     boolean save;
 
     @Option(names = "--seconds", defaultValue = "120", description = "Give up after this long (default: ${DEFAULT-VALUE}).")
@@ -52,8 +53,9 @@ final class CalibrateCommand implements Callable<Integer> {
             return 1;
         }
         if (save) {
-            Calibrator.store(result.get(), config);
-            config.save(file);
+            ClientConfig saved = source.forSaving();
+            Calibrator.store(result.get(), saved);
+            saved.save(file);
             System.out.println("calibrate: saved to " + file);
         }
         return 0;

@@ -21,8 +21,13 @@ import org.glovearm.client.vision.Detectors;
  * a bad one is reported with its key and where it came from.
  */
 public final class ClientConfig {
-    /** Where the Debian package installs the config; used when no --config is given and it exists. */
-    public static final Path SYSTEM_FILE = Path.of("/etc/glovearm/client.properties");
+    /**
+     * Where the Debian package installs the config; used when no --config is given and it exists.
+     * The build's tests move it (environment GLOVEARM_SYSTEM_CONFIG, inherited by the clients they
+     * start) so that `make test` on a Pi with the package installed never drives the real arm.
+     */
+    public static final Path SYSTEM_FILE = Path.of(
+            System.getenv().getOrDefault("GLOVEARM_SYSTEM_CONFIG", "/etc/glovearm/client.properties"));
 
     /** Every key and its default; calibration.* record what calibrate last saw (nothing reads them back yet). */
     public static final Map<String, String> DEFAULTS = defaultTable();

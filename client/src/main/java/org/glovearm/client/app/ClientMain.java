@@ -29,6 +29,7 @@ public final class ClientMain implements Callable<Integer> {
     /** The command line with its sub-commands; errors in the settings are printed as one plain line. */
     static CommandLine commandLine() {
         CommandLine cl = new CommandLine(new ClientMain());
+        cl.setExecutionStrategy(ClientMain::refuseOptionsBeforeASubcommand);
         cl.setExecutionExceptionHandler((e, line, parsed) -> {
             if (e instanceof IllegalArgumentException || e instanceof java.io.IOException
                     || e instanceof IllegalStateException) {
@@ -38,6 +39,23 @@ public final class ClientMain implements Callable<Integer> {
             throw e;
         });
         return cl;
+    }
+
+    /**
+     * Picocli runs only the sub-command, with its own options: those written before its name
+     * (`glovearm-client --config F doctor`) would be dropped without a word, so they are refused.
+     */
+    private static int refuseOptionsBeforeASubcommand(CommandLine.ParseResult parsed) {
+        if (parsed.hasSubcommand()) {
+            for (CommandLine.Model.OptionSpec o : parsed.matchedOptions()) {
+                if (!o.usageHelp() && !o.versionHelp()) {
+                    throw new CommandLine.ParameterException(parsed.commandSpec().commandLine(),
+                            o.longestName() + " must come after the sub-command: glovearm-client "
+                                    + parsed.subcommand().commandSpec().name() + " " + o.longestName() + " ...");
+                }
+            }
+        }
+        return new CommandLine.RunLast().execute(parsed);
     }
 
     @Override

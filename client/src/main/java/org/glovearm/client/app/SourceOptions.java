@@ -58,10 +58,27 @@ public final class SourceOptions {
             // Read by slf4j-simple when the first logger is made, which is after parsing.
             System.setProperty("org.slf4j.simpleLogger.defaultLogLevel", "debug");
         }
+        return withCamera(fileOrDefaults()).override("video", video).override("video.fast", fast)
+                .override("vision.detector", detector);
+    }
+
+    /**
+     * What {@code calibrate --save} writes: the file as it is plus the camera options of this
+     * command line (the settings the result was found with). A replay ({@code --video},
+     * {@code --fast}) or a trial detector is this session's choice, not a setting: saved, it would
+     * make the service replay a recording instead of using the camera.
+     */
+    ClientConfig forSaving() throws IOException {
+        return withCamera(fileOrDefaults());
+    }
+
+    private ClientConfig fileOrDefaults() throws IOException {
         Path file = configFile();
-        ClientConfig c = file == null ? ClientConfig.defaults() : ClientConfig.load(file);
+        return file == null ? ClientConfig.defaults() : ClientConfig.load(file);
+    }
+
+    private ClientConfig withCamera(ClientConfig c) {
         return c.override("camera.device", camera).override("camera.width", widthPx).override("camera.height", heightPx)
-                .override("camera.fps", fps).override("camera.fourcc", fourcc).override("camera.exposure", exposure)
-                .override("video", video).override("video.fast", fast).override("vision.detector", detector);
+                .override("camera.fps", fps).override("camera.fourcc", fourcc).override("camera.exposure", exposure);
     }
 }

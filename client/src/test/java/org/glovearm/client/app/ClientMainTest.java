@@ -142,12 +142,16 @@ class ClientMainTest {
         Path config = dir.resolve("client.properties");
         Files.writeString(config, "serial.port=/dev/ttyACM0\n");
         Outcome o = run("calibrate", "-c", config.toString(), "--video",
-                ROOT.resolve("test-videos/rest_640x480.avi").toString(), "--fast", "--steady-frames", "10", "--save");
+                ROOT.resolve("test-videos/rest_640x480.avi").toString(), "--fast", "--exposure", "12", "--steady-frames", "10", "--save");
         assertEquals(0, o.status(), o.out() + o.err());
         assertTrue(o.out().contains("all five LEDs found steadily"), o.out());
         ClientConfig saved = ClientConfig.load(config);
         assertEquals(5, saved.integer("calibration.leds"));
         assertEquals("/dev/ttyACM0", saved.string("serial.port"), "other settings are kept");
+        assertEquals(12.0, saved.number("camera.exposure"), "the camera options it ran with are saved");
+        for (String key : List.of("video", "video.fast")) {
+            assertEquals("default", saved.origin(key), key + " is this session's, not a setting to save");
+        }
     }
 
     @Test
@@ -156,5 +160,16 @@ class ClientMainTest {
         assertEquals(1, o.status());
         assertTrue(o.out().contains("ok    OpenCV native library found"), o.out());
         assertTrue(o.out().contains("FAIL  camera /dev/video0 does not exist"), o.out());
+    }
+
+    @Test
+    void anOptionBeforeTheSubcommandIsRefusedNotDropped() throws IOException {
+        Path config = dir.resolve("client.properties");
+        Files.writeString(config, "camera.device=/dev/video7\n");
+        Outcome o = run("--config", config.toString(), "doctor");
+        assertEquals(2, o.status(), o.out() + o.err());
+        assertTrue(o.err().contains("--config must come after the sub-command: glovearm-client doctor --config"),
+                o.err());
+        assertEquals("", o.out(), "nothing ran");
     }
 }
