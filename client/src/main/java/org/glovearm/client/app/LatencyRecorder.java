@@ -104,8 +104,11 @@ public final class LatencyRecorder {
         return new FilterOutputStream(inner) {
             @Override
             public void write(byte[] b, int off, int len) throws IOException {
-                written(link, b, off, len, clock.nowNs());
+                // Stamped when handed over (the link's transfer time is not the client's), and
+                // recorded only once the write succeeded: a refused write was never sent.
+                long atNs = clock.nowNs();
                 out.write(b, off, len);
+                written(link, b, off, len, atNs);
             }
 
             @Override

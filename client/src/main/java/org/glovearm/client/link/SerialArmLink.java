@@ -93,8 +93,11 @@ public final class SerialArmLink implements ArmLink {
     private static final byte[] STATUS_QUERY = {'?'};
     private static final byte[] STOP = {'!'};
     private static final byte[] RESUME = {'~'};
-    /** Marker the reader queues when the device is gone; no device line can contain a NUL. */
-    private static final String LOST = "\u0000lost";
+    /**
+     * Marker the reader queues when the device is gone, compared by identity: a device may send
+     * any bytes, this very line included, but never this object.
+     */
+    private static final String LOST = new String("device lost");
 
     /**
      * Timing of the link; all in milliseconds. {@code replyTimeoutMs} is how long the FIFO's head
@@ -241,6 +244,11 @@ public final class SerialArmLink implements ArmLink {
         synchronized (lock) {
             return waiting == null && inFlight.isEmpty();
         }
+    }
+
+    /** Whether the link's own thread has ended (for tests: after {@link #close}, it must have). */
+    boolean ioThreadEnded() {
+        return !ioThread.isAlive();
     }
 
     /** The commands written and not yet answered, oldest first (for tests). */
@@ -431,7 +439,7 @@ public final class SerialArmLink implements ArmLink {
     }
 
     private void onLine(String line) throws IOException {
-        if (line.equals(LOST)) {
+        if (line == LOST) {
             throw new IOException("device vanished");
         }
         if (line.equals("ok") || line.startsWith("error:")) {
@@ -515,7 +523,7 @@ public final class SerialArmLink implements ArmLink {
             long deadlineNs = System.nanoTime() + TimeUnit.MILLISECONDS.toNanos(timing.resyncTimeoutMs());
             String line;
             while ((line = s.lines.poll(Math.max(0, deadlineNs - System.nanoTime()), TimeUnit.NANOSECONDS)) != null) {
-                if (line.equals(LOST)) {
+                if (line == LOST) {
                     throw new IOException("device vanished");
                 }
                 if (line.startsWith("<")) {

@@ -15,9 +15,15 @@ class RealtimePriorityTest {
     /** SCHED_RR in /proc's numbering. */
     private static final int SCHED_RR = 2;
 
-    private static boolean root() throws Exception {
-        return Files.readAllLines(Path.of("/proc/self/status")).stream()
-                .anyMatch(l -> l.matches("Uid:\\s+0\\s.*"));
+    /**
+     * Whether this process may use SCHED_RR at priority 7 at all, asked of the kernel directly
+     * (the system call behind chrt, on a child): root without CAP_SYS_NICE (a container) may not,
+     * a user with RLIMIT_RTPRIO of 7 or more may.
+     */
+    private static boolean kernelAllowsPriority7() throws Exception {
+        Process p = new ProcessBuilder("chrt", "--rr", "7", "true").redirectErrorStream(true).start();
+        p.getInputStream().readAllBytes();
+        return p.waitFor() == 0;
     }
 
     /** {policy, rt_priority} of the calling thread, from /proc/thread-self/stat (fields 41 and 40). */
@@ -56,12 +62,12 @@ class RealtimePriorityTest {
             throw e;
         }
         int[] policy = (int[]) r[1];
-        if (root()) {
-            assertNull(r[0], "root may raise it");
+        if (kernelAllowsPriority7()) {
+            assertNull(r[0], "allowed, so it must take effect");
             assertEquals(SCHED_RR, policy[0]);
             assertEquals(7, policy[1]);
         } else {
-            assertTrue(((String) r[0]).contains("LimitRTPRIO"), (String) r[0]);
+            assertTrue(r[0] != null && ((String) r[0]).contains("LimitRTPRIO"), String.valueOf(r[0]));
             assertEquals(0, policy[1]);
         }
         assertEquals(0, ((int[]) r[2])[0], "a thread started later by it keeps SCHED_OTHER");

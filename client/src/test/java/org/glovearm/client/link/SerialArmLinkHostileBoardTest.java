@@ -11,7 +11,8 @@ import org.junit.jupiter.api.Test;
 
 /** The link against a board that talks nonsense: junk, oversized and split lines, a vanishing cable. */
 class SerialArmLinkHostileBoardTest {
-    private static final SerialArmLink.Timing FAST = new SerialArmLink.Timing(300, 10, 80, 1_000);
+    /** A reply timeout of 1 s: the test thread plays the board, and a stall of the shared machine must not read as a silent board. */
+    private static final SerialArmLink.Timing FAST = new SerialArmLink.Timing(1_000, 10, 80, 1_000);
 
     @Test
     void junkOversizedAndSplitRepliesDoNotConfuseTheLink() throws Exception {

@@ -36,13 +36,16 @@ class SerialArmLinkRecoveryTest {
         try (SerialArmLink link = new SerialArmLink(device, FAST)) {
             link.submit(new ArmCommand(1, 1, 1));
             await("ack", () -> link.stats().acknowledged() == 1);
-            device.mute(true); // the next command hangs, so a newer one waits in the mailbox
+            device.mute(true); // no replies: two lines fill the window, a third waits
             link.submit(new ArmCommand(2, 2, 2));
-            await("sent", () -> link.stats().sent() == 2);
             link.submit(new ArmCommand(3, 3, 3));
+            await("both in flight", () -> link.stats().sent() == 3);
+            link.submit(new ArmCommand(4, 4, 4));
+            assertEquals(3, link.stats().sent(), "(4,4,4) waits behind the full window");
             device.mute(false);
-            device.resetBoard();
-            await("newest pose", () -> new ArmCommand(3, 3, 3).equals(device.arm().pose()));
+            device.resetBoard(); // the banner: the last pose sent, (3,3,3), must not replace (4,4,4)
+            await("newest pose", () -> new ArmCommand(4, 4, 4).equals(device.arm().pose()));
+            assertEquals(4, link.stats().sent(), "(4,4,4) went once, (3,3,3) not again");
         }
     }
 

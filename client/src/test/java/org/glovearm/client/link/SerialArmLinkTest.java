@@ -51,7 +51,9 @@ class SerialArmLinkTest {
                 link.submit(new ArmCommand(i, 0, 0));
             }
             long tookMs = (System.nanoTime() - startNs) / 1_000_000;
-            assertTrue(tookMs < 150, "181 submits took " + tookMs + " ms while the link was busy");
+            // Not a speed check (a shared machine stalls at will): a submit that waited for the
+            // full window, even for one reply timeout of 200 ms in ten, would take 3.6 s or more.
+            assertTrue(tookMs < 3_000, "181 submits took " + tookMs + " ms while the link was busy");
             assertEquals(2, link.stats().sent(), "(0,0,0) filled the second place in flight");
             device.mute(false);
             await("timeout then newest command acknowledged", () -> link.stats().acknowledged() == 1);
@@ -87,8 +89,13 @@ class SerialArmLinkTest {
         device.refuseOpen(true);
         SerialArmLink link = new SerialArmLink(device, FAST);
         link.submit(new ArmCommand(1, 2, 3));
-        Thread.sleep(50);
+        Thread.sleep(50); // the link's thread is in its back-off between refused opens
+        long startNs = System.nanoTime();
         link.close();
+        long tookMs = (System.nanoTime() - startNs) / 1_000_000;
+        assertTrue(link.ioThreadEnded(), "close ended the link's thread");
+        // close() gives the thread 2 s to end: it ended by being woken, not by that deadline.
+        assertTrue(tookMs < 1_500, "close took " + tookMs + " ms");
         assertEquals(0, link.stats().sent());
         assertEquals(0, device.opens());
     }

@@ -15,7 +15,7 @@ import org.slf4j.LoggerFactory;
  * Receives routed commands from the server: as an {@code arm} that follows one source and hands
  * every command to its {@link ArmLink} (the Pi beside the arm), or as an {@code observer} that
  * sees every source. One thread, {@code server-feed-NAME}, reads; it pings when the server has
- * been quiet for a ping period, treats two silent periods as a lost server, and reconnects with
+ * been quiet for a ping period, treats three silent periods as a lost server, and reconnects with
  * back-off. The listener runs on that thread and must not block: an {@link ArmLink#submit}
  * returns at once by contract.
  *

@@ -4,10 +4,15 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.io.BufferedReader;
 import java.io.ByteArrayOutputStream;
+import java.io.IOException;
+import java.io.InputStreamReader;
 import java.io.PrintStream;
 import java.net.InetAddress;
 import java.net.ServerSocket;
+import java.net.Socket;
+import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
 import java.security.SecureRandom;
 import java.util.List;
@@ -158,8 +163,51 @@ class ServerLinkTest {
         }
     }
 
+    /**
+     * A server that answers every hello with {@code reply} and closes: counts the attempts the
+     * link makes in 1.5 s. FAST waits 20 ms, doubling to 200 ms: about ten attempts. A back-off
+     * that did not grow, or was reset by every session however short, would make about seventy.
+     */
+    private static List<String> helloLinesIn1500Ms(String reply) throws Exception {
+        List<String> hellos = new CopyOnWriteArrayList<>();
+        try (ServerSocket scripted = new ServerSocket(0, 50, InetAddress.getLoopbackAddress())) {
+            Thread server = new Thread(() -> {
+                while (!scripted.isClosed()) {
+                    try (Socket s = scripted.accept()) {
+                        hellos.add(String.valueOf(new BufferedReader(new InputStreamReader(s.getInputStream(),
+                                StandardCharsets.US_ASCII)).readLine()));
+                        s.getOutputStream().write((reply + "\n").getBytes(StandardCharsets.US_ASCII));
+                    } catch (IOException closed) {
+                        return;
+                    }
+                }
+            }, "scripted-server");
+            server.setDaemon(true);
+            server.start();
+            try (ServerLink glove = new ServerLink(ServerEndpoint.plain("127.0.0.1", scripted.getLocalPort(),
+                    "glove-1", "a-token"), FAST)) {
+                glove.submit(new ArmCommand(1, 2, 3));
+                Thread.sleep(1_500);
+            }
+        }
+        return hellos;
+    }
+
     @Test
-    void aRefusedTokenIsRetriedWithBackoffAndNothingIsSent() throws Exception {
+    void aRefusedTokenIsRetriedWithAGrowingBackoff() throws Exception {
+        List<String> hellos = helloLinesIn1500Ms("error:12 token refused");
+        assertTrue(hellos.size() >= 2 && hellos.size() <= 20, hellos.size() + " attempts");
+        assertTrue(hellos.stream().allMatch(l -> l.startsWith("hello ")), hellos.toString());
+    }
+
+    @Test
+    void aServerThatWelcomesThenClosesAtOnceIsRetriedWithAGrowingBackoff() throws Exception {
+        List<String> hellos = helloLinesIn1500Ms("welcome v=1 name=glove-1 role=source idle_ms=60000");
+        assertTrue(hellos.size() >= 2 && hellos.size() <= 20, hellos.size() + " attempts");
+    }
+
+    @Test
+    void aRefusedTokenGetsNoSessionFromTheServerAndNothingIsSent() throws Exception {
         try (GloveServer server = start(0);
              ServerLink glove = new ServerLink(ServerEndpoint.plain("127.0.0.1", server.port(), "glove-1",
                      tokens.of(Role.OBSERVER)), FAST)) {
