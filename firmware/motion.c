@@ -21,9 +21,14 @@ static uint8_t angle_allowed(const settings_t *s, uint8_t ch, uint16_t deg)
     return deg >= s->angle_min_deg[ch] && deg <= s->angle_max_deg[ch];
 }
 
+static uint8_t stopped(const motion_t *m)
+{
+    return m->state == MOTION_STOPPED || m->state == MOTION_OFF_STOPPED;
+}
+
 uint8_t motion_check_move(const motion_t *m, const settings_t *s, const uint16_t deg[3])
 {
-    if (m->state == MOTION_STOPPED) {
+    if (stopped(m)) {
         return ERROR_STOPPED;
     }
     for (uint8_t ch = 0; ch < 3; ch++) {
@@ -36,7 +41,7 @@ uint8_t motion_check_move(const motion_t *m, const settings_t *s, const uint16_t
 
 uint8_t motion_check_channel(const motion_t *m, const settings_t *s, uint8_t ch, uint16_t deg)
 {
-    if (m->state == MOTION_STOPPED) {
+    if (stopped(m)) {
         return ERROR_STOPPED;
     }
     return angle_allowed(s, ch, deg) ? STATUS_OK : ERROR_ANGLE_OUT_OF_RANGE;
@@ -95,7 +100,9 @@ uint8_t motion_command_channel(motion_t *m, const settings_t *s, uint8_t ch, uin
 
 void motion_stop(motion_t *m)
 {
-    if (m->state == MOTION_OFF) {
+    if (m->state == MOTION_OFF || m->state == MOTION_OFF_STOPPED) {
+        /* No pulses yet and the positions are unknown: nothing to freeze, but the stop holds. */
+        m->state = MOTION_OFF_STOPPED;
         return;
     }
     for (uint8_t ch = 0; ch < SERVO_COUNT; ch++) {
@@ -106,7 +113,9 @@ void motion_stop(motion_t *m)
 
 void motion_resume(motion_t *m)
 {
-    if (m->state == MOTION_STOPPED) {
+    if (m->state == MOTION_OFF_STOPPED) {
+        m->state = MOTION_OFF; /* the next command is still the first one */
+    } else if (m->state == MOTION_STOPPED) {
         m->state = MOTION_RUN;
         m->quiet_ms = 0;
     }
@@ -154,7 +163,7 @@ static motion_event_t run_timeout(motion_t *m, const settings_t *s, uint16_t fra
 
 motion_event_t motion_step(motion_t *m, const settings_t *s, uint16_t frame_ms)
 {
-    if (m->state == MOTION_OFF) {
+    if (!motion_pulses_on(m)) {
         return MOTION_EVENT_NONE;
     }
     uint32_t step = (uint32_t)s->slew_deg_per_s * CDEG_PER_DEG * frame_ms / 1000;
@@ -179,5 +188,5 @@ uint16_t motion_pulse_ticks(const motion_t *m, const settings_t *s, uint8_t ch, 
 
 uint8_t motion_pulses_on(const motion_t *m)
 {
-    return m->state != MOTION_OFF;
+    return m->state != MOTION_OFF && m->state != MOTION_OFF_STOPPED;
 }

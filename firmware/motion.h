@@ -16,6 +16,8 @@ typedef enum {
     MOTION_RUN,     /* following commands */
     MOTION_TIMEOUT, /* no valid command for timeout_ms: holding or going to the safe pose */
     MOTION_STOPPED, /* frozen by the stop byte until the resume byte */
+    MOTION_OFF_STOPPED, /* the stop byte came before the first command: still no pulses, and
+                         * motion is refused until the resume byte, which returns to MOTION_OFF */
 } motion_state_t;
 
 typedef struct {
@@ -37,7 +39,7 @@ uint8_t motion_command_channel(motion_t *m, const settings_t *s, uint8_t ch, uin
 /* Checks a move against the limits without changing anything: check mode. */
 uint8_t motion_check_move(const motion_t *m, const settings_t *s, const uint16_t deg[3]);
 uint8_t motion_check_channel(const motion_t *m, const settings_t *s, uint8_t ch, uint16_t deg);
-/* Freezes every channel where it is now. */
+/* Freezes every channel where it is now; before the first command it only refuses motion. */
 void motion_stop(motion_t *m);
 void motion_resume(motion_t *m);
 /* Re-clamps the targets after the angle limits changed. */

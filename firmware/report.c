@@ -38,7 +38,7 @@ static const char *state_name(motion_state_t state)
     case MOTION_OFF: return PSTR("off");
     case MOTION_RUN: return PSTR("run");
     case MOTION_TIMEOUT: return PSTR("timeout");
-    default: return PSTR("stop");
+    default: return PSTR("stop"); /* MOTION_STOPPED, MOTION_OFF_STOPPED */
     }
 }
 

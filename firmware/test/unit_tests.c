@@ -220,6 +220,32 @@ static void test_motion_limits_and_stop(void)
     CHECK_EQ(m.target_cdeg[0], 4000);
 }
 
+/* A stop before the first command holds until the resume byte, and starts no pulses. */
+static void test_motion_stop_before_the_first_command(void)
+{
+    settings_t s;
+    motion_t m;
+    fresh_settings(&s);
+    motion_init(&m);
+    motion_stop(&m);
+    CHECK_EQ(m.state, MOTION_OFF_STOPPED); /* reported as "stop" */
+    CHECK_EQ(motion_pulses_on(&m), 0);
+    const uint16_t pose[3] = { 10, 20, 30 };
+    CHECK_EQ(motion_command_move(&m, &s, pose), ERROR_STOPPED);
+    CHECK_EQ(motion_check_move(&m, &s, pose), ERROR_STOPPED);
+    CHECK_EQ(motion_command_channel(&m, &s, 4, 30), ERROR_STOPPED);
+    CHECK_EQ(motion_step(&m, &s, 20), MOTION_EVENT_NONE);
+    motion_stop(&m);
+    CHECK_EQ(motion_pulses_on(&m), 0); /* still no pulses from position 0 */
+    CHECK_EQ(m.pos_cdeg[0], 0);
+    motion_resume(&m);
+    CHECK_EQ(m.state, MOTION_OFF);
+    CHECK_EQ(motion_pulses_on(&m), 0);
+    CHECK_EQ(motion_command_move(&m, &s, pose), STATUS_OK);
+    CHECK_EQ(m.pos_cdeg[0], 1000); /* still the first command: applied directly, no slew */
+    CHECK_EQ(m.pos_cdeg[4], 9000);
+}
+
 static void test_motion_timeout(void)
 {
     settings_t s;
@@ -256,6 +282,7 @@ int main(void)
     test_settings_corrupt_eeprom_restores_defaults();
     test_motion_power_up_and_slew();
     test_motion_limits_and_stop();
+    test_motion_stop_before_the_first_command();
     test_motion_timeout();
     printf("unit tests: %d checks, %d failed\n", checks, failures);
     return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;

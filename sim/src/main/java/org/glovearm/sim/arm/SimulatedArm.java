@@ -56,6 +56,8 @@ public final class SimulatedArm {
     private final double[] posDeg = new double[CHANNELS];
     private final int[] targetDeg = new int[CHANNELS];
     private State state = State.OFF;
+    /** STOP came before the first command: still no pulses, and {@code ~} returns to OFF. */
+    private boolean stoppedWhileOff;
     private boolean checkMode;
     private ArmCommand pose;
     private long errors;
@@ -91,6 +93,7 @@ public final class SimulatedArm {
     /** A reset (power, or ctrl-x): banner, no pulses, check mode off; settings are kept. */
     public synchronized void reset(String cause, OutputStream replies) throws IOException {
         state = State.OFF;
+        stoppedWhileOff = false;
         checkMode = false;
         pose = null;
         framer.reset();
@@ -149,7 +152,7 @@ public final class SimulatedArm {
 
     /** The pulse width channel {@code ch} sends now, in us; 0 while no pulses are sent. */
     public synchronized double pulseWidthUs(int ch) {
-        if (state == State.OFF) {
+        if (!pulsing()) {
             return 0;
         }
         int lo = settings.get(10 + ch);
@@ -176,7 +179,10 @@ public final class SimulatedArm {
             case '?' -> out.add(status());
             case '!' -> stop();
             case '~' -> {
-                if (state == State.STOP) {
+                if (state == State.STOP && stoppedWhileOff) {
+                    state = State.OFF; // the next command is still the first one
+                    stoppedWhileOff = false;
+                } else if (state == State.STOP) {
                     state = State.RUN;
                     lastCommandMs = clockMs.getAsLong();
                 }
@@ -188,8 +194,11 @@ public final class SimulatedArm {
         return true;
     }
 
+    /** As firmware/motion.c: before the first command the stop holds too, with no pulses. */
     private void stop() {
-        if (state == State.OFF) {
+        if (!pulsing()) {
+            stoppedWhileOff = true;
+            state = State.STOP;
             return;
         }
         for (int ch = 0; ch < CHANNELS; ch++) {
@@ -374,6 +383,10 @@ public final class SimulatedArm {
         lastCommandMs = clockMs.getAsLong();
     }
 
+    private boolean pulsing() {
+        return state != State.OFF && !stoppedWhileOff;
+    }
+
     private void clampTargets() {
         for (int ch = 0; ch < CHANNELS; ch++) {
             targetDeg[ch] = Math.max(settings.get(30 + ch), Math.min(settings.get(40 + ch), targetDeg[ch]));
@@ -384,7 +397,7 @@ public final class SimulatedArm {
         long now = clockMs.getAsLong();
         double stepDeg = settings.get(2) * Math.max(0, now - lastUpdateMs) / 1000.0;
         lastUpdateMs = now;
-        if (state != State.OFF) {
+        if (pulsing()) {
             for (int ch = 0; ch < CHANNELS; ch++) {
                 double gap = targetDeg[ch] - posDeg[ch];
                 posDeg[ch] += Math.max(-stepDeg, Math.min(stepDeg, gap));

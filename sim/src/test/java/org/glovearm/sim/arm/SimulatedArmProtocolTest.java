@@ -84,6 +84,19 @@ class SimulatedArmProtocolTest {
     }
 
     @Test
+    void stopBeforeTheFirstCommandHoldsWithoutPulses() throws IOException {
+        assertEquals("<stop|A:0,0,0,0,0|C:0>\n", feed("!?"));
+        assertEquals("error:6\nerror:6\n", feed("(10,20,30)\n$P4=30\n"));
+        assertEquals(0, arm.pulseWidthUs(0));
+        assertNull(arm.pose());
+        advance(100);
+        assertEquals(0, arm.pulseWidthUs(0));
+        assertEquals("<off|A:0,0,0,0,0|C:0>\n", feed("~?"));
+        assertEquals("ok\n", feed("(10,20,30)\n"));
+        assertEquals(544 + 1856 / 18.0, arm.pulseWidthUs(0), 1e-6); // the first command, no slew
+    }
+
+    @Test
     void settingsAreValidatedLikeTheFirmwares() throws IOException {
         assertEquals("error:5\n", feed("$10=300\n"));
         assertEquals("error:5\n", feed("$40=80\n"));
