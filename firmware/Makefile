@@ -24,7 +24,7 @@ SIMAVR_FLAGS := -DSIMAVR -I/usr/include/simavr/avr
 SIMAVR_LDFLAGS := -Wl,--undefined=_mmcu,--section-start=.mmcu=0x910000
 
 # The logic that also runs on the host; the rest touches registers.
-LOGIC_SRC := parser.c settings.c motion.c
+LOGIC_SRC := parser.c settings.c motion.c serial_rx.c
 AVR_SRC := $(LOGIC_SRC) main.c protocol.c report.c serial.c servo.c system.c nvm.c
 HEADERS := $(wildcard *.h)
 

@@ -11,6 +11,7 @@
 #include "config.h"
 #include "cpu_map.h"
 #include "protocol.h"
+#include "serial_rx.h"
 
 static uint8_t rx_buffer[RX_BUFFER_BYTES];
 static volatile uint8_t rx_head;
@@ -34,23 +35,12 @@ void serial_init(void)
     UCSR0B = (1 << RXEN0) | (1 << TXEN0) | (1 << RXCIE0);
 }
 
-static uint8_t realtime_bit(uint8_t byte)
-{
-    switch (byte) {
-    case RT_STATUS_QUERY: return SERIAL_RT_STATUS;
-    case RT_STOP: return SERIAL_RT_STOP;
-    case RT_RESUME: return SERIAL_RT_RESUME;
-    case RT_SOFT_RESET: return SERIAL_RT_RESET;
-    default: return 0;
-    }
-}
-
 ISR(USART_RX_vect)
 {
     uint8_t byte = UDR0;
-    uint8_t rt = realtime_bit(byte);
+    uint8_t rt = serial_rx_realtime(rt_requests, byte);
     if (rt) {
-        rt_requests |= rt;
+        rt_requests = rt;
         return;
     }
     uint8_t next = (uint8_t)((rx_head + 1) % RX_BUFFER_BYTES);

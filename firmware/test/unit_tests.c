@@ -10,6 +10,8 @@
 #include "nvm_fake.h"
 #include "parser.h"
 #include "protocol.h"
+#include "serial.h"
+#include "serial_rx.h"
 #include "settings.h"
 
 static int failures;
@@ -272,6 +274,44 @@ static void test_motion_timeout(void)
     CHECK_EQ(m.target_cdeg[0], 1000); /* held */
 }
 
+/* Real-time bytes that arrive within one main-loop pass, then run as protocol.c's run_realtime
+ * runs them: stop first, then resume. Returns the motion state afterwards. */
+static motion_state_t realtime_pass(motion_t *m, const char *bytes)
+{
+    uint8_t pending = 0;
+    for (const char *b = bytes; *b != '\0'; b++) {
+        uint8_t rt = serial_rx_realtime(pending, (uint8_t)*b);
+        CHECK_EQ(rt != 0, 1);
+        pending = rt;
+    }
+    if (pending & SERIAL_RT_STOP) {
+        motion_stop(m);
+    }
+    if (pending & SERIAL_RT_RESUME) {
+        motion_resume(m);
+    }
+    return m->state;
+}
+
+static void test_realtime_bytes_keep_their_order(void)
+{
+    settings_t s;
+    motion_t m;
+    fresh_settings(&s);
+    motion_init(&m);
+    const uint16_t pose[3] = { 10, 20, 30 };
+    CHECK_EQ(motion_command_move(&m, &s, pose), STATUS_OK);
+    CHECK_EQ(realtime_pass(&m, "~!"), MOTION_STOPPED); /* the stop came last: stays stopped */
+    CHECK_EQ(realtime_pass(&m, "!~"), MOTION_RUN);     /* stop, then resume */
+    CHECK_EQ(realtime_pass(&m, "!~!"), MOTION_STOPPED);
+    CHECK_EQ(realtime_pass(&m, "~!~"), MOTION_RUN);
+    CHECK_EQ(realtime_pass(&m, "!?"), MOTION_STOPPED);
+    CHECK_EQ(serial_rx_realtime(SERIAL_RT_RESUME, '?'), SERIAL_RT_RESUME | SERIAL_RT_STATUS);
+    CHECK_EQ(serial_rx_realtime(SERIAL_RT_STATUS | SERIAL_RT_RESUME, '!'), SERIAL_RT_STATUS | SERIAL_RT_STOP);
+    CHECK_EQ(serial_rx_realtime(0, 0x18), SERIAL_RT_RESET);
+    CHECK_EQ(serial_rx_realtime(SERIAL_RT_STOP, 'x'), 0); /* not a real-time byte */
+}
+
 int main(void)
 {
     test_parser_accepts_moves();
@@ -284,6 +324,7 @@ int main(void)
     test_motion_limits_and_stop();
     test_motion_stop_before_the_first_command();
     test_motion_timeout();
+    test_realtime_bytes_keep_their_order();
     printf("unit tests: %d checks, %d failed\n", checks, failures);
     return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
