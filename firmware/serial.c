@@ -1,5 +1,6 @@
-/* serial.c - see serial.h. The rings are single-producer single-consumer with 8-bit indices,
- * so neither side needs to disable interrupts. */
+/* serial.c - see serial.h. The transmit ring is single-producer single-consumer with 8-bit
+ * indices, so neither side needs to disable interrupts. The receive ring (serial_rx.c) is read
+ * with interrupts off for a few cycles: its count of lost LFs is written by both sides. */
 #include "serial.h"
 
 #include <avr/interrupt.h>
@@ -13,13 +14,7 @@
 #include "protocol.h"
 #include "serial_rx.h"
 
-static uint8_t rx_buffer[RX_BUFFER_BYTES];
-static volatile uint8_t rx_head;
-static uint8_t rx_tail;
-/* After an overflow the receiver drops bytes up to the next LF that fits, and marks that LF's
- * slot: the line it ends lost bytes. */
-static volatile uint8_t rx_discarding;
-static volatile uint8_t rx_lost_mark[RX_BUFFER_BYTES / 8];
+static serial_rx_ring_t rx;
 static volatile uint8_t rt_requests;
 
 static uint8_t tx_buffer[TX_BUFFER_BYTES];
@@ -43,20 +38,7 @@ ISR(USART_RX_vect)
         rt_requests = rt;
         return;
     }
-    uint8_t next = (uint8_t)((rx_head + 1) % RX_BUFFER_BYTES);
-    if (next == rx_tail) {
-        rx_discarding = 1;
-        return;
-    }
-    if (rx_discarding) {
-        if (byte != '\n') {
-            return;
-        }
-        rx_discarding = 0;
-        rx_lost_mark[rx_head / 8] |= (uint8_t)(1 << (rx_head % 8));
-    }
-    rx_buffer[rx_head] = byte;
-    rx_head = next;
+    serial_rx_put(&rx, byte);
 }
 
 ISR(USART_UDRE_vect)
@@ -70,18 +52,10 @@ ISR(USART_UDRE_vect)
 
 uint16_t serial_read(void)
 {
-    if (rx_tail == rx_head) {
-        return SERIAL_NO_DATA;
+    uint16_t value;
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
+        value = serial_rx_get(&rx);
     }
-    uint16_t value = rx_buffer[rx_tail];
-    uint8_t bit = (uint8_t)(1 << (rx_tail % 8));
-    if (rx_lost_mark[rx_tail / 8] & bit) {
-        ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
-            rx_lost_mark[rx_tail / 8] &= (uint8_t)~bit;
-        }
-        value |= SERIAL_LOST_BEFORE;
-    }
-    rx_tail = (uint8_t)((rx_tail + 1) % RX_BUFFER_BYTES);
     return value;
 }
 
@@ -97,7 +71,7 @@ uint8_t serial_take_realtime(void)
 
 uint8_t serial_has_work(void)
 {
-    return rx_tail != rx_head || rt_requests != 0;
+    return serial_rx_has_data(&rx) || rt_requests != 0;
 }
 
 void serial_write(uint8_t byte)

@@ -312,6 +312,94 @@ static void test_realtime_bytes_keep_their_order(void)
     CHECK_EQ(serial_rx_realtime(SERIAL_RT_STOP, 'x'), 0); /* not a real-time byte */
 }
 
+static void rx_put_text(serial_rx_ring_t *r, const char *text)
+{
+    while (*text != '\0') {
+        serial_rx_put(r, (uint8_t)*text++);
+    }
+}
+
+/* Overrunning the receive ring loses bytes, never an LF: each line sent still ends once. */
+static void test_rx_overflow_keeps_one_reply_per_line(void)
+{
+    static serial_rx_ring_t r;
+    memset(&r, 0, sizeof(r));
+    for (int i = 0; i < 9; i++) {
+        rx_put_text(&r, "(100,100,100)\n"); /* 9 x 14 = 126 bytes: the ring holds 127 */
+    }
+    for (int i = 0; i < 3; i++) {
+        rx_put_text(&r, "(100,100,100)\n"); /* the ring is full: all but one byte dropped */
+    }
+    int lines = 0, lost = 0, bytes = 0;
+    uint16_t v;
+    while ((v = serial_rx_get(&r)) != SERIAL_NO_DATA) {
+        bytes++;
+        if ((v & 0xff) == '\n') {
+            lines++;
+            lost += (v & SERIAL_LOST_BEFORE) != 0;
+        }
+    }
+    CHECK_EQ(lines, 12); /* 9 ok, 3 error:7 */
+    CHECK_EQ(lost, 3);
+    CHECK_EQ(bytes, 127 + 3);
+    CHECK_EQ(serial_rx_has_data(&r), 0);
+    rx_put_text(&r, "(1,2,3)\n"); /* back to normal */
+    int again = 0;
+    while ((v = serial_rx_get(&r)) != SERIAL_NO_DATA) {
+        CHECK_EQ(v & SERIAL_LOST_BEFORE, 0);
+        again++;
+    }
+    CHECK_EQ(again, 8);
+}
+
+/* A host far ahead of the reader, at random: every line sent gets exactly one LF, in order, and a
+ * line without the lost mark arrives whole. */
+static void test_rx_random_overruns_keep_lines_in_step(void)
+{
+    static serial_rx_ring_t r;
+    memset(&r, 0, sizeof(r));
+    static const char *const texts[] = { "(1,2,3)\n", "(180,180,180)\n", "$$\n", "\n", "(90,9,0)\r\n" };
+    uint32_t seed = 12345;
+    uint32_t sent = 0, answered = 0, mismatched = 0, lost = 0;
+    char got[32];
+    uint8_t got_len = 0;
+    uint32_t queue[4096]; /* which text each sent line was */
+    for (int step = 0; step < 200000; step++) {
+        seed = seed * 1103515245u + 12345u;
+        uint32_t pick = (seed >> 16) % 16;
+        if (pick < 5 && sent - answered < 4096) {
+            rx_put_text(&r, texts[pick]);
+            queue[sent++ % 4096] = pick;
+        } else if (pick < 12) {
+            uint16_t v = serial_rx_get(&r);
+            if (v == SERIAL_NO_DATA) {
+                continue;
+            }
+            if ((v & 0xff) != '\n') {
+                if (got_len < sizeof(got) - 1) {
+                    got[got_len++] = (char)v;
+                }
+                continue;
+            }
+            const char *expected = texts[queue[answered++ % 4096]];
+            if (v & SERIAL_LOST_BEFORE) {
+                lost++;
+            } else if (got_len != strlen(expected) - 1 || memcmp(got, expected, got_len) != 0) {
+                mismatched++;
+            }
+            got_len = 0;
+        }
+    }
+    uint16_t v;
+    while ((v = serial_rx_get(&r)) != SERIAL_NO_DATA) {
+        answered += (v & 0xff) == '\n';
+    }
+    CHECK_EQ(answered, sent);
+    CHECK_EQ(mismatched, 0);
+    CHECK_EQ(lost > 0, 1); /* the scenario did overrun */
+    CHECK_EQ(lost < sent, 1);
+}
+
 int main(void)
 {
     test_parser_accepts_moves();
@@ -325,6 +413,8 @@ int main(void)
     test_motion_stop_before_the_first_command();
     test_motion_timeout();
     test_realtime_bytes_keep_their_order();
+    test_rx_overflow_keeps_one_reply_per_line();
+    test_rx_random_overruns_keep_lines_in_step();
     printf("unit tests: %d checks, %d failed\n", checks, failures);
     return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
