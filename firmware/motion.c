@@ -161,17 +161,37 @@ static motion_event_t run_timeout(motion_t *m, const settings_t *s, uint16_t fra
     return MOTION_EVENT_TIMEOUT;
 }
 
-motion_event_t motion_step(motion_t *m, const settings_t *s, uint16_t frame_ms)
+static void slew(motion_t *m, const settings_t *s, uint16_t frame_ms)
 {
-    if (!motion_pulses_on(m)) {
-        return MOTION_EVENT_NONE;
-    }
     uint32_t step = (uint32_t)s->slew_deg_per_s * CDEG_PER_DEG * frame_ms / 1000;
     uint16_t step_cdeg = step > CDEG_FULL_SCALE ? CDEG_FULL_SCALE : (uint16_t)step;
     for (uint8_t ch = 0; ch < SERVO_COUNT; ch++) {
         m->pos_cdeg[ch] = slew_toward(m->pos_cdeg[ch], m->target_cdeg[ch], step_cdeg);
     }
-    return run_timeout(m, s, frame_ms);
+}
+
+motion_event_t motion_step(motion_t *m, const settings_t *s, uint16_t frame_ms)
+{
+    return motion_frames(m, s, 1, frame_ms);
+}
+
+motion_event_t motion_frames(motion_t *m, const settings_t *s, uint8_t frames, uint16_t frame_ms)
+{
+    motion_event_t event = MOTION_EVENT_NONE;
+    if (!motion_pulses_on(m)) {
+        return event;
+    }
+    for (uint8_t i = 0; i < frames; i++) {
+        /* Frames missed while the main loop stalled are lost to the slew: one pulse update
+         * moves no servo more than MOTION_MAX_CATCH_UP_FRAMES frames' worth. */
+        if (i < MOTION_MAX_CATCH_UP_FRAMES) {
+            slew(m, s, frame_ms);
+        }
+        if (run_timeout(m, s, frame_ms) == MOTION_EVENT_TIMEOUT) {
+            event = MOTION_EVENT_TIMEOUT;
+        }
+    }
+    return event;
 }
 
 uint16_t motion_pulse_ticks(const motion_t *m, const settings_t *s, uint8_t ch, uint8_t ticks_per_us)

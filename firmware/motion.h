@@ -46,6 +46,12 @@ void motion_resume(motion_t *m);
 void motion_apply_limits(motion_t *m, const settings_t *s);
 /* Advances one frame of frame_ms: slews toward the targets and runs the command timeout. */
 motion_event_t motion_step(motion_t *m, const settings_t *s, uint16_t frame_ms);
+/* At most this many frames of slew per motion_frames call: after a stall of the main loop the
+ * servos do not jump to where the missed frames would have taken them. */
+#define MOTION_MAX_CATCH_UP_FRAMES 2
+/* Advances `frames` frames at once (those begun since the last call): the command timeout counts
+ * all of them, the slew at most MOTION_MAX_CATCH_UP_FRAMES (the rest is lost time). */
+motion_event_t motion_frames(motion_t *m, const settings_t *s, uint8_t frames, uint16_t frame_ms);
 /* Pulse width of channel `ch` at its current angle, in Timer1 ticks of 1/ticks_per_us us. */
 uint16_t motion_pulse_ticks(const motion_t *m, const settings_t *s, uint8_t ch, uint8_t ticks_per_us);
 /* Whether pulses are sent at all. */

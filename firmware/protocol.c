@@ -160,11 +160,9 @@ static void run_frames(void)
     if (frames == 0) {
         return;
     }
-    while (frames-- > 0) {
-        if (motion_step(&motion, &settings, FRAME_MS) == MOTION_EVENT_TIMEOUT) {
-            report_message_P(settings.timeout_action == TIMEOUT_ACTION_SAFE_POSE
-                                 ? PSTR("timeout: safe pose") : PSTR("timeout: hold"));
-        }
+    if (motion_frames(&motion, &settings, frames, FRAME_MS) == MOTION_EVENT_TIMEOUT) {
+        report_message_P(settings.timeout_action == TIMEOUT_ACTION_SAFE_POSE
+                             ? PSTR("timeout: safe pose") : PSTR("timeout: hold"));
     }
     servos_update();
 }

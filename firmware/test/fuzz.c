@@ -207,9 +207,23 @@ static void fuzz_session_once(settings_t *s, motion_t *m)
             check_settings_stored(s);
         }
         break;
-    default:
-        motion_step(m, s, 20);
+    default: {
+        /* frames begun since the last poll: one usually, many after a stall */
+        uint8_t frames = (uint8_t)(rng_below(4) == 0 ? rng_below(256) : 1);
+        uint16_t before[SERVO_COUNT];
+        memcpy(before, m->pos_cdeg, sizeof(before));
+        motion_frames(m, s, frames, 20);
+        uint32_t bound = (uint32_t)MOTION_MAX_CATCH_UP_FRAMES * s->slew_deg_per_s * 100 * 20 / 1000;
+        for (uint8_t ch = 0; ch < SERVO_COUNT; ch++) {
+            uint16_t moved = m->pos_cdeg[ch] > before[ch] ? m->pos_cdeg[ch] - before[ch] : before[ch] - m->pos_cdeg[ch];
+            if (moved > bound) {
+                fprintf(stderr, "fuzz: %u frames moved channel %u by %u cdeg, bound %u\n", frames, ch, moved,
+                        (unsigned)bound);
+                exit(1);
+            }
+        }
         break;
+    }
     }
     check_pulses(m, s);
 }

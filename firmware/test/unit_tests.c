@@ -248,6 +248,36 @@ static void test_motion_stop_before_the_first_command(void)
     CHECK_EQ(m.pos_cdeg[4], 9000);
 }
 
+/* A main loop that stalled for 8 frames (a $$ listing into the TX ring, EEPROM writes) gets all
+ * of them at once: the servo moves by at most two frames of slew, never the 8 x 3.6 degrees. */
+static void test_motion_stall_moves_at_most_two_frames(void)
+{
+    settings_t s;
+    motion_t m;
+    fresh_settings(&s);
+    motion_init(&m);
+    const uint16_t start[3] = { 0, 90, 90 };
+    CHECK_EQ(motion_command_move(&m, &s, start), STATUS_OK);
+    const uint16_t far[3] = { 180, 90, 90 };
+    CHECK_EQ(motion_command_move(&m, &s, far), STATUS_OK);
+    CHECK_EQ(motion_frames(&m, &s, 8, 20), MOTION_EVENT_NONE);
+    CHECK_EQ(m.pos_cdeg[0], 2 * 360); /* 7.2 degrees, not 28.8 */
+    CHECK_EQ(motion_frames(&m, &s, 255, 20), MOTION_EVENT_TIMEOUT); /* a 5 s stall */
+    CHECK_EQ(m.pos_cdeg[0], 4 * 360);
+    CHECK_EQ(motion_frames(&m, &s, 1, 20), MOTION_EVENT_NONE);
+    CHECK_EQ(m.pos_cdeg[0], 5 * 360);
+    CHECK_EQ(motion_frames(&m, &s, 0, 20), MOTION_EVENT_NONE);
+    CHECK_EQ(m.pos_cdeg[0], 5 * 360);
+    /* The command timeout still counts every frame: 1000 ms in one call fires it. */
+    CHECK_EQ(motion_command_move(&m, &s, far), STATUS_OK);
+    CHECK_EQ(motion_frames(&m, &s, 49, 20), MOTION_EVENT_NONE);
+    CHECK_EQ(motion_frames(&m, &s, 1, 20), MOTION_EVENT_TIMEOUT);
+    CHECK_EQ(m.state, MOTION_TIMEOUT);
+    motion_init(&m);
+    CHECK_EQ(motion_frames(&m, &s, 8, 20), MOTION_EVENT_NONE); /* off: nothing */
+    CHECK_EQ(motion_pulses_on(&m), 0);
+}
+
 static void test_motion_timeout(void)
 {
     settings_t s;
@@ -411,6 +441,7 @@ int main(void)
     test_motion_power_up_and_slew();
     test_motion_limits_and_stop();
     test_motion_stop_before_the_first_command();
+    test_motion_stall_moves_at_most_two_frames();
     test_motion_timeout();
     test_realtime_bytes_keep_their_order();
     test_rx_overflow_keeps_one_reply_per_line();
