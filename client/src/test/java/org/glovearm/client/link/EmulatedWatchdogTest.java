@@ -36,6 +36,11 @@ class EmulatedWatchdogTest {
             long hungAtUs = board.lastEventUs();
             console.send("$HANG\n");
             assertEquals("glovearm 0.1.0 reset:watchdog", console.awaitLineStartingWith("glovearm", 3_000));
+            // The harness reports a channel's silence 40 ms (emulated) after its last pulse, which
+            // can be after the banner has arrived: wait for all five reports before looking.
+            for (int ch = 0; ch < pose.length; ch++) {
+                board.awaitWidth(ch, 0, 0, Duration.ofSeconds(3));
+            }
             // While hung the pulse interrupt still runs, so the servos hold. The reset then stops
             // every channel; one pulse under way at that instant is cut short (the pins go
             // high-impedance at reset, docs/protocol.md).
