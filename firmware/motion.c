@@ -21,9 +21,14 @@ static uint8_t angle_allowed(const settings_t *s, uint8_t ch, uint16_t deg)
     return deg >= s->angle_min_deg[ch] && deg <= s->angle_max_deg[ch];
 }
 
+static uint8_t stopped(const motion_t *m)
+{
+    return m->state == MOTION_STOPPED || m->state == MOTION_OFF_STOPPED;
+}
+
 uint8_t motion_check_move(const motion_t *m, const settings_t *s, const uint16_t deg[3])
 {
-    if (m->state == MOTION_STOPPED) {
+    if (stopped(m)) {
         return ERROR_STOPPED;
     }
     for (uint8_t ch = 0; ch < 3; ch++) {
@@ -36,7 +41,7 @@ uint8_t motion_check_move(const motion_t *m, const settings_t *s, const uint16_t
 
 uint8_t motion_check_channel(const motion_t *m, const settings_t *s, uint8_t ch, uint16_t deg)
 {
-    if (m->state == MOTION_STOPPED) {
+    if (stopped(m)) {
         return ERROR_STOPPED;
     }
     return angle_allowed(s, ch, deg) ? STATUS_OK : ERROR_ANGLE_OUT_OF_RANGE;
@@ -95,7 +100,9 @@ uint8_t motion_command_channel(motion_t *m, const settings_t *s, uint8_t ch, uin
 
 void motion_stop(motion_t *m)
 {
-    if (m->state == MOTION_OFF) {
+    if (m->state == MOTION_OFF || m->state == MOTION_OFF_STOPPED) {
+        /* No pulses yet and the positions are unknown: nothing to freeze, but the stop holds. */
+        m->state = MOTION_OFF_STOPPED;
         return;
     }
     for (uint8_t ch = 0; ch < SERVO_COUNT; ch++) {
@@ -106,7 +113,9 @@ void motion_stop(motion_t *m)
 
 void motion_resume(motion_t *m)
 {
-    if (m->state == MOTION_STOPPED) {
+    if (m->state == MOTION_OFF_STOPPED) {
+        m->state = MOTION_OFF; /* the next command is still the first one */
+    } else if (m->state == MOTION_STOPPED) {
         m->state = MOTION_RUN;
         m->quiet_ms = 0;
     }
@@ -152,17 +161,37 @@ static motion_event_t run_timeout(motion_t *m, const settings_t *s, uint16_t fra
     return MOTION_EVENT_TIMEOUT;
 }
 
-motion_event_t motion_step(motion_t *m, const settings_t *s, uint16_t frame_ms)
+static void slew(motion_t *m, const settings_t *s, uint16_t frame_ms)
 {
-    if (m->state == MOTION_OFF) {
-        return MOTION_EVENT_NONE;
-    }
     uint32_t step = (uint32_t)s->slew_deg_per_s * CDEG_PER_DEG * frame_ms / 1000;
     uint16_t step_cdeg = step > CDEG_FULL_SCALE ? CDEG_FULL_SCALE : (uint16_t)step;
     for (uint8_t ch = 0; ch < SERVO_COUNT; ch++) {
         m->pos_cdeg[ch] = slew_toward(m->pos_cdeg[ch], m->target_cdeg[ch], step_cdeg);
     }
-    return run_timeout(m, s, frame_ms);
+}
+
+motion_event_t motion_step(motion_t *m, const settings_t *s, uint16_t frame_ms)
+{
+    return motion_frames(m, s, 1, frame_ms);
+}
+
+motion_event_t motion_frames(motion_t *m, const settings_t *s, uint8_t frames, uint16_t frame_ms)
+{
+    motion_event_t event = MOTION_EVENT_NONE;
+    if (!motion_pulses_on(m)) {
+        return event;
+    }
+    for (uint8_t i = 0; i < frames; i++) {
+        /* Frames missed while the main loop stalled are lost to the slew: one pulse update
+         * moves no servo more than MOTION_MAX_CATCH_UP_FRAMES frames' worth. */
+        if (i < MOTION_MAX_CATCH_UP_FRAMES) {
+            slew(m, s, frame_ms);
+        }
+        if (run_timeout(m, s, frame_ms) == MOTION_EVENT_TIMEOUT) {
+            event = MOTION_EVENT_TIMEOUT;
+        }
+    }
+    return event;
 }
 
 uint16_t motion_pulse_ticks(const motion_t *m, const settings_t *s, uint8_t ch, uint8_t ticks_per_us)
@@ -179,5 +208,5 @@ uint16_t motion_pulse_ticks(const motion_t *m, const settings_t *s, uint8_t ch, 
 
 uint8_t motion_pulses_on(const motion_t *m)
 {
-    return m->state != MOTION_OFF;
+    return m->state != MOTION_OFF && m->state != MOTION_OFF_STOPPED;
 }

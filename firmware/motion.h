@@ -16,6 +16,8 @@ typedef enum {
     MOTION_RUN,     /* following commands */
     MOTION_TIMEOUT, /* no valid command for timeout_ms: holding or going to the safe pose */
     MOTION_STOPPED, /* frozen by the stop byte until the resume byte */
+    MOTION_OFF_STOPPED, /* the stop byte came before the first command: still no pulses, and
+                         * motion is refused until the resume byte, which returns to MOTION_OFF */
 } motion_state_t;
 
 typedef struct {
@@ -37,13 +39,19 @@ uint8_t motion_command_channel(motion_t *m, const settings_t *s, uint8_t ch, uin
 /* Checks a move against the limits without changing anything: check mode. */
 uint8_t motion_check_move(const motion_t *m, const settings_t *s, const uint16_t deg[3]);
 uint8_t motion_check_channel(const motion_t *m, const settings_t *s, uint8_t ch, uint16_t deg);
-/* Freezes every channel where it is now. */
+/* Freezes every channel where it is now; before the first command it only refuses motion. */
 void motion_stop(motion_t *m);
 void motion_resume(motion_t *m);
 /* Re-clamps the targets after the angle limits changed. */
 void motion_apply_limits(motion_t *m, const settings_t *s);
 /* Advances one frame of frame_ms: slews toward the targets and runs the command timeout. */
 motion_event_t motion_step(motion_t *m, const settings_t *s, uint16_t frame_ms);
+/* At most this many frames of slew per motion_frames call: after a stall of the main loop the
+ * servos do not jump to where the missed frames would have taken them. */
+#define MOTION_MAX_CATCH_UP_FRAMES 2
+/* Advances `frames` frames at once (those begun since the last call): the command timeout counts
+ * all of them, the slew at most MOTION_MAX_CATCH_UP_FRAMES (the rest is lost time). */
+motion_event_t motion_frames(motion_t *m, const settings_t *s, uint8_t frames, uint16_t frame_ms);
 /* Pulse width of channel `ch` at its current angle, in Timer1 ticks of 1/ticks_per_us us. */
 uint16_t motion_pulse_ticks(const motion_t *m, const settings_t *s, uint8_t ch, uint8_t ticks_per_us);
 /* Whether pulses are sent at all. */

@@ -1,5 +1,6 @@
-/* serial.c - see serial.h. The rings are single-producer single-consumer with 8-bit indices,
- * so neither side needs to disable interrupts. */
+/* serial.c - see serial.h. The transmit ring is single-producer single-consumer with 8-bit
+ * indices, so neither side needs to disable interrupts. The receive ring (serial_rx.c) is read
+ * with interrupts off for a few cycles: its count of lost LFs is written by both sides. */
 #include "serial.h"
 
 #include <avr/interrupt.h>
@@ -11,14 +12,9 @@
 #include "config.h"
 #include "cpu_map.h"
 #include "protocol.h"
+#include "serial_rx.h"
 
-static uint8_t rx_buffer[RX_BUFFER_BYTES];
-static volatile uint8_t rx_head;
-static uint8_t rx_tail;
-/* After an overflow the receiver drops bytes up to the next LF that fits, and marks that LF's
- * slot: the line it ends lost bytes. */
-static volatile uint8_t rx_discarding;
-static volatile uint8_t rx_lost_mark[RX_BUFFER_BYTES / 8];
+static serial_rx_ring_t rx;
 static volatile uint8_t rt_requests;
 
 static uint8_t tx_buffer[TX_BUFFER_BYTES];
@@ -34,39 +30,15 @@ void serial_init(void)
     UCSR0B = (1 << RXEN0) | (1 << TXEN0) | (1 << RXCIE0);
 }
 
-static uint8_t realtime_bit(uint8_t byte)
-{
-    switch (byte) {
-    case RT_STATUS_QUERY: return SERIAL_RT_STATUS;
-    case RT_STOP: return SERIAL_RT_STOP;
-    case RT_RESUME: return SERIAL_RT_RESUME;
-    case RT_SOFT_RESET: return SERIAL_RT_RESET;
-    default: return 0;
-    }
-}
-
 ISR(USART_RX_vect)
 {
     uint8_t byte = UDR0;
-    uint8_t rt = realtime_bit(byte);
+    uint8_t rt = serial_rx_realtime(rt_requests, byte);
     if (rt) {
-        rt_requests |= rt;
+        rt_requests = rt;
         return;
     }
-    uint8_t next = (uint8_t)((rx_head + 1) % RX_BUFFER_BYTES);
-    if (next == rx_tail) {
-        rx_discarding = 1;
-        return;
-    }
-    if (rx_discarding) {
-        if (byte != '\n') {
-            return;
-        }
-        rx_discarding = 0;
-        rx_lost_mark[rx_head / 8] |= (uint8_t)(1 << (rx_head % 8));
-    }
-    rx_buffer[rx_head] = byte;
-    rx_head = next;
+    serial_rx_put(&rx, byte);
 }
 
 ISR(USART_UDRE_vect)
@@ -80,18 +52,10 @@ ISR(USART_UDRE_vect)
 
 uint16_t serial_read(void)
 {
-    if (rx_tail == rx_head) {
-        return SERIAL_NO_DATA;
+    uint16_t value;
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
+        value = serial_rx_get(&rx);
     }
-    uint16_t value = rx_buffer[rx_tail];
-    uint8_t bit = (uint8_t)(1 << (rx_tail % 8));
-    if (rx_lost_mark[rx_tail / 8] & bit) {
-        ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
-            rx_lost_mark[rx_tail / 8] &= (uint8_t)~bit;
-        }
-        value |= SERIAL_LOST_BEFORE;
-    }
-    rx_tail = (uint8_t)((rx_tail + 1) % RX_BUFFER_BYTES);
     return value;
 }
 
@@ -107,7 +71,7 @@ uint8_t serial_take_realtime(void)
 
 uint8_t serial_has_work(void)
 {
-    return rx_tail != rx_head || rt_requests != 0;
+    return serial_rx_has_data(&rx) || rt_requests != 0;
 }
 
 void serial_write(uint8_t byte)

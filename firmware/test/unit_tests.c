@@ -10,6 +10,8 @@
 #include "nvm_fake.h"
 #include "parser.h"
 #include "protocol.h"
+#include "serial.h"
+#include "serial_rx.h"
 #include "settings.h"
 
 static int failures;
@@ -220,6 +222,62 @@ static void test_motion_limits_and_stop(void)
     CHECK_EQ(m.target_cdeg[0], 4000);
 }
 
+/* A stop before the first command holds until the resume byte, and starts no pulses. */
+static void test_motion_stop_before_the_first_command(void)
+{
+    settings_t s;
+    motion_t m;
+    fresh_settings(&s);
+    motion_init(&m);
+    motion_stop(&m);
+    CHECK_EQ(m.state, MOTION_OFF_STOPPED); /* reported as "stop" */
+    CHECK_EQ(motion_pulses_on(&m), 0);
+    const uint16_t pose[3] = { 10, 20, 30 };
+    CHECK_EQ(motion_command_move(&m, &s, pose), ERROR_STOPPED);
+    CHECK_EQ(motion_check_move(&m, &s, pose), ERROR_STOPPED);
+    CHECK_EQ(motion_command_channel(&m, &s, 4, 30), ERROR_STOPPED);
+    CHECK_EQ(motion_step(&m, &s, 20), MOTION_EVENT_NONE);
+    motion_stop(&m);
+    CHECK_EQ(motion_pulses_on(&m), 0); /* still no pulses from position 0 */
+    CHECK_EQ(m.pos_cdeg[0], 0);
+    motion_resume(&m);
+    CHECK_EQ(m.state, MOTION_OFF);
+    CHECK_EQ(motion_pulses_on(&m), 0);
+    CHECK_EQ(motion_command_move(&m, &s, pose), STATUS_OK);
+    CHECK_EQ(m.pos_cdeg[0], 1000); /* still the first command: applied directly, no slew */
+    CHECK_EQ(m.pos_cdeg[4], 9000);
+}
+
+/* A main loop that stalled for 8 frames (a $$ listing into the TX ring, EEPROM writes) gets all
+ * of them at once: the servo moves by at most two frames of slew, never the 8 x 3.6 degrees. */
+static void test_motion_stall_moves_at_most_two_frames(void)
+{
+    settings_t s;
+    motion_t m;
+    fresh_settings(&s);
+    motion_init(&m);
+    const uint16_t start[3] = { 0, 90, 90 };
+    CHECK_EQ(motion_command_move(&m, &s, start), STATUS_OK);
+    const uint16_t far[3] = { 180, 90, 90 };
+    CHECK_EQ(motion_command_move(&m, &s, far), STATUS_OK);
+    CHECK_EQ(motion_frames(&m, &s, 8, 20), MOTION_EVENT_NONE);
+    CHECK_EQ(m.pos_cdeg[0], 2 * 360); /* 7.2 degrees, not 28.8 */
+    CHECK_EQ(motion_frames(&m, &s, 255, 20), MOTION_EVENT_TIMEOUT); /* a 5 s stall */
+    CHECK_EQ(m.pos_cdeg[0], 4 * 360);
+    CHECK_EQ(motion_frames(&m, &s, 1, 20), MOTION_EVENT_NONE);
+    CHECK_EQ(m.pos_cdeg[0], 5 * 360);
+    CHECK_EQ(motion_frames(&m, &s, 0, 20), MOTION_EVENT_NONE);
+    CHECK_EQ(m.pos_cdeg[0], 5 * 360);
+    /* The command timeout still counts every frame: 1000 ms in one call fires it. */
+    CHECK_EQ(motion_command_move(&m, &s, far), STATUS_OK);
+    CHECK_EQ(motion_frames(&m, &s, 49, 20), MOTION_EVENT_NONE);
+    CHECK_EQ(motion_frames(&m, &s, 1, 20), MOTION_EVENT_TIMEOUT);
+    CHECK_EQ(m.state, MOTION_TIMEOUT);
+    motion_init(&m);
+    CHECK_EQ(motion_frames(&m, &s, 8, 20), MOTION_EVENT_NONE); /* off: nothing */
+    CHECK_EQ(motion_pulses_on(&m), 0);
+}
+
 static void test_motion_timeout(void)
 {
     settings_t s;
@@ -246,6 +304,132 @@ static void test_motion_timeout(void)
     CHECK_EQ(m.target_cdeg[0], 1000); /* held */
 }
 
+/* Real-time bytes that arrive within one main-loop pass, then run as protocol.c's run_realtime
+ * runs them: stop first, then resume. Returns the motion state afterwards. */
+static motion_state_t realtime_pass(motion_t *m, const char *bytes)
+{
+    uint8_t pending = 0;
+    for (const char *b = bytes; *b != '\0'; b++) {
+        uint8_t rt = serial_rx_realtime(pending, (uint8_t)*b);
+        CHECK_EQ(rt != 0, 1);
+        pending = rt;
+    }
+    if (pending & SERIAL_RT_STOP) {
+        motion_stop(m);
+    }
+    if (pending & SERIAL_RT_RESUME) {
+        motion_resume(m);
+    }
+    return m->state;
+}
+
+static void test_realtime_bytes_keep_their_order(void)
+{
+    settings_t s;
+    motion_t m;
+    fresh_settings(&s);
+    motion_init(&m);
+    const uint16_t pose[3] = { 10, 20, 30 };
+    CHECK_EQ(motion_command_move(&m, &s, pose), STATUS_OK);
+    CHECK_EQ(realtime_pass(&m, "~!"), MOTION_STOPPED); /* the stop came last: stays stopped */
+    CHECK_EQ(realtime_pass(&m, "!~"), MOTION_RUN);     /* stop, then resume */
+    CHECK_EQ(realtime_pass(&m, "!~!"), MOTION_STOPPED);
+    CHECK_EQ(realtime_pass(&m, "~!~"), MOTION_RUN);
+    CHECK_EQ(realtime_pass(&m, "!?"), MOTION_STOPPED);
+    CHECK_EQ(serial_rx_realtime(SERIAL_RT_RESUME, '?'), SERIAL_RT_RESUME | SERIAL_RT_STATUS);
+    CHECK_EQ(serial_rx_realtime(SERIAL_RT_STATUS | SERIAL_RT_RESUME, '!'), SERIAL_RT_STATUS | SERIAL_RT_STOP);
+    CHECK_EQ(serial_rx_realtime(0, 0x18), SERIAL_RT_RESET);
+    CHECK_EQ(serial_rx_realtime(SERIAL_RT_STOP, 'x'), 0); /* not a real-time byte */
+}
+
+static void rx_put_text(serial_rx_ring_t *r, const char *text)
+{
+    while (*text != '\0') {
+        serial_rx_put(r, (uint8_t)*text++);
+    }
+}
+
+/* Overrunning the receive ring loses bytes, never an LF: each line sent still ends once. */
+static void test_rx_overflow_keeps_one_reply_per_line(void)
+{
+    static serial_rx_ring_t r;
+    memset(&r, 0, sizeof(r));
+    for (int i = 0; i < 9; i++) {
+        rx_put_text(&r, "(100,100,100)\n"); /* 9 x 14 = 126 bytes: the ring holds 127 */
+    }
+    for (int i = 0; i < 3; i++) {
+        rx_put_text(&r, "(100,100,100)\n"); /* the ring is full: all but one byte dropped */
+    }
+    int lines = 0, lost = 0, bytes = 0;
+    uint16_t v;
+    while ((v = serial_rx_get(&r)) != SERIAL_NO_DATA) {
+        bytes++;
+        if ((v & 0xff) == '\n') {
+            lines++;
+            lost += (v & SERIAL_LOST_BEFORE) != 0;
+        }
+    }
+    CHECK_EQ(lines, 12); /* 9 ok, 3 error:7 */
+    CHECK_EQ(lost, 3);
+    CHECK_EQ(bytes, 127 + 3);
+    CHECK_EQ(serial_rx_has_data(&r), 0);
+    rx_put_text(&r, "(1,2,3)\n"); /* back to normal */
+    int again = 0;
+    while ((v = serial_rx_get(&r)) != SERIAL_NO_DATA) {
+        CHECK_EQ(v & SERIAL_LOST_BEFORE, 0);
+        again++;
+    }
+    CHECK_EQ(again, 8);
+}
+
+/* A host far ahead of the reader, at random: every line sent gets exactly one LF, in order, and a
+ * line without the lost mark arrives whole. */
+static void test_rx_random_overruns_keep_lines_in_step(void)
+{
+    static serial_rx_ring_t r;
+    memset(&r, 0, sizeof(r));
+    static const char *const texts[] = { "(1,2,3)\n", "(180,180,180)\n", "$$\n", "\n", "(90,9,0)\r\n" };
+    uint32_t seed = 12345;
+    uint32_t sent = 0, answered = 0, mismatched = 0, lost = 0;
+    char got[32];
+    uint8_t got_len = 0;
+    uint32_t queue[4096]; /* which text each sent line was */
+    for (int step = 0; step < 200000; step++) {
+        seed = seed * 1103515245u + 12345u;
+        uint32_t pick = (seed >> 16) % 16;
+        if (pick < 5 && sent - answered < 4096) {
+            rx_put_text(&r, texts[pick]);
+            queue[sent++ % 4096] = pick;
+        } else if (pick < 12) {
+            uint16_t v = serial_rx_get(&r);
+            if (v == SERIAL_NO_DATA) {
+                continue;
+            }
+            if ((v & 0xff) != '\n') {
+                if (got_len < sizeof(got) - 1) {
+                    got[got_len++] = (char)v;
+                }
+                continue;
+            }
+            const char *expected = texts[queue[answered++ % 4096]];
+            if (v & SERIAL_LOST_BEFORE) {
+                lost++;
+            } else if (got_len != strlen(expected) - 1 || memcmp(got, expected, got_len) != 0) {
+                mismatched++;
+            }
+            got_len = 0;
+        }
+    }
+    uint16_t v;
+    while ((v = serial_rx_get(&r)) != SERIAL_NO_DATA) {
+        answered += (v & 0xff) == '\n';
+    }
+    CHECK_EQ(answered, sent);
+    CHECK_EQ(mismatched, 0);
+    CHECK_EQ(lost > 0, 1); /* the scenario did overrun */
+    CHECK_EQ(lost < sent, 1);
+}
+
 int main(void)
 {
     test_parser_accepts_moves();
@@ -256,7 +440,12 @@ int main(void)
     test_settings_corrupt_eeprom_restores_defaults();
     test_motion_power_up_and_slew();
     test_motion_limits_and_stop();
+    test_motion_stop_before_the_first_command();
+    test_motion_stall_moves_at_most_two_frames();
     test_motion_timeout();
+    test_realtime_bytes_keep_their_order();
+    test_rx_overflow_keeps_one_reply_per_line();
+    test_rx_random_overruns_keep_lines_in_step();
     printf("unit tests: %d checks, %d failed\n", checks, failures);
     return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
