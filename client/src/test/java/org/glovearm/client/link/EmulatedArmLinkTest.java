@@ -144,6 +144,9 @@ class EmulatedArmLinkTest {
         SerialArmLink.Timing impatient = new SerialArmLink.Timing(8, 10, 80);
         try (EmulatedBoard board = new EmulatedBoard(dir.resolve("arm"), dir.resolve("eeprom.bin"), 1);
              SerialArmLink link = new SerialArmLink(new SerialPortOpener(board.link().toString(), 9600), impatient)) {
+            // Read first: a banner read after the first command makes the link resend it, one
+            // more line to time out.
+            await("power-up banner", () -> link.boardResets() == 1);
             for (int i = 0; i < 8; i++) {
                 link.submit(new ArmCommand(100 + i, 100, 100));
                 long want = i + 1;
