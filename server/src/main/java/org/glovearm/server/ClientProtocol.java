@@ -14,7 +14,8 @@ import org.glovearm.protocol.net.ServerMessage;
  * What every transport does with a client's lines, in one place: the hello first, then decoded
  * lines to the {@link Hub}, bad lines answered, and the handshake and idle deadlines counted on
  * complete lines, so a peer that trickles bytes without finishing a line is cut off like a
- * silent one. Fed by one thread per connection (a reader thread, or the selector loop).
+ * silent one. Fed by one thread per connection (a reader thread, or the selector loop); only
+ * {@link #checkDeadline} may also run on another thread (the TLS transport's sweep).
  */
 final class ClientProtocol implements LineFramer.Sink {
     private final Hub hub;
@@ -24,7 +25,8 @@ final class ClientProtocol implements LineFramer.Sink {
     private final ServerConfig config;
     private final LongSupplier nanoClock;
     private volatile Session session;
-    private long lastLineNanos;
+    /** Volatile: the reader writes it, a transport's sweep on another thread may read it. */
+    private volatile long lastLineNanos;
 
     /** @param closing true once the transport is closing this client: further input is ignored */
     ClientProtocol(Hub hub, Outbox outbox, Peer peer, BooleanSupplier closing, ServerConfig config) {
@@ -72,7 +74,17 @@ final class ClientProtocol implements LineFramer.Sink {
         }
     }
 
-    /** Kicks the client when no complete line came within its deadline; true if it did. */
+    /** True when no complete line came within the deadline that applies now (handshake or idle). */
+    boolean isLate() {
+        long limitMs = session == null ? config.handshakeTimeoutMs : config.idleTimeoutMs;
+        return nanoClock.getAsLong() - lastLineNanos > TimeUnit.MILLISECONDS.toNanos(limitMs);
+    }
+
+    /**
+     * Kicks the client when no complete line came within its deadline; true if it did. Safe to
+     * call from the reader and from a transport's sweep thread: at worst both kick, and a second
+     * kick of a closing peer adds nothing.
+     */
     boolean checkDeadline() {
         if (closing.getAsBoolean()) {
             return false;

@@ -12,13 +12,16 @@ import java.util.concurrent.ScheduledExecutorService;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicBoolean;
 import java.util.function.LongSupplier;
+import javax.net.ssl.SSLSocket;
 import org.glovearm.protocol.LineFramer;
 import org.glovearm.protocol.net.NetCodec;
 
 /**
  * One blocking (TLS) connection of the {@link ThreadedTransport}: a reader thread that frames
  * lines into a {@link ClientProtocol}, and a writer thread that drains the connection's
- * {@link Outbox}. The reader wakes at least every deadline period to check the deadlines.
+ * {@link Outbox}. The deadlines are checked by the reader after every read and, since a read on
+ * an {@code SSLSocket} returns only after a whole TLS record (a peer trickling a record's bytes
+ * keeps it blocked), by the transport's sweep through {@link #sweep}.
  */
 final class Connection implements Peer {
     private static final int THREAD_STACK_BYTES = 256 * 1024;
@@ -33,6 +36,8 @@ final class Connection implements Peer {
     private final ClientProtocol protocol;
     private final AtomicBoolean closed = new AtomicBoolean();
     private volatile boolean finishing;
+    /** True once the TLS handshake completed (always for a plain socket): a line can then be written. */
+    private volatile boolean handshaken;
 
     Connection(Socket socket, long id, Hub hub, ServerConfig config, ScheduledExecutorService timer,
             Runnable onClosed) {
@@ -71,6 +76,21 @@ final class Connection implements Peer {
         return String.valueOf(socket.getRemoteSocketAddress());
     }
 
+    /**
+     * Run by the transport's timer: kicks a client past its deadline. One that has not even
+     * completed the TLS handshake is cut at once, since no error line can reach it.
+     */
+    void sweep() {
+        if (finishing || closed.get() || !protocol.isLate()) {
+            return;
+        }
+        if (handshaken) {
+            protocol.checkDeadline();
+        } else {
+            closeNow();
+        }
+    }
+
     /** Cuts the link at once; idempotent. */
     void closeNow() {
         if (!closed.compareAndSet(false, true)) {
@@ -89,6 +109,13 @@ final class Connection implements Peer {
         LineFramer framer = new LineFramer(NetCodec.MAX_CLIENT_LINE_BYTES);
         byte[] buffer = new byte[4096];
         try {
+            if (socket instanceof SSLSocket tlsSocket) {
+                // A peer silent for the whole deadline is gone (a timed-out handshake cannot go on);
+                // one that trickles bytes is cut by the sweep.
+                socket.setSoTimeout((int) config.handshakeTimeoutMs);
+                tlsSocket.startHandshake();
+            }
+            handshaken = true;
             socket.setSoTimeout((int) Math.min(config.handshakeTimeoutMs, config.idleTimeoutMs));
             InputStream in = socket.getInputStream();
             while (!finishing) {

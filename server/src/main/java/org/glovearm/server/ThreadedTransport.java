@@ -5,6 +5,7 @@ import java.net.ServerSocket;
 import java.net.Socket;
 import java.util.Set;
 import java.util.concurrent.ConcurrentHashMap;
+import java.util.concurrent.ScheduledFuture;
 import java.util.concurrent.ScheduledExecutorService;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicInteger;
@@ -23,6 +24,7 @@ import org.slf4j.LoggerFactory;
  */
 final class ThreadedTransport implements Transport {
     private static final Logger LOG = LoggerFactory.getLogger(ThreadedTransport.class);
+    static final long SWEEP_MS = 100;
 
     private final ServerSocket listener;
     private final SSLSocketFactory tls;
@@ -34,6 +36,7 @@ final class ThreadedTransport implements Transport {
     private final AtomicLong nextId = new AtomicLong();
     private final AtomicLong refused = new AtomicLong();
     private final Thread acceptor;
+    private final ScheduledFuture<?> sweeper;
     private volatile boolean closing;
 
     ThreadedTransport(ServerSocket listener, SSLContext tls, Hub hub, ServerConfig config,
@@ -43,8 +46,21 @@ final class ThreadedTransport implements Transport {
         this.hub = hub;
         this.config = config;
         this.timer = timer;
+        this.sweeper = timer.scheduleWithFixedDelay(this::sweep, SWEEP_MS, SWEEP_MS, TimeUnit.MILLISECONDS);
         this.acceptor = new Thread(this::acceptLoop, "glovearm-accept");
         acceptor.start();
+    }
+
+    /** Kicks every connection past its handshake or idle deadline, whatever its reader is doing. */
+    private void sweep() {
+        for (Connection c : connections) {
+            try {
+                c.sweep();
+            } catch (RuntimeException e) {
+                // One connection's failure must not end the sweep, which the timer would then never rerun.
+                LOG.warn("deadline sweep of a connection failed", e);
+            }
+        }
     }
 
     @Override
@@ -103,6 +119,7 @@ final class ThreadedTransport implements Transport {
     @Override
     public void close() {
         closing = true;
+        sweeper.cancel(false);
         closeQuietly(listener);
         for (Connection c : connections) {
             c.closeAfter(null);

@@ -15,6 +15,7 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Random;
+import java.util.concurrent.TimeUnit;
 import javax.net.ssl.SSLContext;
 import javax.net.ssl.SSLSocket;
 import org.glovearm.protocol.net.Role;
@@ -150,6 +151,58 @@ class TlsRobustnessTest {
             glove.send("(99,99,99)");
             String line = watcher.in.readLine();
             assertTrue(line.equals("pong") || line.equals("cmd glove-1 (99,99,99)"), line);
+        }
+    }
+
+    /**
+     * An SSLSocket's read returns only a whole TLS record, and its socket timeout applies to each
+     * read of the TCP stream below: a peer that announces a 16 KB record and then sends a byte
+     * every 200 ms would keep the reader blocked forever. The transport's sweep cuts it at the
+     * handshake deadline whatever the reader is doing, and greeted clients keep working.
+     */
+    @Test
+    void aPeerTricklingATlsRecordIsCutAtTheHandshakeDeadline() throws Exception {
+        Path ks = TlsTest.selfSigned(dir);
+        SSLContext ctx = TlsTest.trusting(ks);
+        long deadlineMs = 1_000;
+        try (GloveServer server = GloveServer.start(ServerTestSupport.config(dir).tls(new TlsConfig(ks, TlsTest.PASSWORD))
+                .handshakeTimeoutMs(deadlineMs).idleTimeoutMs(30_000).build());
+             TlsClient glove = new TlsClient(ctx, server, Role.SOURCE, "glove-1");
+             TlsClient watcher = new TlsClient(ctx, server, Role.OBSERVER, "watcher")) {
+            for (int round = 0; round < 2; round++) {
+                try (Socket raw = new Socket(InetAddress.getLoopbackAddress(), server.port())) {
+                    raw.setTcpNoDelay(true);
+                    long t0 = System.nanoTime();
+                    OutputStream out = raw.getOutputStream();
+                    InputStream in = raw.getInputStream();
+                    // A handshake record header (type 22, TLS 1.0) announcing 16384 bytes of body.
+                    out.write(new byte[] {0x16, 0x03, 0x01, 0x40, 0x00});
+                    out.flush();
+                    raw.setSoTimeout(200);
+                    boolean cut = false;
+                    while (!cut && System.nanoTime() - t0 < TimeUnit.SECONDS.toNanos(10)) {
+                        try {
+                            out.write(0);
+                            out.flush();
+                            cut = in.read() < 0;
+                        } catch (java.net.SocketTimeoutException stillOpen) {
+                            // The 200 ms read is the trickle's pace.
+                        } catch (IOException reset) {
+                            cut = true;
+                        }
+                    }
+                    long elapsedMs = TimeUnit.NANOSECONDS.toMillis(System.nanoTime() - t0);
+                    assertTrue(cut, "a peer trickling a TLS record is cut off");
+                    // The deadline plus the sweep period, with room for a slow machine; far less
+                    // than the 10 s the trickle would otherwise last.
+                    assertTrue(elapsedMs < deadlineMs + 2_000, "cut after " + elapsedMs + " ms");
+                }
+                glove.send("(" + round + ",2,3)");
+                assertEquals("cmd glove-1 (" + round + ",2,3)", watcher.in.readLine());
+            }
+            keepAlive(glove);
+            keepAlive(watcher);
+            assertEquals(2, server.openConnections(), "only the greeted clients are left");
         }
     }
 }
