@@ -32,6 +32,10 @@ final class Hub {
     /** Something that wants every source's stream too (the MQTT bridge). */
     interface StreamTap {
         void onCommand(String source, ArmCommand command);
+
+        /** The source disconnected (and no newer connection of that name replaced it). */
+        default void onSourceLeft(String source) {
+        }
     }
 
     private static final Logger LOG = LoggerFactory.getLogger(Hub.class);
@@ -44,6 +48,7 @@ final class Hub {
     private final RecordingStore recordings;
     private Replayer replayer;
     private final Map<String, Session> byName = new ConcurrentHashMap<>();
+    /** The arms following each source; a source nobody follows has no entry. Changed under the admission lock. */
     private final Map<String, Set<Session>> followers = new ConcurrentHashMap<>();
     private final Set<Session> observers = ConcurrentHashMap.newKeySet();
     /** Each connected source's last routed line, so that an arm or observer joining late is current at once. */
@@ -164,6 +169,9 @@ final class Hub {
         if (removed) {
             if (s.role == Role.SOURCE) {
                 latestBySource.remove(s.name);
+                for (StreamTap tap : taps) {
+                    tap.onSourceLeft(s.name);
+                }
             }
             LOG.info("{} left", s.name);
         }
@@ -177,6 +185,11 @@ final class Hub {
         Session target = named(arm);
         return target != null && target.role == Role.ARM && offerToArm(target, from, command, deliverLine(from, command),
                 nanoClock.getAsLong());
+    }
+
+    /** Sources with at least one follower, for tests of the index's pruning. */
+    int followedSourceCount() {
+        return followers.size();
     }
 
     List<ClientStatus> status() {
@@ -252,9 +265,10 @@ final class Hub {
         observers.remove(s);
         String f = s.follow();
         if (f != null) {
+            // Under the admission lock like index(), so no arm is added to a set being dropped here.
             Set<Session> set = followers.get(f);
-            if (set != null) {
-                set.remove(s);
+            if (set != null && set.remove(s) && set.isEmpty()) {
+                followers.remove(f, set);
             }
         }
     }

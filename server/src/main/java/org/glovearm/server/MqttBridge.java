@@ -30,10 +30,21 @@ final class MqttBridge implements Hub.StreamTap, AutoCloseable {
     static final String FROM = "mqtt";
     private static final Logger LOG = LoggerFactory.getLogger(MqttBridge.class);
 
-    /** One source's outbound slot: at most one publish in flight, the newest command waiting. */
+    /**
+     * One source's outbound slot: at most one publish in flight, the newest command waiting. A
+     * slot lives while its source is connected; when the source leaves it goes at once if idle,
+     * otherwise when its last publish completes (so a source that comes back at once cannot get a
+     * second slot publishing beside the first, out of order).
+     */
     private static final class Slot {
         final AtomicReference<ArmCommand> waiting = new AtomicReference<>();
         final AtomicBoolean inFlight = new AtomicBoolean();
+        /** Set when the source left, cleared when it publishes again; read and written in the map's compute. */
+        boolean left;
+
+        boolean idle() {
+            return !inFlight.get() && waiting.get() == null;
+        }
     }
 
     private final MqttConfig config;
@@ -92,6 +103,11 @@ final class MqttBridge implements Hub.StreamTap, AutoCloseable {
         return dropped.get();
     }
 
+    /** Sources with an outbound slot, for tests: only connected ones, or ones with a publish still in flight. */
+    int slotCount() {
+        return slots.size();
+    }
+
     long received() {
         return received.get();
     }
@@ -103,11 +119,28 @@ final class MqttBridge implements Hub.StreamTap, AutoCloseable {
 
     @Override
     public void onCommand(String source, ArmCommand command) {
-        Slot slot = slots.computeIfAbsent(source, s -> new Slot());
+        Slot slot = slots.compute(source, (k, s) -> {
+            Slot live = s == null ? new Slot() : s;
+            live.left = false;
+            return live;
+        });
         if (slot.waiting.getAndSet(command) != null) {
             dropped.incrementAndGet();
         }
         pump(source, slot);
+    }
+
+    @Override
+    public void onSourceLeft(String source) {
+        slots.computeIfPresent(source, (k, s) -> {
+            s.left = true;
+            return s.idle() ? null : s;
+        });
+    }
+
+    /** Forgets the slot of a source that left once nothing is waiting or in flight in it. */
+    private void retireIfLeft(String source, Slot slot) {
+        slots.computeIfPresent(source, (k, s) -> s == slot && s.left && s.idle() ? null : s);
     }
 
     private void pump(String source, Slot slot) {
@@ -119,12 +152,19 @@ final class MqttBridge implements Hub.StreamTap, AutoCloseable {
             slot.inFlight.set(false);
             if (slot.waiting.get() != null) {
                 pump(source, slot);
+            } else {
+                retireIfLeft(source, slot);
             }
             return;
         }
         if (!isConnected()) {
             dropped.incrementAndGet();
             slot.inFlight.set(false);
+            if (slot.waiting.get() != null) {
+                pump(source, slot);
+            } else {
+                retireIfLeft(source, slot);
+            }
             return;
         }
         client.publishWith().topic(config.sourceTopic(source)).qos(MqttQos.AT_MOST_ONCE)
@@ -138,6 +178,8 @@ final class MqttBridge implements Hub.StreamTap, AutoCloseable {
                     slot.inFlight.set(false);
                     if (slot.waiting.get() != null) {
                         pump(source, slot);
+                    } else {
+                        retireIfLeft(source, slot);
                     }
                 });
     }

@@ -132,4 +132,41 @@ class MqttBridgeTest {
             broker.close();
         }
     }
+
+    /**
+     * The bridge keeps an outbound slot per connected source only: sources that come, publish and
+     * go, with the broker up (publishes in flight) or away, leave no slot behind.
+     */
+    @Test
+    void aSourceThatLeavesLeavesNoSlotInTheBridge() throws Exception {
+        assertTrue(MosquittoProcess.installed(), "mosquitto missing: run scripts/setup.sh");
+        int port = MosquittoProcess.freePort();
+        try (GloveServer server = startServer(port)) {
+            // No broker yet: every command is dropped at once.
+            cycleSources(server, "away", 100);
+            await(() -> server.bridge().slotCount() == 0, "no slot left with the broker away, " + server.bridge().slotCount());
+            try (MosquittoProcess broker = MosquittoProcess.start(dir.resolve("mqtt"), port, 80)) {
+                await(() -> server.bridge().isConnected(), "bridge connected");
+                cycleSources(server, "up", 100);
+                await(() -> server.bridge().slotCount() == 0, "no slot left with the broker up");
+                assertTrue(server.bridge().published() > 0, "commands were published meanwhile");
+            }
+        }
+    }
+
+    private static void cycleSources(GloveServer server, String prefix, int count) throws Exception {
+        for (int i = 0; i < count; i++) {
+            try (LineClient source = LineClient.hello(server, Role.SOURCE, prefix + "-" + i, null)) {
+                for (int j = 0; j < 5; j++) {
+                    source.send("(" + j + ",0,0)");
+                }
+                source.send("bye");
+                assertEquals("ok bye", source.read());
+            }
+        }
+        for (int i = 0; i < 500 && server.status().size() > 0; i++) {
+            Thread.sleep(10);
+        }
+        assertEquals(0, server.status().size(), "every source has left");
+    }
 }

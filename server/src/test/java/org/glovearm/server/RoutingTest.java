@@ -146,4 +146,27 @@ class RoutingTest {
         }
         assertEquals(0, server.openConnections());
     }
+
+    /**
+     * The follower index holds an entry only for a source someone follows: an arm following one
+     * new name after another, then leaving, leaves the index as it found it.
+     */
+    @Test
+    void theFollowerIndexIsPrunedWhenNoArmFollowsASourceAnyMore() throws Exception {
+        try (GloveServer server = ServerTestSupport.start(dir)) {
+            int baseline = server.hub().followedSourceCount();
+            try (LineClient arm = LineClient.hello(server, Role.ARM, "arm-1", "first")) {
+                assertEquals(baseline + 1, server.hub().followedSourceCount());
+                for (int i = 0; i < 2_000; i++) {
+                    arm.send("follow random-" + i);
+                    assertEquals("ok follow random-" + i, arm.read());
+                }
+                assertEquals(baseline + 1, server.hub().followedSourceCount(), "only the source followed now");
+            }
+            for (int i = 0; i < 500 && server.hub().followedSourceCount() != baseline; i++) {
+                Thread.sleep(10);
+            }
+            assertEquals(baseline, server.hub().followedSourceCount(), "nothing is left once the arm is gone");
+        }
+    }
 }
