@@ -3,6 +3,7 @@ package org.glovearm.server;
 import java.nio.charset.StandardCharsets;
 import java.util.ArrayDeque;
 import java.util.ArrayList;
+import java.util.Comparator;
 import java.util.Iterator;
 import java.util.LinkedHashMap;
 import java.util.List;
@@ -13,16 +14,20 @@ import java.util.List;
  * command arrives on a full slot the oldest unsent one is dropped and counted (latest value
  * wins). An arm has depth 1, so it only ever gets the newest pose; an observer keeps a few so a
  * drawn trace survives a scheduling hiccup. A slow reader costs at most depth lines per sender.
- * Replies go to a small FIFO; when it is full the client is not reading and {@link #offerReply}
+ * Stream lines are handed to the writer in the order they arrived, whatever their sender (an arm
+ * fed by a glove and a controller ends on the newer of the two). Replies go to a small FIFO,
+ * written before the stream lines taken with them; when it is full the client is not reading and
+ * {@link #offerReply}
  * says so. Producers never block. A writer thread waits in {@link #take}; a selector loop instead
  * gets {@code onReady} when the box turns non-empty and takes with {@link #poll}.
  */
 final class Outbox {
     /**
      * A line (or block of lines) with its LF, as bytes, and when it was queued for latency. A
-     * routed line is encoded once and the same array shared by every client's outbox.
+     * routed line is encoded once and the same array shared by every client's outbox. {@code seq}
+     * numbers stream lines in their order of arrival in this box (0 for replies).
      */
-    record Item(byte[] bytes, long queuedNanos, boolean stream) {
+    record Item(byte[] bytes, long queuedNanos, boolean stream, long seq) {
         String text() {
             return new String(bytes, StandardCharsets.ISO_8859_1);
         }
@@ -32,6 +37,8 @@ final class Outbox {
     private int streamDepth;
     private final LinkedHashMap<String, ArrayDeque<Item>> streamBySender = new LinkedHashMap<>();
     private int streamCount;
+    /** The next stream line's arrival number. */
+    private long nextSeq;
     private final ArrayDeque<Item> replies = new ArrayDeque<>();
     private long drops;
     private boolean finishing;
@@ -75,7 +82,7 @@ final class Outbox {
         } else {
             streamCount++;
         }
-        slot.addLast(new Item(line, queuedNanos, true));
+        slot.addLast(new Item(line, queuedNanos, true, ++nextSeq));
         signal();
         return true;
     }
@@ -119,7 +126,7 @@ final class Outbox {
         if (replies.size() >= replyCapacity) {
             return false;
         }
-        replies.add(new Item(text.getBytes(StandardCharsets.ISO_8859_1), 0, false));
+        replies.add(new Item(text.getBytes(StandardCharsets.ISO_8859_1), 0, false, 0));
         signal();
         return true;
     }
@@ -132,7 +139,7 @@ final class Outbox {
         streamBySender.clear();
         streamCount = 0;
         if (lastText != null) {
-            replies.add(new Item(lastText.getBytes(StandardCharsets.ISO_8859_1), 0, false));
+            replies.add(new Item(lastText.getBytes(StandardCharsets.ISO_8859_1), 0, false, 0));
         }
         finishing = true;
         signalled = false;
@@ -162,7 +169,10 @@ final class Outbox {
         return poll();
     }
 
-    /** Takes everything queued without waiting, replies first; empty when nothing is queued. */
+    /**
+     * Takes everything queued without waiting: replies first, then the stream lines of every
+     * sender merged in their order of arrival; empty when nothing is queued.
+     */
     synchronized List<Item> poll() {
         signalled = false;
         if (replies.isEmpty() && streamCount == 0) {
@@ -171,10 +181,13 @@ final class Outbox {
         List<Item> out = new ArrayList<>(replies.size() + streamCount);
         out.addAll(replies);
         replies.clear();
+        int firstStream = out.size();
         for (Iterator<ArrayDeque<Item>> it = streamBySender.values().iterator(); it.hasNext(); ) {
             out.addAll(it.next());
             it.remove();
         }
+        // Each slot is in arrival order already; a replaced line keeps no place of its sender's first one.
+        out.subList(firstStream, out.size()).sort(Comparator.comparingLong(Item::seq));
         if (streamCount > 0) {
             lastStreamTaken = out.get(out.size() - 1).bytes();
         }

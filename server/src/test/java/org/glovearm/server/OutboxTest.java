@@ -133,4 +133,31 @@ class OutboxTest {
         box.release("resume\n");
         assertFalse(box.hold("stop\n").droppedUnsent(), "nothing was waiting this time");
     }
+
+    /**
+     * The writer gets stream lines in the order they arrived, across senders: the glove's A, the
+     * controller's B, then the glove's C replacing A must be written B then C, so the arm ends on
+     * the newest command (C), as the observers were told, not on B.
+     */
+    @Test
+    void streamLinesOfSeveralSendersAreWrittenInArrivalOrder() throws Exception {
+        Outbox box = new Outbox(4, 1);
+        box.offerStream("glove", bytes("A"), 1);
+        box.offerStream("panel", bytes("B"), 2);
+        box.offerStream("glove", bytes("C"), 3);
+        assertEquals(List.of("B", "C"), texts(box.poll()));
+        assertEquals("C", new String(box.hold("stop").lastSent(), java.nio.charset.StandardCharsets.US_ASCII),
+                "the line the arm was really sent last is the newest");
+
+        Outbox observer = new Outbox(4, 3);
+        observer.offerStream("glove", bytes("g1"), 1);
+        observer.offerStream("arm a", bytes("a1"), 2);
+        observer.offerStream("glove", bytes("g2"), 3);
+        observer.offerStream("state a", bytes("s1"), 4);
+        observer.offerStream("arm a", bytes("a2"), 5);
+        observer.offerStream("glove", bytes("g3"), 6);
+        observer.offerStream("glove", bytes("g4"), 7);
+        assertEquals(List.of("a1", "g2", "s1", "a2", "g3", "g4"), texts(observer.take()),
+                "merged by arrival; the full slot lost its oldest");
+    }
 }
