@@ -126,7 +126,9 @@ final class Hub {
         } else if (message instanceof ClientMessage.Ping) {
             s.reply(new ServerMessage.Pong());
         } else if (message instanceof ClientMessage.Status) {
-            s.replyText(statusBlock());
+            if (!s.outbox.listIsNewestReply("status")) {
+                s.replyList("status", statusBlock());
+            }
         } else if (message instanceof ClientMessage.Bye) {
             s.peer.closeAfter(new ServerMessage.Ok("bye", "").line() + "\n");
         } else if (message instanceof ClientMessage.Follow) {
@@ -185,6 +187,11 @@ final class Hub {
         Session target = named(arm);
         return target != null && target.role == Role.ARM && offerToArm(target, from, command, deliverLine(from, command),
                 nanoClock.getAsLong());
+    }
+
+    /** The session of that name, or null; for tests. */
+    Session session(String name) {
+        return named(name);
     }
 
     /** Sources with at least one follower, for tests of the index's pruning. */
@@ -531,6 +538,9 @@ final class Hub {
             refuse(s, NetError.NOT_PERMITTED, "recordings are listed to observers and controllers");
             return;
         }
+        if (s.outbox.listIsNewestReply("recordings")) {
+            return; // the unsent list answers this request too: no second reading of every file
+        }
         StringBuilder block = new StringBuilder();
         int count = 0;
         try {
@@ -547,7 +557,7 @@ final class Hub {
             refuse(s, NetError.RECORDING_FAILED, "cannot list recordings: " + e.getClass().getSimpleName());
             return;
         }
-        s.replyText(block(new ServerMessage.Begin("recordings", count), block, new ServerMessage.End("recordings")));
+        s.replyList("recordings", block(new ServerMessage.Begin("recordings", count), block, new ServerMessage.End("recordings")));
     }
 
     private String statusBlock() {

@@ -25,15 +25,24 @@ final class Outbox {
     /**
      * A line (or block of lines) with its LF, as bytes, and when it was queued for latency. A
      * routed line is encoded once and the same array shared by every client's outbox. {@code seq}
-     * numbers stream lines in their order of arrival in this box (0 for replies).
+     * numbers stream lines in their order of arrival in this box (0 for replies); {@code list} is
+     * the kind of a list reply ({@code status}, {@code recordings}), null for any other line.
      */
-    record Item(byte[] bytes, long queuedNanos, boolean stream, long seq) {
+    record Item(byte[] bytes, long queuedNanos, boolean stream, long seq, String list) {
         String text() {
             return new String(bytes, StandardCharsets.ISO_8859_1);
         }
     }
 
+    /**
+     * Bytes of unsent replies beyond which the client counts as not reading, whatever their
+     * number; one reply is always taken, however long (a status list of a thousand clients is
+     * about 150 KB).
+     */
+    static final int MAX_REPLY_BYTES = 1 << 20;
+
     private final int replyCapacity;
+    private long replyBytes;
     private int streamDepth;
     private final LinkedHashMap<String, ArrayDeque<Item>> streamBySender = new LinkedHashMap<>();
     private int streamCount;
@@ -82,7 +91,7 @@ final class Outbox {
         } else {
             streamCount++;
         }
-        slot.addLast(new Item(line, queuedNanos, true, ++nextSeq));
+        slot.addLast(new Item(line, queuedNanos, true, ++nextSeq, null));
         signal();
         return true;
     }
@@ -118,15 +127,40 @@ final class Outbox {
         return held;
     }
 
-    /** Queues a reply; false when the reply queue is full (the client does not read). */
+    /**
+     * Queues a reply; false when the reply queue is full, in lines or in bytes (the client does
+     * not read).
+     */
     synchronized boolean offerReply(String text) {
+        return offerReply(text, null);
+    }
+
+    /** Queues a list reply of kind {@code list}; see {@link #listIsNewestReply}. */
+    synchronized boolean offerList(String list, String text) {
+        return offerReply(text, list);
+    }
+
+    /**
+     * True when the newest unsent reply is a list of this kind: a new request for the same list
+     * is then answered by it (the client did nothing between the two requests that has a reply,
+     * and the list is written as soon as the client reads), instead of building and queuing
+     * another, so a peer pipelining {@code status} lines costs one list per write, not per line.
+     */
+    synchronized boolean listIsNewestReply(String list) {
+        Item newest = replies.peekLast();
+        return newest != null && list.equals(newest.list());
+    }
+
+    private boolean offerReply(String text, String list) {
         if (finishing) {
             return true;
         }
-        if (replies.size() >= replyCapacity) {
+        byte[] bytes = text.getBytes(StandardCharsets.ISO_8859_1);
+        if (replies.size() >= replyCapacity || (!replies.isEmpty() && replyBytes + bytes.length > MAX_REPLY_BYTES)) {
             return false;
         }
-        replies.add(new Item(text.getBytes(StandardCharsets.ISO_8859_1), 0, false, 0));
+        replies.add(new Item(bytes, 0, false, 0, list));
+        replyBytes += bytes.length;
         signal();
         return true;
     }
@@ -139,7 +173,7 @@ final class Outbox {
         streamBySender.clear();
         streamCount = 0;
         if (lastText != null) {
-            replies.add(new Item(lastText.getBytes(StandardCharsets.ISO_8859_1), 0, false, 0));
+            replies.add(new Item(lastText.getBytes(StandardCharsets.ISO_8859_1), 0, false, 0, null));
         }
         finishing = true;
         signalled = false;
@@ -181,6 +215,7 @@ final class Outbox {
         List<Item> out = new ArrayList<>(replies.size() + streamCount);
         out.addAll(replies);
         replies.clear();
+        replyBytes = 0;
         int firstStream = out.size();
         for (Iterator<ArrayDeque<Item>> it = streamBySender.values().iterator(); it.hasNext(); ) {
             out.addAll(it.next());
@@ -198,6 +233,11 @@ final class Outbox {
     /** True once {@link #finish} was called and everything was taken. */
     synchronized boolean drained() {
         return finishing && replies.isEmpty() && streamCount == 0;
+    }
+
+    /** Replies queued and not yet taken by the writer; for tests. */
+    synchronized int queuedReplies() {
+        return replies.size();
     }
 
     synchronized long drops() {

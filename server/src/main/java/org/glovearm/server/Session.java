@@ -70,7 +70,14 @@ final class Session {
         }
     }
 
-    void kick(NetError error, String detail) {
+    /** Queues a list reply ({@code status}, {@code recordings}); see {@link Outbox#listIsNewestReply}. */
+    void replyList(String kind, String text) {
+        if (!outbox.offerList(kind, text + "\n")) {
+            kick(NetError.TOO_SLOW, "reply queue full");
+        }
+    }
+
+        void kick(NetError error, String detail) {
         peer.closeAfter(new ServerMessage.Error(error, detail).line() + "\n");
     }
 

@@ -160,4 +160,23 @@ class OutboxTest {
         assertEquals(List.of("a1", "g2", "s1", "a2", "g3", "g4"), texts(observer.take()),
                 "merged by arrival; the full slot lost its oldest");
     }
+
+    @Test
+    void aListFoldsOnlyWhileItIsTheNewestReplyAndRepliesAreBoundedInBytes() throws Exception {
+        Outbox box = new Outbox(64, 1);
+        assertFalse(box.listIsNewestReply("status"));
+        assertTrue(box.offerList("status", "begin status 0\nend status\n"));
+        assertTrue(box.listIsNewestReply("status"), "a second status now is answered by the unsent one");
+        assertFalse(box.listIsNewestReply("recordings"));
+        assertTrue(box.offerReply("pong\n"));
+        assertFalse(box.listIsNewestReply("status"), "a reply after the list: a new list is built");
+        box.poll();
+        assertFalse(box.listIsNewestReply("status"), "a written list answers nothing more");
+
+        String big = "x".repeat(Outbox.MAX_REPLY_BYTES / 2);
+        assertTrue(box.offerReply(big));
+        assertFalse(box.offerReply(big + big), "over the byte bound the client counts as not reading");
+        box.poll();
+        assertTrue(box.offerReply(big + big + big), "one reply is always taken, however long");
+    }
 }

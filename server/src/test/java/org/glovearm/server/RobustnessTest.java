@@ -201,7 +201,8 @@ class RobustnessTest {
     void aClientSpammingRequestsWithoutReadingIsDisconnected() throws Exception {
         try (LineClient spammer = LineClient.hello(server, Role.OBSERVER, "spammer", null)) {
             spammer.socket.setReceiveBufferSize(4096);
-            byte[] statusBurst = "status\n".repeat(1000).getBytes(StandardCharsets.US_ASCII);
+            // Pings: every one has its own answer (status requests fold, see the test below).
+            byte[] statusBurst = "ping\n".repeat(1000).getBytes(StandardCharsets.US_ASCII);
             boolean cut = false;
             for (int i = 0; i < 200 && !cut; i++) {
                 try {
@@ -216,6 +217,62 @@ class RobustnessTest {
             // Reading after the cut may meet a reset instead of the error line: cut off either way.
         }
         checkWatchedPairStillFlows();
+    }
+
+    /**
+     * A peer pipelining thousands of {@code status} lines gets one list per write, not one per
+     * line: the server neither builds nor queues a list per request (a list of a thousand
+     * clients is 150 KB), whether the peer reads its answers or not, and the pair keeps flowing.
+     */
+    @Test
+    void pipelinedStatusRequestsFoldIntoTheUnsentListAndCostOthersNothing() throws Exception {
+        int requests = 20_000;
+        try (LineClient reader = LineClient.hello(server, Role.OBSERVER, "pipeliner", null)) {
+            byte[] burst = ("status\n".repeat(requests) + "ping\n").getBytes(StandardCharsets.US_ASCII);
+            Thread writer = new Thread(() -> {
+                try {
+                    reader.sendRaw(burst);
+                } catch (IOException e) {
+                    // The read side below reports what happened.
+                }
+            }, "pipeliner-write");
+            writer.start();
+            int lists = 0;
+            for (String line = reader.read(); !"pong".equals(line); line = reader.read()) {
+                assertNotNull(line, "the pipelining reader stays connected");
+                assertTrue(line.startsWith("begin status "), line);
+                int rows = Integer.parseInt(line.substring("begin status ".length()));
+                for (int i = 0; i < rows; i++) {
+                    assertTrue(reader.read().startsWith("client "));
+                }
+                assertEquals("end status", reader.read());
+                lists++;
+            }
+            writer.join(5_000);
+            assertTrue(lists >= 1 && lists < requests / 10, lists + " lists for " + requests + " requests");
+            checkWatchedPairStillFlows();
+        }
+        // Default buffers: with a tiny receive buffer that is never read, loopback TCP stops
+        // carrying the client's own bytes too, which would test the kernel, not the server.
+        try (LineClient deaf = LineClient.hello(server, Role.OBSERVER, "deaf", null)) {
+            byte[] burst = "status\n".repeat(1000).getBytes(StandardCharsets.US_ASCII);
+            for (int i = 0; i < 100; i++) {
+                deaf.sendRaw(burst);
+                if (i % 10 == 0) {
+                    checkWatchedPairStillFlows();
+                }
+            }
+            deaf.send("ping");
+            long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(20);
+            Session s = server.hub().session("deaf");
+            while (s != null && s.status().messagesIn() < 100_001 && System.nanoTime() < deadline) {
+                Thread.sleep(10);
+            }
+            assertNotNull(s, "a peer that pipelines status lines without reading is not cut for it");
+            assertEquals(100_001, s.status().messagesIn(), "every line was read");
+            assertTrue(s.outbox.queuedReplies() <= 2, "unsent replies: " + s.outbox.queuedReplies());
+            checkWatchedPairStillFlows();
+        }
     }
 
     @Test
