@@ -55,6 +55,7 @@ final class MqttBridge implements Hub.StreamTap, AutoCloseable {
     private final AtomicLong dropped = new AtomicLong();
     private final AtomicLong received = new AtomicLong();
     private final AtomicLong rejected = new AtomicLong();
+    private volatile boolean subscribed;
 
     MqttBridge(MqttConfig config, Replayer.Target arms) {
         this.config = config;
@@ -65,7 +66,10 @@ final class MqttBridge implements Hub.StreamTap, AutoCloseable {
                 .automaticReconnect().initialDelay(100, TimeUnit.MILLISECONDS).maxDelay(5, TimeUnit.SECONDS)
                 .applyAutomaticReconnect()
                 .addConnectedListener(ctx -> onConnected())
-                .addDisconnectedListener(ctx -> LOG.debug("MQTT bridge disconnected: {}", ctx.getCause().toString()))
+                .addDisconnectedListener(ctx -> {
+                    subscribed = false;
+                    LOG.debug("MQTT bridge disconnected: {}", ctx.getCause().toString());
+                })
                 .buildAsync();
     }
 
@@ -86,12 +90,22 @@ final class MqttBridge implements Hub.StreamTap, AutoCloseable {
                 .whenComplete((ack, e) -> {
                     if (e != null) {
                         LOG.warn("MQTT bridge: subscribing to {} failed: {}", config.armCommandFilter(), e.toString());
+                    } else {
+                        subscribed = true;
                     }
                 });
     }
 
     boolean isConnected() {
         return client.getState().isConnected();
+    }
+
+    /**
+     * True once the broker acknowledged the arm-command subscription of the current connection:
+     * a QoS 0 command published before that is lost, so a test waits for this, not for the connect.
+     */
+    boolean isSubscribed() {
+        return subscribed && isConnected();
     }
 
     long published() {

@@ -53,7 +53,8 @@ class MqttBridgeTest {
              GloveServer server = startServer(broker.port());
              LineClient glove = LineClient.hello(server, Role.SOURCE, "glove-1", null);
              LineClient arm = LineClient.hello(server, Role.ARM, "arm-1", null)) {
-            await(() -> server.bridge().isConnected(), "bridge connected");
+            // Subscribed, not only connected: a QoS 0 command published before the SUBACK is lost.
+            await(() -> server.bridge().isSubscribed(), "bridge subscribed");
             Mqtt3BlockingClient sub = mqttClient(broker.port(), "test-sub");
             try (Mqtt3BlockingClient.Mqtt3Publishes publishes = sub.publishes(com.hivemq.client.mqtt.MqttGlobalPublishFilter.ALL)) {
                 sub.subscribeWith().topicFilter("glovearm/source/#").qos(MqttQos.AT_MOST_ONCE).send();
@@ -117,7 +118,7 @@ class MqttBridgeTest {
             assertTrue(server.bridge().dropped() >= droppedBefore + 100,
                     "with the broker away commands are dropped, not queued: " + server.bridge().dropped());
             broker = MosquittoProcess.start(dir.resolve("mqtt"), port, 80);
-            await(() -> server.bridge().isConnected(), "bridge reconnected");
+            await(() -> server.bridge().isSubscribed(), "bridge reconnected and subscribed again");
             Mqtt3BlockingClient pub = mqttClient(port, "test-pub-2");
             // The subscription is renewed on reconnect; retry until it is in place.
             long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(10);

@@ -33,9 +33,12 @@ class RecordingTest {
             assertTrue(ctl.read().startsWith("error:20 "), "one recording per source");
             for (int i = 0; i < 5; i++) {
                 glove.send("(" + (i * 10) + ",90,90)");
+                // The pong says the server has stamped the line; the next one is sent 60 ms
+                // later, so consecutive arrival stamps are at least 60 ms apart however the
+                // machine is loaded.
+                roundTrip(glove);
                 Thread.sleep(60);
             }
-            roundTrip(glove);
             Path file = dir.resolve("recordings/wave.rec");
             List<String> whileRecording = Files.readAllLines(file, StandardCharsets.US_ASCII);
             assertEquals(6, whileRecording.size(), "every line is on disk before the recording stops");
@@ -49,10 +52,9 @@ class RecordingTest {
             assertEquals(6, Files.readAllLines(file).size(), "nothing recorded after stop");
 
             long durationMs = Long.parseLong(whileRecording.get(5).split(" ")[0]);
-            // Offsets are arrival times at the server: the sends are at least 60 ms apart, but the
-            // first line may reach the server a little late on a loaded machine, which shortens
-            // the span; 30 ms of slack for that, far less than one 60 ms step.
-            assertTrue(durationMs >= 4 * 60 - 30, "offsets follow the sending: " + whileRecording);
+            // Offsets are arrival times at the server, each stamped before its pong and 60 ms
+            // before the next line was sent: four steps of at least 60 ms, no slack needed.
+            assertTrue(durationMs >= 4 * 60, "offsets follow the sending: " + whileRecording);
             ctl.send("recordings");
             assertEquals("begin recordings 1", ctl.read());
             assertEquals("recording name=wave lines=5 duration_ms=" + durationMs, ctl.read());

@@ -42,8 +42,10 @@ class RobustnessTest {
 
     @BeforeEach
     void start() throws Exception {
+        // A long idle timeout: the watched pair only pings between steps, which a loaded machine
+        // may space by seconds. The idle deadline is tested on a server of its own.
         server = GloveServer.start(ServerTestSupport.config(dir)
-                .handshakeTimeoutMs(500).idleTimeoutMs(1_500).maxConnections(400).strikes(5, 1.0).build());
+                .handshakeTimeoutMs(500).idleTimeoutMs(60_000).maxConnections(400).strikes(5, 1.0).build());
         glove = LineClient.hello(server, Role.SOURCE, "glove-1", null);
         watcher = LineClient.hello(server, Role.OBSERVER, "watcher", null);
     }
@@ -133,12 +135,26 @@ class RobustnessTest {
 
     @Test
     void silentTricklingAndHalfOpenConnectionsAreCutOffOnDeadline() throws Exception {
+        // Short deadlines on a second server, so that only the clients under test can miss them;
+        // the watched pair on the main server keeps flowing meanwhile.
+        try (GloveServer quick = GloveServer.start(ServerTestSupport.config(dir.resolve("quick"))
+                .handshakeTimeoutMs(500).idleTimeoutMs(1_500).build())) {
+            cutOffOnDeadline(quick);
+            try (LineClient after = LineClient.hello(quick, Role.OBSERVER, "after", null)) {
+                after.send("ping");
+                assertEquals("pong", after.read(), "the server with short deadlines still serves");
+            }
+        }
+        checkWatchedPairStillFlows();
+    }
+
+    private void cutOffOnDeadline(GloveServer quick) throws Exception {
         List<LineClient> silent = new ArrayList<>();
         for (int i = 0; i < 20; i++) {
-            silent.add(new LineClient(server.port()));
+            silent.add(new LineClient(quick.port()));
         }
-        LineClient idle = LineClient.hello(server, Role.OBSERVER, "idle", null);
-        try (LineClient trickle = new LineClient(server.port())) {
+        LineClient idle = LineClient.hello(quick, Role.OBSERVER, "idle", null);
+        try (LineClient trickle = new LineClient(quick.port())) {
             // One byte every 50 ms of a hello that never ends: bytes flow but no line completes.
             byte[] hello = "hello v=1 role=observer name=slow token=".getBytes(StandardCharsets.US_ASCII);
             long t0 = System.nanoTime();
