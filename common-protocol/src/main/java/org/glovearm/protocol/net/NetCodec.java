@@ -202,7 +202,19 @@ public final class NetCodec {
                 number(required(kv, "max_us")), stopped.equals("1")));
     }
 
+    /**
+     * A command field. The framer has already removed the one CR the grammar allows, so a CR
+     * left here is a second one; and on TCP error:3 means over the line cap, so a command too
+     * long for the grammar but within the cap is a syntax error, not the serial codec's error:3.
+     */
     private static ArmCommand command(String text) throws NetProtocolException {
+        if (text.indexOf('\r') >= 0) {
+            throw new NetProtocolException(NetError.BAD_SYNTAX, "a CR is allowed only right before the LF");
+        }
+        if (text.length() > ArmCommandCodec.MAX_COMMAND_CHARS) {
+            throw new NetProtocolException(NetError.BAD_SYNTAX, "a command is at most "
+                    + ArmCommandCodec.MAX_COMMAND_CHARS + " characters, found " + text.length());
+        }
         try {
             return ArmCommandCodec.parse(text);
         } catch (ProtocolException e) {

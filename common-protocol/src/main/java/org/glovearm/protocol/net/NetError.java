@@ -3,8 +3,8 @@ package org.glovearm.protocol.net;
 import org.glovearm.protocol.ErrorCode;
 
 /**
- * The error table of the TCP protocol, sent as {@code error:N detail}. Codes 1..5 mean what they
- * mean on the serial line ({@link ErrorCode}); codes from 10 on belong to the server. Numbers are
+ * The error table of the TCP protocol, sent as {@code error:N detail}. Codes 1..4 mean what they
+ * mean on the serial line (3 is the line cap: 13 characters there, 256 bytes here) ({@link ErrorCode}); codes from 10 on belong to the server. Numbers are
  * never reused.
  */
 public enum NetError {

@@ -131,6 +131,19 @@ class NetCodecTest {
                 "!1", "!1", "!1", "ping"), got);
     }
 
+    /**
+     * The TCP grammar is the serial one's: one optional CR before the LF, and error:3 on TCP
+     * means over 256 bytes (docs/protocol.md); a command too long for the grammar but within
+     * the cap does not match it (error:1), as does a second CR.
+     */
+    @Test
+    void commandsFollowTheDocumentedGrammarAndCodesOnTcp() {
+        String stream = "(1,2,3)\r\n(1,2,3)\r\r\nsend arm-1 (1,2,3)\r\r\n(0001,2,3)\n(1,2,3,4,5,6,7,8)\n"
+                + "send arm-1 (100,100,100,100)\n(" + "1".repeat(300) + ")\nping\n";
+        List<String> got = decodeClientStream(stream.getBytes(StandardCharsets.ISO_8859_1), new Random(3));
+        assertEquals(List.of("(1,2,3)", "!1", "!1", "!1", "!1", "!1", "!3", "ping"), got);
+    }
+
     @Test
     void hugeAndHostileLinesAreCappedAndControlBytesEscaped() {
         byte[] huge = new byte[100_000];
