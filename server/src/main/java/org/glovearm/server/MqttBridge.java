@@ -30,10 +30,21 @@ final class MqttBridge implements Hub.StreamTap, AutoCloseable {
     static final String FROM = "mqtt";
     private static final Logger LOG = LoggerFactory.getLogger(MqttBridge.class);
 
-    /** One source's outbound slot: at most one publish in flight, the newest command waiting. */
+    /**
+     * One source's outbound slot: at most one publish in flight, the newest command waiting. A
+     * slot lives while its source is connected; when the source leaves it goes at once if idle,
+     * otherwise when its last publish completes (so a source that comes back at once cannot get a
+     * second slot publishing beside the first, out of order).
+     */
     private static final class Slot {
         final AtomicReference<ArmCommand> waiting = new AtomicReference<>();
         final AtomicBoolean inFlight = new AtomicBoolean();
+        /** Set when the source left, cleared when it publishes again; read and written in the map's compute. */
+        boolean left;
+
+        boolean idle() {
+            return !inFlight.get() && waiting.get() == null;
+        }
     }
 
     private final MqttConfig config;
@@ -44,6 +55,7 @@ final class MqttBridge implements Hub.StreamTap, AutoCloseable {
     private final AtomicLong dropped = new AtomicLong();
     private final AtomicLong received = new AtomicLong();
     private final AtomicLong rejected = new AtomicLong();
+    private volatile boolean subscribed;
 
     MqttBridge(MqttConfig config, Replayer.Target arms) {
         this.config = config;
@@ -54,7 +66,10 @@ final class MqttBridge implements Hub.StreamTap, AutoCloseable {
                 .automaticReconnect().initialDelay(100, TimeUnit.MILLISECONDS).maxDelay(5, TimeUnit.SECONDS)
                 .applyAutomaticReconnect()
                 .addConnectedListener(ctx -> onConnected())
-                .addDisconnectedListener(ctx -> LOG.debug("MQTT bridge disconnected: {}", ctx.getCause().toString()))
+                .addDisconnectedListener(ctx -> {
+                    subscribed = false;
+                    LOG.debug("MQTT bridge disconnected: {}", ctx.getCause().toString());
+                })
                 .buildAsync();
     }
 
@@ -75,12 +90,22 @@ final class MqttBridge implements Hub.StreamTap, AutoCloseable {
                 .whenComplete((ack, e) -> {
                     if (e != null) {
                         LOG.warn("MQTT bridge: subscribing to {} failed: {}", config.armCommandFilter(), e.toString());
+                    } else {
+                        subscribed = true;
                     }
                 });
     }
 
     boolean isConnected() {
         return client.getState().isConnected();
+    }
+
+    /**
+     * True once the broker acknowledged the arm-command subscription of the current connection:
+     * a QoS 0 command published before that is lost, so a test waits for this, not for the connect.
+     */
+    boolean isSubscribed() {
+        return subscribed && isConnected();
     }
 
     long published() {
@@ -90,6 +115,11 @@ final class MqttBridge implements Hub.StreamTap, AutoCloseable {
     /** Source commands not published: replaced by a newer one while a publish was in flight, or broker away. */
     long dropped() {
         return dropped.get();
+    }
+
+    /** Sources with an outbound slot, for tests: only connected ones, or ones with a publish still in flight. */
+    int slotCount() {
+        return slots.size();
     }
 
     long received() {
@@ -103,11 +133,28 @@ final class MqttBridge implements Hub.StreamTap, AutoCloseable {
 
     @Override
     public void onCommand(String source, ArmCommand command) {
-        Slot slot = slots.computeIfAbsent(source, s -> new Slot());
+        Slot slot = slots.compute(source, (k, s) -> {
+            Slot live = s == null ? new Slot() : s;
+            live.left = false;
+            return live;
+        });
         if (slot.waiting.getAndSet(command) != null) {
             dropped.incrementAndGet();
         }
         pump(source, slot);
+    }
+
+    @Override
+    public void onSourceLeft(String source) {
+        slots.computeIfPresent(source, (k, s) -> {
+            s.left = true;
+            return s.idle() ? null : s;
+        });
+    }
+
+    /** Forgets the slot of a source that left once nothing is waiting or in flight in it. */
+    private void retireIfLeft(String source, Slot slot) {
+        slots.computeIfPresent(source, (k, s) -> s == slot && s.left && s.idle() ? null : s);
     }
 
     private void pump(String source, Slot slot) {
@@ -119,12 +166,19 @@ final class MqttBridge implements Hub.StreamTap, AutoCloseable {
             slot.inFlight.set(false);
             if (slot.waiting.get() != null) {
                 pump(source, slot);
+            } else {
+                retireIfLeft(source, slot);
             }
             return;
         }
         if (!isConnected()) {
             dropped.incrementAndGet();
             slot.inFlight.set(false);
+            if (slot.waiting.get() != null) {
+                pump(source, slot);
+            } else {
+                retireIfLeft(source, slot);
+            }
             return;
         }
         client.publishWith().topic(config.sourceTopic(source)).qos(MqttQos.AT_MOST_ONCE)
@@ -138,6 +192,8 @@ final class MqttBridge implements Hub.StreamTap, AutoCloseable {
                     slot.inFlight.set(false);
                     if (slot.waiting.get() != null) {
                         pump(source, slot);
+                    } else {
+                        retireIfLeft(source, slot);
                     }
                 });
     }

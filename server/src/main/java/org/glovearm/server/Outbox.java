@@ -3,6 +3,7 @@ package org.glovearm.server;
 import java.nio.charset.StandardCharsets;
 import java.util.ArrayDeque;
 import java.util.ArrayList;
+import java.util.Comparator;
 import java.util.Iterator;
 import java.util.LinkedHashMap;
 import java.util.List;
@@ -13,25 +14,40 @@ import java.util.List;
  * command arrives on a full slot the oldest unsent one is dropped and counted (latest value
  * wins). An arm has depth 1, so it only ever gets the newest pose; an observer keeps a few so a
  * drawn trace survives a scheduling hiccup. A slow reader costs at most depth lines per sender.
- * Replies go to a small FIFO; when it is full the client is not reading and {@link #offerReply}
+ * Stream lines are handed to the writer in the order they arrived, whatever their sender (an arm
+ * fed by a glove and a controller ends on the newer of the two). Replies go to a small FIFO,
+ * written before the stream lines taken with them; when it is full the client is not reading and
+ * {@link #offerReply}
  * says so. Producers never block. A writer thread waits in {@link #take}; a selector loop instead
  * gets {@code onReady} when the box turns non-empty and takes with {@link #poll}.
  */
 final class Outbox {
     /**
      * A line (or block of lines) with its LF, as bytes, and when it was queued for latency. A
-     * routed line is encoded once and the same array shared by every client's outbox.
+     * routed line is encoded once and the same array shared by every client's outbox. {@code seq}
+     * numbers stream lines in their order of arrival in this box (0 for replies); {@code list} is
+     * the kind of a list reply ({@code status}, {@code recordings}), null for any other line.
      */
-    record Item(byte[] bytes, long queuedNanos, boolean stream) {
+    record Item(byte[] bytes, long queuedNanos, boolean stream, long seq, String list) {
         String text() {
             return new String(bytes, StandardCharsets.ISO_8859_1);
         }
     }
 
+    /**
+     * Bytes of unsent replies beyond which the client counts as not reading, whatever their
+     * number; one reply is always taken, however long (a status list of a thousand clients is
+     * about 150 KB).
+     */
+    static final int MAX_REPLY_BYTES = 1 << 20;
+
     private final int replyCapacity;
+    private long replyBytes;
     private int streamDepth;
     private final LinkedHashMap<String, ArrayDeque<Item>> streamBySender = new LinkedHashMap<>();
     private int streamCount;
+    /** The next stream line's arrival number. */
+    private long nextSeq;
     private final ArrayDeque<Item> replies = new ArrayDeque<>();
     private long drops;
     private boolean finishing;
@@ -75,7 +91,7 @@ final class Outbox {
         } else {
             streamCount++;
         }
-        slot.addLast(new Item(line, queuedNanos, true));
+        slot.addLast(new Item(line, queuedNanos, true, ++nextSeq, null));
         signal();
         return true;
     }
@@ -111,15 +127,40 @@ final class Outbox {
         return held;
     }
 
-    /** Queues a reply; false when the reply queue is full (the client does not read). */
+    /**
+     * Queues a reply; false when the reply queue is full, in lines or in bytes (the client does
+     * not read).
+     */
     synchronized boolean offerReply(String text) {
+        return offerReply(text, null);
+    }
+
+    /** Queues a list reply of kind {@code list}; see {@link #listIsNewestReply}. */
+    synchronized boolean offerList(String list, String text) {
+        return offerReply(text, list);
+    }
+
+    /**
+     * True when the newest unsent reply is a list of this kind: a new request for the same list
+     * is then answered by it (the client did nothing between the two requests that has a reply,
+     * and the list is written as soon as the client reads), instead of building and queuing
+     * another, so a peer pipelining {@code status} lines costs one list per write, not per line.
+     */
+    synchronized boolean listIsNewestReply(String list) {
+        Item newest = replies.peekLast();
+        return newest != null && list.equals(newest.list());
+    }
+
+    private boolean offerReply(String text, String list) {
         if (finishing) {
             return true;
         }
-        if (replies.size() >= replyCapacity) {
+        byte[] bytes = text.getBytes(StandardCharsets.ISO_8859_1);
+        if (replies.size() >= replyCapacity || (!replies.isEmpty() && replyBytes + bytes.length > MAX_REPLY_BYTES)) {
             return false;
         }
-        replies.add(new Item(text.getBytes(StandardCharsets.ISO_8859_1), 0, false));
+        replies.add(new Item(bytes, 0, false, 0, list));
+        replyBytes += bytes.length;
         signal();
         return true;
     }
@@ -132,7 +173,7 @@ final class Outbox {
         streamBySender.clear();
         streamCount = 0;
         if (lastText != null) {
-            replies.add(new Item(lastText.getBytes(StandardCharsets.ISO_8859_1), 0, false));
+            replies.add(new Item(lastText.getBytes(StandardCharsets.ISO_8859_1), 0, false, 0, null));
         }
         finishing = true;
         signalled = false;
@@ -162,7 +203,10 @@ final class Outbox {
         return poll();
     }
 
-    /** Takes everything queued without waiting, replies first; empty when nothing is queued. */
+    /**
+     * Takes everything queued without waiting: replies first, then the stream lines of every
+     * sender merged in their order of arrival; empty when nothing is queued.
+     */
     synchronized List<Item> poll() {
         signalled = false;
         if (replies.isEmpty() && streamCount == 0) {
@@ -171,10 +215,14 @@ final class Outbox {
         List<Item> out = new ArrayList<>(replies.size() + streamCount);
         out.addAll(replies);
         replies.clear();
+        replyBytes = 0;
+        int firstStream = out.size();
         for (Iterator<ArrayDeque<Item>> it = streamBySender.values().iterator(); it.hasNext(); ) {
             out.addAll(it.next());
             it.remove();
         }
+        // Each slot is in arrival order already; a replaced line keeps no place of its sender's first one.
+        out.subList(firstStream, out.size()).sort(Comparator.comparingLong(Item::seq));
         if (streamCount > 0) {
             lastStreamTaken = out.get(out.size() - 1).bytes();
         }
@@ -185,6 +233,11 @@ final class Outbox {
     /** True once {@link #finish} was called and everything was taken. */
     synchronized boolean drained() {
         return finishing && replies.isEmpty() && streamCount == 0;
+    }
+
+    /** Replies queued and not yet taken by the writer; for tests. */
+    synchronized int queuedReplies() {
+        return replies.size();
     }
 
     synchronized long drops() {

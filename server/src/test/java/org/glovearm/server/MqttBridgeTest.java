@@ -53,7 +53,8 @@ class MqttBridgeTest {
              GloveServer server = startServer(broker.port());
              LineClient glove = LineClient.hello(server, Role.SOURCE, "glove-1", null);
              LineClient arm = LineClient.hello(server, Role.ARM, "arm-1", null)) {
-            await(() -> server.bridge().isConnected(), "bridge connected");
+            // Subscribed, not only connected: a QoS 0 command published before the SUBACK is lost.
+            await(() -> server.bridge().isSubscribed(), "bridge subscribed");
             Mqtt3BlockingClient sub = mqttClient(broker.port(), "test-sub");
             try (Mqtt3BlockingClient.Mqtt3Publishes publishes = sub.publishes(com.hivemq.client.mqtt.MqttGlobalPublishFilter.ALL)) {
                 sub.subscribeWith().topicFilter("glovearm/source/#").qos(MqttQos.AT_MOST_ONCE).send();
@@ -117,7 +118,7 @@ class MqttBridgeTest {
             assertTrue(server.bridge().dropped() >= droppedBefore + 100,
                     "with the broker away commands are dropped, not queued: " + server.bridge().dropped());
             broker = MosquittoProcess.start(dir.resolve("mqtt"), port, 80);
-            await(() -> server.bridge().isConnected(), "bridge reconnected");
+            await(() -> server.bridge().isSubscribed(), "bridge reconnected and subscribed again");
             Mqtt3BlockingClient pub = mqttClient(port, "test-pub-2");
             // The subscription is renewed on reconnect; retry until it is in place.
             long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(10);
@@ -131,5 +132,42 @@ class MqttBridgeTest {
         } finally {
             broker.close();
         }
+    }
+
+    /**
+     * The bridge keeps an outbound slot per connected source only: sources that come, publish and
+     * go, with the broker up (publishes in flight) or away, leave no slot behind.
+     */
+    @Test
+    void aSourceThatLeavesLeavesNoSlotInTheBridge() throws Exception {
+        assertTrue(MosquittoProcess.installed(), "mosquitto missing: run scripts/setup.sh");
+        int port = MosquittoProcess.freePort();
+        try (GloveServer server = startServer(port)) {
+            // No broker yet: every command is dropped at once.
+            cycleSources(server, "away", 100);
+            await(() -> server.bridge().slotCount() == 0, "no slot left with the broker away, " + server.bridge().slotCount());
+            try (MosquittoProcess broker = MosquittoProcess.start(dir.resolve("mqtt"), port, 80)) {
+                await(() -> server.bridge().isConnected(), "bridge connected");
+                cycleSources(server, "up", 100);
+                await(() -> server.bridge().slotCount() == 0, "no slot left with the broker up");
+                assertTrue(server.bridge().published() > 0, "commands were published meanwhile");
+            }
+        }
+    }
+
+    private static void cycleSources(GloveServer server, String prefix, int count) throws Exception {
+        for (int i = 0; i < count; i++) {
+            try (LineClient source = LineClient.hello(server, Role.SOURCE, prefix + "-" + i, null)) {
+                for (int j = 0; j < 5; j++) {
+                    source.send("(" + j + ",0,0)");
+                }
+                source.send("bye");
+                assertEquals("ok bye", source.read());
+            }
+        }
+        for (int i = 0; i < 500 && server.status().size() > 0; i++) {
+            Thread.sleep(10);
+        }
+        assertEquals(0, server.status().size(), "every source has left");
     }
 }
