@@ -32,9 +32,10 @@ public final class CircleSearch implements AutoCloseable {
         float[] c = new float[3];
         for (int i = 0; i < circles.cols(); i++) {
             circles.get(0, i, c);
-            // OpenCV reports an accumulator cell's centre as (cell + 0.5) * dp; here a pixel's centre
-            // is at its index (LedSpot), so with dp = 1 the centre is half a pixel lower.
-            found.add(new LedSpot(c[0] - 0.5, c[1] - 0.5, c[2]));
+            // Whole-pixel accumulator cells, reported at their middle: unbiased over the sub-pixel
+            // positions LEDs take (the moving generated videos: mean error within 0.06 px),
+            // though a centre exactly on a whole pixel comes back half a pixel off.
+            found.add(new LedSpot(c[0], c[1], c[2]));
         }
         return found;
     }

@@ -39,9 +39,10 @@ class CircleAndBlobSearchTest {
             List<LedSpot> found = search.find(bin, 2, 12, 8);
             assertEquals(5, found.size(), found.toString());
             for (double[] c : CENTRES) {
-                // Discs drawn at whole pixels are symmetric about that pixel's centre: found there.
-                assertTrue(found.stream().anyMatch(s -> Math.hypot(s.xPx() - c[0], s.yPx() - c[1]) < 0.25),
-                        "no circle within 0.25 px of " + c[0] + "," + c[1] + " in " + found);
+                // Hough's whole-pixel cells: a disc centred on a whole pixel comes back within a
+                // cell's diagonal of it (at the cell's middle, half a pixel off in x and y).
+                assertTrue(found.stream().anyMatch(s -> Math.hypot(s.xPx() - c[0], s.yPx() - c[1]) < 0.75),
+                        "no circle within 0.75 px of " + c[0] + "," + c[1] + " in " + found);
             }
         } finally {
             bin.release();
