@@ -512,13 +512,7 @@ final class Hub {
             refuse(s, NetError.NOT_PERMITTED, "only a controller replays");
             return;
         }
-        Session arm = named(m.arm());
-        if (arm == null || arm.role != Role.ARM) {
-            refuse(s, NetError.UNKNOWN_TARGET, "no arm named " + m.arm() + " is connected");
-            return;
-        }
-        if (arm.outbox.held()) {
-            refuse(s, NetError.ARM_STOPPED, m.arm() + " is stopped; send 'resume " + m.arm() + "' first");
+        if (!replayableArm(s, m.arm())) {
             return;
         }
         RecordingStore.Recording rec;
@@ -528,9 +522,30 @@ final class Hub {
             refuse(s, NetError.UNKNOWN_TARGET, e.getMessage());
             return;
         }
-        replayer.start(rec, m.arm());
+        // Checked again and started under the lock stop() holds the arm under: a stop either
+        // comes first (refused here) or after the start (its cancel ends the run). Checked only
+        // before reading the file, a stop in between would leave a run that plays after resume.
+        synchronized (byName) {
+            if (replayableArm(s, m.arm())) {
+                replayer.start(rec, m.arm());
+            }
+        }
         s.reply(new ServerMessage.Ok("replay", rec.name() + " " + m.arm() + " lines=" + rec.steps().size()
                 + " duration_ms=" + rec.durationMs()));
+    }
+
+    /** True when {@code name} is a connected arm that is not stopped; else refuses {@code s}'s replay. */
+    private boolean replayableArm(Session s, String name) {
+        Session arm = named(name);
+        if (arm == null || arm.role != Role.ARM) {
+            refuse(s, NetError.UNKNOWN_TARGET, "no arm named " + name + " is connected");
+            return false;
+        }
+        if (arm.outbox.held()) {
+            refuse(s, NetError.ARM_STOPPED, name + " is stopped; send 'resume " + name + "' first");
+            return false;
+        }
+        return true;
     }
 
     private void listRecordings(Session s) {
