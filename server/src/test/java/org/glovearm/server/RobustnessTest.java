@@ -100,11 +100,12 @@ class RobustnessTest {
     @Test
     void garbageAfterTheHandshakeGetsErrorsThenADisconnect() throws Exception {
         try (LineClient c = LineClient.hello(server, Role.SOURCE, "noisy", null)) {
+            // One burst, written before any reply is read: the strikes leak at 1/s, and six
+            // round trips on a stalled machine could take longer than that.
+            c.sendRaw("(1,2,3\n(1,2,3\n(1,2,3\n(1,2,3\n(1,2,3\nnonsense\n".getBytes(StandardCharsets.US_ASCII));
             for (int i = 0; i < 5; i++) {
-                c.send("(1,2,3");
                 assertTrue(c.read().startsWith("error:1 "));
             }
-            c.send("nonsense");
             assertTrue(c.read().startsWith("error:18 "), "the sixth bad line in a burst disconnects");
             assertNull(c.read());
         }
