@@ -124,15 +124,19 @@ static void line_finish(void)
     line.lost_bytes = 0;
 }
 
-static void line_add(uint8_t byte)
+/* Adds a received byte to the line; returns 1 when it ended the line (which is then answered). */
+static uint8_t line_add(uint8_t byte)
 {
     if (byte == '\n') {
         line_finish();
-    } else if (line.len < LINE_BUFFER_CHARS) {
+        return 1;
+    }
+    if (line.len < LINE_BUFFER_CHARS) {
         line.text[line.len++] = (char)byte;
     } else {
         line.too_long = 1;
     }
+    return 0;
 }
 
 static void run_realtime(void)
@@ -167,6 +171,9 @@ static void run_frames(void)
     servos_update();
 }
 
+/* One line at most per poll: a host flooding short bad lines, each answered with a longer
+ * error that waits for room in the TX ring, would otherwise keep the main loop here, with
+ * '!' and the servo frames waiting behind it. The bytes left stay in the ring for the next poll. */
 static void run_lines(void)
 {
     uint16_t byte;
@@ -174,7 +181,9 @@ static void run_lines(void)
         if (byte & SERIAL_LOST_BEFORE) {
             line.lost_bytes = 1; /* this LF ends a line that lost bytes: error:7 */
         }
-        line_add((uint8_t)byte);
+        if (line_add((uint8_t)byte)) {
+            return;
+        }
     }
 }
 
