@@ -2,12 +2,12 @@ package org.glovearm.client.app;
 
 import java.io.IOException;
 import java.util.Optional;
-import org.glovearm.client.link.Backoff;
 import org.glovearm.client.capture.Clock;
 import org.glovearm.client.capture.FrameSource;
 import org.glovearm.client.capture.FrameSourceFactory;
 import org.glovearm.client.control.HandSample;
 import org.glovearm.client.control.TrackingStatus;
+import org.glovearm.client.link.Backoff;
 import org.glovearm.client.vision.HandDetection;
 import org.glovearm.protocol.ArmCommand;
 import org.opencv.core.Mat;

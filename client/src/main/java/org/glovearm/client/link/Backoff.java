@@ -3,9 +3,9 @@ package org.glovearm.client.link;
 /**
  * Waits between reconnection attempts: {@code minMs}, doubling up to {@code maxMs}, back to
  * {@code minMs} after a success. Pure state; the caller does the waiting. The links call a
- * session a success only once it has lasted {@link #maxMs}: a port or server that opens and fails
- * at once is then retried ever more slowly, not every {@code minMs} (a serial open resets an
- * Arduino-class board).
+ * session a success only once it has lasted the maximum wait ({@link #sessionEnded}): a port or
+ * server that opens and fails at once is then retried ever more slowly, not every {@code minMs}
+ * (a serial open resets an Arduino-class board).
  */
 public final class Backoff {
     private final long minMs;
@@ -32,14 +32,10 @@ public final class Backoff {
         nextMs = minMs;
     }
 
-    /** Resets when a session that ended had lasted at least {@link #maxMs}: it was a good one. */
+    /** Resets when a session that ended had lasted at least the maximum wait: it was a good one. */
     public void sessionEnded(long lastedMs) {
         if (lastedMs >= maxMs) {
             reset();
         }
-    }
-
-    public long maxMs() {
-        return maxMs;
     }
 }

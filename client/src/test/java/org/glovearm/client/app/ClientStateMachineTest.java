@@ -17,8 +17,8 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.util.ArrayList;
 import java.util.List;
 import org.glovearm.client.link.Backoff;
-import org.glovearm.client.testing.LinearArmController;
 import org.glovearm.client.testing.FakeClock;
+import org.glovearm.client.testing.LinearArmController;
 import org.glovearm.client.testing.RecordingLink;
 import org.glovearm.client.testing.ScriptedDetector;
 import org.glovearm.client.testing.ScriptedSource;
@@ -27,9 +27,9 @@ import org.glovearm.client.vision.HandDetection;
 import org.glovearm.client.vision.HandDetector;
 import org.glovearm.client.vision.OpenCv;
 import org.glovearm.protocol.ArmCommand;
-import org.opencv.core.Mat;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
+import org.opencv.core.Mat;
 
 class ClientStateMachineTest {
     private final FakeClock clock = new FakeClock();
