@@ -229,7 +229,9 @@ class WebAppBrowserTest {
         tap(browser, "record-start");
         wait.until(b -> text(b, "#reply").startsWith("ok record glove-"));
         String recording = text(browser, "#reply").substring("ok record ".length());
-        Thread.sleep(2_000);
+        // 5 s of the glove: the replay lasts as long, and the waits below, each a round trip
+        // through the browser, must all end before it does for the stop to cut it short.
+        Thread.sleep(5_000);
         tap(browser, "record-stop");
         wait.until(b -> text(b, "#reply").startsWith("ok record-stop " + recording + " lines="));
         wait.until(b -> String.valueOf(((JavascriptExecutor) b).executeScript(
