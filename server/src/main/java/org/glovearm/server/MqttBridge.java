@@ -163,22 +163,12 @@ final class MqttBridge implements Hub.StreamTap, AutoCloseable {
         }
         ArmCommand next = slot.waiting.getAndSet(null);
         if (next == null) {
-            slot.inFlight.set(false);
-            if (slot.waiting.get() != null) {
-                pump(source, slot);
-            } else {
-                retireIfLeft(source, slot);
-            }
+            release(source, slot);
             return;
         }
         if (!isConnected()) {
             dropped.incrementAndGet();
-            slot.inFlight.set(false);
-            if (slot.waiting.get() != null) {
-                pump(source, slot);
-            } else {
-                retireIfLeft(source, slot);
-            }
+            release(source, slot);
             return;
         }
         client.publishWith().topic(config.sourceTopic(source)).qos(MqttQos.AT_MOST_ONCE)
@@ -189,13 +179,21 @@ final class MqttBridge implements Hub.StreamTap, AutoCloseable {
                     } else {
                         dropped.incrementAndGet();
                     }
-                    slot.inFlight.set(false);
-                    if (slot.waiting.get() != null) {
-                        pump(source, slot);
-                    } else {
-                        retireIfLeft(source, slot);
-                    }
+                    release(source, slot);
                 });
+    }
+
+    /**
+     * Ends a publish turn: a command that came meanwhile is pumped, else the slot of a source that
+     * left is forgotten.
+     */
+    private void release(String source, Slot slot) {
+        slot.inFlight.set(false);
+        if (slot.waiting.get() != null) {
+            pump(source, slot);
+        } else {
+            retireIfLeft(source, slot);
+        }
     }
 
     private void onBrokerMessage(Mqtt3Publish publish) {

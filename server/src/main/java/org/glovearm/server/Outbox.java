@@ -17,8 +17,7 @@ import java.util.List;
  * Stream lines are handed to the writer in the order they arrived, whatever their sender (an arm
  * fed by a glove and a controller ends on the newer of the two). Replies go to a small FIFO,
  * written before the stream lines taken with them; when it is full the client is not reading and
- * {@link #offerReply}
- * says so. Producers never block. A writer thread waits in {@link #take}; a selector loop instead
+ * {@link #offerReply} says so. Producers never block. A writer thread waits in {@link #take}; a selector loop instead
  * gets {@code onReady} when the box turns non-empty and takes with {@link #poll}.
  */
 final class Outbox {
