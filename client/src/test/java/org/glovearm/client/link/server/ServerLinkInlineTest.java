@@ -16,9 +16,12 @@ import java.nio.charset.StandardCharsets;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.CopyOnWriteArrayList;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicBoolean;
 import java.util.concurrent.atomic.AtomicInteger;
 import java.util.function.BooleanSupplier;
+import javax.net.SocketFactory;
 import org.glovearm.client.link.LinkStats;
 import org.glovearm.protocol.ArmCommand;
 import org.glovearm.protocol.ArmCommandCodec;
@@ -29,7 +32,8 @@ import org.junit.jupiter.api.Timeout;
 /**
  * The plain-TCP server link against scripted servers on 127.0.0.1 (a {@link ServerSocket} the
  * test controls): writing on the caller's thread, a server that stops reading, partial lines,
- * a server vanishing mid-stream and hostile server lines.
+ * a server vanishing mid-stream and hostile server lines; and, on the blocking socket TLS uses,
+ * when the link counts as idle.
  */
 @Timeout(60)
 class ServerLinkInlineTest {
@@ -334,6 +338,82 @@ class ServerLinkInlineTest {
             LinkStats s = link.stats();
             assertEquals(newest + 1, s.submitted());
             assertEquals(s.submitted(), s.sent() + s.superseded(), s.toString());
+        }
+    }
+
+    /**
+     * On a blocking socket (any factory but the default one: TLS, here a plain one so the scripted
+     * server can read it) the link's own thread takes the command from the mailbox and writes it.
+     * While that write is under way the mailbox is empty, yet the command has not reached the
+     * kernel: the link must not count as idle, or the client's shutdown drain would close it under
+     * the write. The test holds the thread inside the write through the write listener, which the
+     * connection calls just before the bytes go down.
+     */
+    @Test
+    void aCommandTheLinksThreadIsStillWritingKeepsTheLinkBusy() throws Exception {
+        AtomicBoolean armed = new AtomicBoolean();
+        CountDownLatch inWrite = new CountDownLatch(1);
+        CountDownLatch release = new CountDownLatch(1);
+        WriteListener holdTheNextWrite = new WriteListener() {
+            @Override
+            public long nowNs() {
+                if (armed.compareAndSet(true, false)) {
+                    inWrite.countDown();
+                    try {
+                        release.await(20, TimeUnit.SECONDS);
+                    } catch (InterruptedException e) {
+                        Thread.currentThread().interrupt();
+                    }
+                }
+                return System.nanoTime();
+            }
+
+            @Override
+            public void written(byte[] line, int offset, int length, long atNs) {
+            }
+        };
+        SocketFactory blocking = new SocketFactory() {
+            @Override
+            public Socket createSocket() {
+                return new Socket();
+            }
+
+            @Override
+            public Socket createSocket(String host, int port) {
+                throw new UnsupportedOperationException("the connection creates unconnected sockets");
+            }
+
+            @Override
+            public Socket createSocket(String host, int port, InetAddress local, int localPort) {
+                throw new UnsupportedOperationException("the connection creates unconnected sockets");
+            }
+
+            @Override
+            public Socket createSocket(InetAddress host, int port) {
+                throw new UnsupportedOperationException("the connection creates unconnected sockets");
+            }
+
+            @Override
+            public Socket createSocket(InetAddress address, int port, InetAddress local, int localPort) {
+                throw new UnsupportedOperationException("the connection creates unconnected sockets");
+            }
+        };
+        try (ServerSocket listener = listener(0);
+             ServerLink link = new ServerLink(new ServerEndpoint("127.0.0.1", listener.getLocalPort(), "glove-1",
+                     null, blocking, holdTheNextWrite), FAST);
+             Peer peer = new Peer(listener).greet("hello v=1 role=source name=glove-1", WELCOME)) {
+            await(link::isConnected, "connected");
+            assertTrue(link.isIdle(), "nothing submitted yet");
+            armed.set(true);
+            link.submit(new ArmCommand(4, 5, 6));
+            try {
+                assertTrue(inWrite.await(10, TimeUnit.SECONDS), "the link's thread never wrote the command");
+                assertFalse(link.isIdle(), "idle while its thread is still writing the command");
+            } finally {
+                release.countDown();
+            }
+            assertEquals(new ArmCommand(4, 5, 6), parse(peer.readCommandLine()));
+            await(link::isIdle, "idle once the command is written");
         }
     }
 
