@@ -100,20 +100,26 @@ static uint8_t parse_setting(cursor_t *cur, command_t *out)
     return STATUS_OK;
 }
 
-/* $Pc=deg */
+/* $Pc=deg; as $N=V, the whole grammar first, then the angle, then the channel, so that
+ * "$P9=181x" is error:1 (docs/protocol.md, "Order of the checks"). */
 static uint8_t parse_channel(cursor_t *cur, command_t *out)
 {
     uint32_t channel;
+    uint32_t deg;
     uint8_t s;
     if ((s = cursor_number(cur, 1, &channel)) || (s = cursor_expect(cur, '='))
-        || (s = cursor_angle(cur, &out->b)) || (s = cursor_at_end(cur))) {
+        || (s = cursor_number(cur, ANGLE_MAX_DIGITS, &deg)) || (s = cursor_at_end(cur))) {
         return s;
+    }
+    if (deg > LIMIT_ANGLE_MAX_DEG) {
+        return ERROR_ANGLE_OUT_OF_RANGE;
     }
     if (channel >= SERVO_COUNT) {
         return ERROR_UNKNOWN_COMMAND;
     }
     out->type = CMD_SET_CHANNEL;
     out->a = (uint16_t)channel;
+    out->b = (uint16_t)deg;
     return STATUS_OK;
 }
 

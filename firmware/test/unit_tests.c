@@ -99,6 +99,10 @@ static void test_parser_system_commands(void)
     CHECK_EQ(cmd.b, 30);
     CHECK_EQ(parse("$P5=30", &cmd), ERROR_UNKNOWN_COMMAND);
     CHECK_EQ(parse("$P4=181", &cmd), ERROR_ANGLE_OUT_OF_RANGE);
+    CHECK_EQ(parse("$P9=181", &cmd), ERROR_ANGLE_OUT_OF_RANGE); /* the angle before the channel */
+    CHECK_EQ(parse("$P9=181x", &cmd), ERROR_BAD_SYNTAX);        /* the grammar before the angle */
+    CHECK_EQ(parse("$P4=181)", &cmd), ERROR_BAD_SYNTAX);
+    CHECK_EQ(parse("$P10=1", &cmd), ERROR_BAD_SYNTAX);
     CHECK_EQ(parse("$X", &cmd), ERROR_UNKNOWN_COMMAND);
     CHECK_EQ(parse("$CC", &cmd), ERROR_UNKNOWN_COMMAND);
     CHECK_EQ(parse("$RS", &cmd), ERROR_UNKNOWN_COMMAND);
