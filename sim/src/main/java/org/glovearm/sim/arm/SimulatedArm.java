@@ -230,7 +230,9 @@ public final class SimulatedArm {
             return system(line, out);
         }
         try {
-            ArmCommand command = ArmCommandCodec.parse(line);
+            // The framer already dropped the one CR the board ignores; a CR left is part of the
+            // line, which parse must not drop too (the board answers "(1,2,3)\r\r" error:1).
+            ArmCommand command = ArmCommandCodec.parse(line + "\r");
             int[] deg = {command.xDeg(), command.yDeg(), command.zDeg()};
             ErrorCode refused = checkMotion(deg);
             if (refused != null || checkMode) {

@@ -106,6 +106,7 @@ class SimulatedArmProtocolTest {
         assertEquals("error:1\n", feed("$123=1\n"));
         assertEquals("error:4\n", feed("$P7=1\n"));
         assertEquals("error:2\n", feed("$P7=181\n"));
+        assertEquals("error:1\n", feed("$P7=181x\n")); // the grammar before the angle
         assertEquals("ok\n", feed("$31=20\n"));
         assertEquals("error:2\n", feed("(90,10,90)\n"));
         String listing = feed("$$\n");
@@ -136,5 +137,15 @@ class SimulatedArmProtocolTest {
         assertEquals("ok\n", feed("(180,180,180)\r\n"));
         assertEquals("error:3\n", feed("(180,180,180)0\n"));
         assertEquals("error:3\n", feed("$" + "1".repeat(13) + "\n"));
+    }
+
+    /** firmware/test/unit_tests.c: one CR before the LF is dropped, a second one is part of the line. */
+    @Test
+    void onlyOneCarriageReturnBeforeTheLineFeedIsIgnored() throws IOException {
+        assertEquals("ok\n", feed("(1,2,3)\r\n"));
+        assertEquals("error:1\n", feed("(1,2,3)\r\r\n"));
+        assertEquals("error:2\n", feed("(181,2,3)\r\r\n")); // left to right, as the board
+        assertEquals("error:1\n", feed("(18,180,180)\r\r\n"));
+        assertEquals(new ArmCommand(1, 2, 3), arm.pose());
     }
 }
