@@ -24,9 +24,9 @@ import org.slf4j.LoggerFactory;
 /**
  * The server's logic, independent of the transport: admission (version, token, name), who may
  * do what, and routing of each source's commands to the arms that follow it and to every
- * observer. Transports (TCP today, WebSocket next) call {@link #admit}, {@link #handle} and
- * {@link #leave} from their reader threads; the hub never blocks on a client, it only queues into
- * outboxes.
+ * observer. Transports (plain TCP, TLS, the web app's WebSocket) call {@link #admit},
+ * {@link #handle} and {@link #leave} from their reader threads; the hub never blocks on a client,
+ * it only queues into outboxes.
  */
 final class Hub {
     /** Something that wants every source's stream too (the MQTT bridge). */
