@@ -33,7 +33,7 @@ import org.slf4j.LoggerFactory;
  */
 public final class ClientStateMachine {
     private static final Logger log = LoggerFactory.getLogger(ClientStateMachine.class);
-    /** Half the firmware's default command timeout (1000 ms, firmware/defaults.h). */
+    /** A quarter of the firmware's default command timeout (1000 ms, firmware/defaults.h). */
     static final long HOLD_PERIOD_MS = 250;
 
     /** Sees every transition, including a state's transition to itself. */
