@@ -53,6 +53,8 @@ public final class ClientConfig {
         d.put("server.port", "7077");
         d.put("server.name", "glove");
         d.put("server.token", "");
+        d.put("follow.source", "glove");
+        d.put("follow.name", "arm");
         d.put("trace", "");
         d.put("realtime.priority", "0");
         d.put("warmup.frames", "300");

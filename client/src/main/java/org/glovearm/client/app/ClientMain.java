@@ -7,11 +7,12 @@ import picocli.CommandLine.Mixin;
 
 /**
  * The glove client's command line: {@code run} (the default: frames in, {@code (x,y,z)} out to
- * the serial arm and the server), {@code calibrate} and {@code doctor}. Settings come from
+ * the serial arm and the server), {@code follow} (a remote arm driven through the server by a glove
+ * elsewhere), {@code calibrate} and {@code doctor}. Settings come from
  * defaults, then a config file, then the options given (docs/architecture.md, "Client application").
  */
 @Command(name = "glovearm-client", mixinStandardHelpOptions = true, versionProvider = ClientMain.Version.class,
-        subcommands = {RunCommand.class, CalibrateCommand.class, DoctorCommand.class,
+        subcommands = {RunCommand.class, FollowCommand.class, CalibrateCommand.class, DoctorCommand.class,
             CommandLine.HelpCommand.class},
         description = {"Track the IR glove with a camera (or in a video) and drive the arm with (x,y,z) commands.",
             "Without a sub-command, runs `run`. Options in [brackets] name the config key they override."})

@@ -7,7 +7,6 @@ import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
-import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
 import org.glovearm.client.capture.CameraSettings;
 import org.glovearm.client.capture.Clock;
@@ -21,7 +20,6 @@ import org.glovearm.client.control.fuzzy.Fcl;
 import org.glovearm.client.control.fuzzy.FclException;
 import org.glovearm.client.link.ArmLink;
 import org.glovearm.client.link.Backoff;
-import org.glovearm.client.link.LinkStats;
 import org.glovearm.client.link.SerialArmLink;
 import org.glovearm.client.link.SerialPortOpener;
 import org.glovearm.client.link.server.ClientTiming;
@@ -92,24 +90,22 @@ final class ClientRun {
 
     private int execute(FrameSourceFactory sources, SourceInfo info, ArmController controller, HandDetector detector,
             ServerEndpoint endpoint, int priority) throws IOException, InterruptedException {
-        CountDownLatch finished = new CountDownLatch(1);
-        Thread stopper = new Thread(() -> {
-            stopping = true;
-            ClientStateMachine m = running;
-            if (m != null) {
-                m.requestStop();
+        try (GracefulStop onSigterm = GracefulStop.install(this::requestStop, SHUTDOWN_WAIT_MS)) {
+            try {
+                openLinks(endpoint, priority);
+                return runAndReport(sources, info, controller, detector, priority);
+            } finally {
+                closeLinks(); // those a failed run left open; a finished run has closed them
             }
-            awaitQuietly(finished);
-        }, "client-shutdown");
-        Runtime.getRuntime().addShutdownHook(stopper);
-        try {
-            openLinks(endpoint, priority);
-            return runAndReport(sources, info, controller, detector, priority);
-        } finally {
-            closeLinks(); // those a failed run left open; a finished run has closed them
-            // Only now may a stopping JVM halt: the hook waits for this, so the trace is complete.
-            finished.countDown();
-            removeHook(stopper);
+        }
+    }
+
+    /** From the shutdown hook: the machine stops at its next step, or as soon as it exists. */
+    private void requestStop() {
+        stopping = true;
+        ClientStateMachine m = running;
+        if (m != null) {
+            m.requestStop();
         }
     }
 
@@ -269,32 +265,11 @@ final class ClientRun {
         long deadlineNs = System.nanoTime() + TimeUnit.MILLISECONDS.toNanos(DRAIN_MS);
         for (Map.Entry<String, ArmLink> e : links.entrySet()) {
             ArmLink link = e.getValue();
-            while (System.nanoTime() < deadlineNs && !link.isIdle()) {
-                Thread.sleep(10);
-            }
+            link.awaitIdle(deadlineNs);
             link.close();
-            LinkStats s = link.stats();
-            out.printf("client: %s: submitted %d, sent %d, acknowledged %d, rejected %d, superseded %d,"
-                    + " timeouts %d, reconnects %d%n", e.getKey(), s.submitted(), s.sent(), s.acknowledged(),
-                    s.rejected(), s.superseded(), s.timeouts(), s.reconnects());
+            out.println("client: " + e.getKey() + ": " + link.stats().summary());
         }
         links.clear();
-    }
-
-    private static void awaitQuietly(CountDownLatch finished) {
-        try {
-            finished.await(SHUTDOWN_WAIT_MS, TimeUnit.MILLISECONDS);
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
-        }
-    }
-
-    private static void removeHook(Thread hook) {
-        try {
-            Runtime.getRuntime().removeShutdownHook(hook);
-        } catch (IllegalStateException shuttingDown) {
-            // The JVM is already stopping: the hook is running and waits for us.
-        }
     }
 
     /** The fuzzy controller of docs/fuzzy.md, on the user's rule file when one is configured. */

@@ -1,24 +1,13 @@
 package org.glovearm.client.app;
 
 import java.nio.file.Path;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 
-/** The options of {@code run}: outputs and pictures. Left out, each keeps the config's value. */
+/** The options of {@code run}: its links, pictures and timing. Left out, each keeps the config's value. */
 public final class RunOptions {
-    @Option(names = "--serial", paramLabel = "PORT", description = "Serial device of the arm's board (/dev/ttyACM0, or a pty). [serial.port]")
-    String serialPath;
-
-    @Option(names = "--baud", description = "Serial speed, bps. [serial.baud, default 9600]")
-    Integer baud;
-
-    @Option(names = "--server", paramLabel = "HOST:PORT", description = "The glovearm server to publish the commands to. [server.host, server.port]")
-    String server;
-
-    @Option(names = "--name", description = "This client's name on the server. [server.name, default glove]")
-    String name;
-
-    @Option(names = "--token", description = "The server's source token (in the server's tokens.properties). [server.token]")
-    String token;
+    @Mixin
+    LinkOptions links;
 
     @Option(names = "--rules", paramLabel = "FILE", description = "Fuzzy rules in IEC 61131-7 FCL replacing the built-in default.fcl (docs/fuzzy.md). [control.rules]")
     Path rules;
@@ -49,17 +38,8 @@ public final class RunOptions {
 
     /** These options over {@code c}. */
     ClientConfig apply(ClientConfig c) {
-        c.override("serial.port", serialPath).override("serial.baud", baud).override("server.name", name)
-                .override("server.token", token).override("trace", trace).override("preview", preview)
+        return links.apply(c).override("trace", trace).override("preview", preview)
                 .override("preview.record", recordPreview).override("control.rules", rules)
                 .override("realtime.priority", realtimePriority).override("warmup.frames", warmupFrames);
-        if (server != null) {
-            int colon = server.lastIndexOf(':');
-            if (colon < 1 || colon == server.length() - 1) {
-                throw new IllegalArgumentException("--server wants HOST:PORT, got " + server);
-            }
-            c.override("server.host", server.substring(0, colon)).override("server.port", server.substring(colon + 1));
-        }
-        return c;
     }
 }

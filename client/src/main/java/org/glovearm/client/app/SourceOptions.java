@@ -1,8 +1,8 @@
 package org.glovearm.client.app;
 
 import java.io.IOException;
-import java.nio.file.Files;
 import java.nio.file.Path;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 
 /**
@@ -10,12 +10,8 @@ import picocli.CommandLine.Option;
  * out keeps the config file's value (or the default); {@link #resolve()} merges them.
  */
 public final class SourceOptions {
-    @Option(names = {"-c", "--config"}, paramLabel = "FILE",
-            description = "Settings file (Java properties). Default: /etc/glovearm/client.properties if it exists.")
-    Path config;
-
-    @Option(names = {"-v", "--verbose"}, description = "Log every state transition (debug level).")
-    boolean verbose;
+    @Mixin
+    ConfigOptions file;
 
     @Option(names = "--camera", paramLabel = "DEVICE", description = "V4L2 camera: index (0) or path (/dev/video0). [camera.device, default 0]")
     String camera;
@@ -46,19 +42,12 @@ public final class SourceOptions {
 
     /** The config file this run reads (and {@code calibrate --save} writes), or null for none. */
     Path configFile() {
-        if (config != null) {
-            return config;
-        }
-        return Files.exists(ClientConfig.SYSTEM_FILE) ? ClientConfig.SYSTEM_FILE : null;
+        return file.configFile();
     }
 
     /** Defaults, then the config file, then these options. */
     ClientConfig resolve() throws IOException {
-        if (verbose) {
-            // Read by slf4j-simple when the first logger is made, which is after parsing.
-            System.setProperty("org.slf4j.simpleLogger.defaultLogLevel", "debug");
-        }
-        return withCamera(fileOrDefaults()).override("video", video).override("video.fast", fast)
+        return withCamera(file.load()).override("video", video).override("video.fast", fast)
                 .override("vision.detector", detector);
     }
 
@@ -69,12 +58,7 @@ public final class SourceOptions {
      * make the service replay a recording instead of using the camera.
      */
     ClientConfig forSaving() throws IOException {
-        return withCamera(fileOrDefaults());
-    }
-
-    private ClientConfig fileOrDefaults() throws IOException {
-        Path file = configFile();
-        return file == null ? ClientConfig.defaults() : ClientConfig.load(file);
+        return withCamera(file.load());
     }
 
     private ClientConfig withCamera(ClientConfig c) {

@@ -18,6 +18,20 @@ public interface ArmLink extends AutoCloseable {
     boolean isIdle();
 
     /**
+     * Waits, checking every 10 ms, until {@link #isIdle} or until {@code deadlineNs} (on
+     * {@link System#nanoTime}) has passed; true when idle. For a caller about to stop.
+     */
+    default boolean awaitIdle(long deadlineNs) throws InterruptedException {
+        while (!isIdle()) {
+            if (System.nanoTime() >= deadlineNs) {
+                return false;
+            }
+            Thread.sleep(10);
+        }
+        return true;
+    }
+
+    /**
      * Halts the arm now, where it is, ahead of anything queued: a command not yet sent is dropped
      * and commands submitted until {@link #resume} are dropped too. Never blocks on a busy link.
      * A link with no arm of its own says in its documentation what it does instead.

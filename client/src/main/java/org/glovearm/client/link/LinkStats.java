@@ -7,4 +7,9 @@ package org.glovearm.client.link;
  */
 public record LinkStats(long submitted, long sent, long acknowledged, long rejected, long superseded,
         long timeouts, long reconnects) {
+    /** The counters in words, as the client prints them at the end of a run. */
+    public String summary() {
+        return String.format("submitted %d, sent %d, acknowledged %d, rejected %d, superseded %d, timeouts %d,"
+                + " reconnects %d", submitted, sent, acknowledged, rejected, superseded, timeouts, reconnects);
+    }
 }

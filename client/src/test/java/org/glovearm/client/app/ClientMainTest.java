@@ -54,8 +54,25 @@ class ClientMainTest {
         assertEquals(0, v.status());
         assertTrue(v.out().startsWith("glovearm client "), v.out());
         Outcome h = run("--help");
-        assertTrue(h.out().contains("calibrate") && h.out().contains("doctor") && h.out().contains("[camera.fps"),
-                h.out());
+        assertTrue(h.out().contains("calibrate") && h.out().contains("doctor") && h.out().contains("follow")
+                && h.out().contains("[camera.fps"), h.out());
+    }
+
+    /** Checked before the serial port opens (which resets an Arduino) and before any connection. */
+    @Test
+    void followSaysWhatItStillNeedsInOnePlainLine() {
+        Outcome none = run("follow");
+        assertEquals(2, none.status(), none.err());
+        assertEquals("glovearm-client: follow needs the arm's serial port: --serial PORT [serial.port]",
+                none.err().strip());
+        Outcome noToken = run("follow", "--serial", "/dev/ttyACM-absent", "--server", "127.0.0.1:7077");
+        assertEquals(2, noToken.status(), noToken.err());
+        assertEquals("glovearm-client: follow needs the server's arm token: --token T [server.token]",
+                noToken.err().strip());
+        Outcome badSource = run("follow", "--serial", "/dev/ttyACM-absent", "--server", "127.0.0.1:7077",
+                "--token", "abc", "--source", "two words");
+        assertEquals(2, badSource.status(), badSource.err());
+        assertEquals("glovearm-client: follow.source 'two words' is not a valid client name", badSource.err().strip());
     }
 
     /** The board's end of the pty: answers every line with ok, like the firmware. */

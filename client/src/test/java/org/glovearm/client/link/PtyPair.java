@@ -1,9 +1,14 @@
 package org.glovearm.client.link;
 
+import java.io.FileInputStream;
+import java.io.FileOutputStream;
 import java.io.IOException;
+import java.io.InputStream;
+import java.io.OutputStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
+import org.glovearm.sim.arm.SimulatedArm;
 
 /**
  * A pseudo-terminal pair made by {@code socat} (Debian package socat), for tests that need a real
@@ -26,6 +31,27 @@ public final class PtyPair implements AutoCloseable {
             }
             Thread.sleep(10);
         }
+    }
+
+    /**
+     * Puts {@code arm} behind end {@code b}, as a board on a USB cable: a daemon thread feeds it
+     * what arrives there and writes its replies back, until the pair closes.
+     */
+    public void serve(SimulatedArm arm) {
+        Thread board = new Thread(() -> {
+            try (InputStream in = new FileInputStream(b.toFile());
+                 OutputStream out = new FileOutputStream(b.toFile())) {
+                byte[] buf = new byte[64];
+                int n;
+                while ((n = in.read(buf)) >= 0) {
+                    arm.receive(buf, 0, n, out);
+                }
+            } catch (IOException e) {
+                // the pty closed at the end of the test
+            }
+        }, "test-board");
+        board.setDaemon(true);
+        board.start();
     }
 
     @Override

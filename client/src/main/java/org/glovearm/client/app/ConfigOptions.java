@@ -1,0 +1,34 @@
+package org.glovearm.client.app;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import picocli.CommandLine.Option;
+
+/** The options every sub-command has: which config file to read, and how much to log. */
+public final class ConfigOptions {
+    @Option(names = {"-c", "--config"}, paramLabel = "FILE",
+            description = "Settings file (Java properties). Default: /etc/glovearm/client.properties if it exists.")
+    Path config;
+
+    @Option(names = {"-v", "--verbose"}, description = "Log at debug level (every state transition).")
+    boolean verbose;
+
+    /** The config file this command reads (and {@code calibrate --save} writes), or null for none. */
+    Path configFile() {
+        if (config != null) {
+            return config;
+        }
+        return Files.exists(ClientConfig.SYSTEM_FILE) ? ClientConfig.SYSTEM_FILE : null;
+    }
+
+    /** Defaults, then the config file; sets the log level first, since loggers are made after parsing. */
+    ClientConfig load() throws IOException {
+        if (verbose) {
+            // Read by slf4j-simple when the first logger is made, which is after parsing.
+            System.setProperty("org.slf4j.simpleLogger.defaultLogLevel", "debug");
+        }
+        Path file = configFile();
+        return file == null ? ClientConfig.defaults() : ClientConfig.load(file);
+    }
+}
