@@ -45,8 +45,9 @@ import org.slf4j.LoggerFactory;
  *       lost.</li>
  *   <li>A banner ({@code glovearm <version> reset:<cause>}) means the board reset: it lost its
  *       receive ring, so the FIFO is forgotten, and it forgot its pose (it sends no pulses until
- *       told), so the last command sent is written again, unless a newer one waits. The same
- *       happens after every reconnect.</li>
+ *       told), so the last command sent is written again, unless a newer one waits; a banner in
+ *       the middle of a resynchronisation ends it at once. The same happens after every
+ *       reconnect.</li>
  *   <li>A lost device is closed and opened again with a growing back-off.</li>
  * </ul>
  *
@@ -507,14 +508,22 @@ public final class SerialArmLink implements ArmLink {
      * after the first report, in the same pass of its main loop. A second query, written once the
      * first report is read, is answered after all of them: every line before the second report is
      * dropped, and no reply to a line in flight can come after it.
+     *
+     * <p>A banner ends the resynchronisation at once: the reset emptied the board's ring, so no
+     * reply to a line in flight can follow it, and the board sends no pulses until it gets its
+     * pose again. Waiting on for a report to a query the reset swallowed would leave the servos
+     * limp for the whole status timeout (a second by default), sagging under the arm's weight.
      */
     private void resynchronise(Session s) throws IOException, InterruptedException {
-        awaitStatusReport(s);
-        String report = awaitStatusReport(s);
-        log.info("arm link resynchronised: {}", report);
+        String first = awaitStatusReport(s);
+        String last = first.startsWith(BANNER_PREFIX) ? first : awaitStatusReport(s);
+        log.info("arm link resynchronised: {}", last);
     }
 
-    /** Sends {@code ?} until a status report comes, dropping the lines before it; a banner still counts. */
+    /**
+     * Sends {@code ?} until a status report or a banner comes, dropping the lines before it, and
+     * returns that line.
+     */
     private String awaitStatusReport(Session s) throws IOException, InterruptedException {
         for (int attempt = 1; attempt <= MAX_FAILED_RESYNCS; attempt++) {
             synchronized (lock) {
@@ -530,10 +539,10 @@ public final class SerialArmLink implements ArmLink {
                     return line;
                 }
                 if (line.startsWith(BANNER_PREFIX)) {
-                    onBoardReset(line); // its pose waits until the window opens again
-                } else {
-                    log.debug("arm link: dropped {}", line);
+                    onBoardReset(line); // its pose goes out as the window opens again, next
+                    return line;
                 }
+                log.debug("arm link: dropped {}", line);
             }
         }
         throw new IOException("board answers no status query");

@@ -2,12 +2,17 @@ package org.glovearm.client.link;
 
 import static org.glovearm.client.link.EmulatedFirmwareTest.TOLERANCE_US;
 import static org.glovearm.client.link.EmulatedFirmwareTest.expectedUs;
+import static org.glovearm.client.link.SerialArmLinkTest.await;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.io.FileOutputStream;
+import java.io.OutputStream;
+import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
 import java.time.Duration;
 import java.util.List;
+import org.glovearm.protocol.ArmCommand;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -55,6 +60,38 @@ class EmulatedWatchdogTest {
             assertTrue(silentAtUs - hungAtUs < 700_000, "reset after " + (silentAtUs - hungAtUs) + " us");
             assertEquals("ok", console.command("(45,90,135)")); // alive again
             board.awaitWidth(2, expectedUs(135), TOLERANCE_US, Duration.ofSeconds(5));
+        }
+    }
+
+    /**
+     * A board that hangs while the link streams: the line in flight gets no reply, the link
+     * resynchronises with {@code ?}, and the watchdog resets the board in the middle of it (its
+     * report never comes: the reset took the query). The banner must end the resynchronisation
+     * and bring the pose back at once; waiting out the status timeout (20 s here, to tell the two
+     * apart without timing anything) would leave the servos limp meanwhile.
+     */
+    @Test
+    void aWatchdogResetDuringAResynchronisationGetsThePoseBackAtOnce() throws Exception {
+        SerialArmLink.Timing timing = new SerialArmLink.Timing(100, 10, 80, 20_000);
+        try (EmulatedBoard board = new EmulatedBoard(dir.resolve("arm"), dir.resolve("eeprom.bin"), 1, 2,
+                EmulatedBoard.FIRMWARE_WITH_FAULTS);
+             SerialArmLink link = new SerialArmLink(new SerialPortOpener(board.link().toString(), 9600), timing)) {
+            await("power-up banner", () -> link.boardResets() == 1);
+            link.submit(new ArmCommand(45, 90, 135));
+            await("first pose acknowledged", () -> link.stats().acknowledged() == 1);
+            board.awaitWidth(2, expectedUs(135), TOLERANCE_US, Duration.ofSeconds(5));
+            try (OutputStream wire = new FileOutputStream(board.link().toFile())) {
+                wire.write("$HANG\n".getBytes(StandardCharsets.US_ASCII)); // from another writer, as a fault
+            }
+            ArmCommand pose = new ArmCommand(30, 60, 120);
+            link.submit(pose); // unanswered: the main loop hangs
+            await("reply timeout", () -> link.stats().timeouts() == 1);
+            await("watchdog reset seen", () -> link.boardResets() == 2);
+            for (int ch = 0; ch < 3; ch++) {
+                board.awaitWidth(ch, expectedUs(new int[] {30, 60, 120}[ch]), TOLERANCE_US, Duration.ofSeconds(5));
+            }
+            assertEquals(1, link.stats().timeouts(), "no second timeout");
+            assertTrue(link.isConnected(), "the link kept its device");
         }
     }
 }
