@@ -361,6 +361,7 @@ public final class SerialArmLink implements ArmLink {
     private void runIo() {
         threadSetup.run();
         Backoff backoff = new Backoff(timing.minBackoffMs(), timing.maxBackoffMs());
+        Outage outage = new Outage();
         boolean everConnected = false;
         while (!closed) {
             long servedFromNs = 0;
@@ -372,6 +373,7 @@ public final class SerialArmLink implements ArmLink {
                 }
                 everConnected = true;
                 servedFromNs = System.nanoTime();
+                logOpen(outage, servedFromNs);
                 serve(s);
             } catch (IOException e) {
                 failure = e.getMessage();
@@ -388,7 +390,7 @@ public final class SerialArmLink implements ArmLink {
             }
             long delayMs = backoff.nextDelayMs();
             if (failure != null && !closed) {
-                log.warn("arm link {}: {}; retrying in {} ms", opener.describe(), failure, delayMs);
+                logFailure(outage, failure, delayMs);
             }
             if (!sleepQuietly(delayMs)) {
                 break;
@@ -397,10 +399,28 @@ public final class SerialArmLink implements ArmLink {
         closeSession();
     }
 
+    /** One line per outage and reason, not per attempt (see {@link Outage}). */
+    private void logFailure(Outage outage, String failure, long delayMs) {
+        if (outage.failed(failure, TimeUnit.NANOSECONDS.toMillis(System.nanoTime()))) {
+            log.warn("arm link {}: {}; retrying in {} ms, then at most {} ms apart, until it is back",
+                    opener.describe(), failure, delayMs, timing.maxBackoffMs());
+        } else {
+            log.debug("arm link {}: {}; retrying in {} ms", opener.describe(), failure, delayMs);
+        }
+    }
+
+    private void logOpen(Outage outage, long openedNs) {
+        long downMs = outage.recovered(TimeUnit.NANOSECONDS.toMillis(openedNs));
+        if (downMs < 0) {
+            log.info("arm link open on {}", opener.describe());
+        } else {
+            log.info("arm link open on {} again, {} ms after it went away", opener.describe(), downMs);
+        }
+    }
+
     private Session connect() throws IOException {
         Session s = new Session(opener.open());
         s.startReader();
-        log.info("arm link open on {}", opener.describe());
         synchronized (lock) {
             session = s;
             forgetInFlight(); // whatever was in flight went to the previous connection

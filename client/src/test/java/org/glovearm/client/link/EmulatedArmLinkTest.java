@@ -135,6 +135,35 @@ class EmulatedArmLinkTest {
         }
     }
 
+    /**
+     * What a user reads while the board is unplugged: one line that it is gone (one more when the
+     * reason changes, from the device vanishing to the port not being there), one when it is back;
+     * not one per attempt to open it, which would be one every two seconds for as long as it is out.
+     */
+    @Test
+    void anUnpluggedBoardIsOneLineDownAndOneLineBackNotOneLinePerAttempt() throws Exception {
+        Path link = dir.resolve("arm");
+        EmulatedBoard board = new EmulatedBoard(link, dir.resolve("eeprom.bin"), 10);
+        try (LogCapture log = new LogCapture();
+             SerialArmLink armLink = new SerialArmLink(new SerialPortOpener(link.toString(), 9600), FAST)) {
+            armLink.submit(new ArmCommand(30, 60, 120));
+            await("ack before the kill", () -> armLink.stats().acknowledged() == 1);
+            board.kill();
+            await("the link sees the board gone", () -> !armLink.isConnected());
+            Thread.sleep(1_000); // FAST waits 10 ms doubling to 80 ms: a dozen failed opens
+            board = new EmulatedBoard(link, dir.resolve("eeprom.bin"), 10);
+            await("it says the board is back", () -> log.linesContaining(" again").size() == 1);
+            List<String> lines = log.linesContaining(link.toString());
+            assertTrue(lines.get(0).contains("arm link open on"), lines.toString());
+            assertTrue(lines.get(lines.size() - 1).contains("open on " + link + " again"), lines.toString());
+            long warnings = lines.stream().filter(l -> l.contains("WARN")).count();
+            assertTrue(warnings >= 1 && warnings <= 2, warnings + " warnings for one outage: " + lines);
+            assertTrue(lines.size() <= 4, lines.toString());
+        } finally {
+            board.close();
+        }
+    }
+
     @Test
     void aReplyTimeoutResynchronisesSoLateRepliesAreNeverMistaken() throws Exception {
         configure("$0=0", "$2=1000");

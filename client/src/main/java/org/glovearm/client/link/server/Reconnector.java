@@ -5,6 +5,7 @@ import java.net.SocketTimeoutException;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicLong;
 import org.glovearm.client.link.Backoff;
+import org.glovearm.client.link.Outage;
 import org.glovearm.protocol.net.NetProtocolException;
 import org.glovearm.protocol.net.Role;
 import org.slf4j.Logger;
@@ -55,32 +56,67 @@ final class Reconnector {
 
     private void run(Body body) {
         Backoff backoff = new Backoff(timing.minBackoffMs(), timing.maxBackoffMs());
+        Outage outage = new Outage();
         while (!closed) {
             long servedFromNs = 0;
+            String failure;
             try (ServerConnection c = ServerConnection.open(endpoint, role, follow, timing.connectTimeoutMs())) {
                 current = c;
                 sessions.incrementAndGet();
                 servedFromNs = System.nanoTime();
+                logConnected(outage, servedFromNs);
                 body.serve(c);
+                failure = "connection lost";
             } catch (SocketTimeoutException e) {
                 timeouts.incrementAndGet();
-                LOG.debug("{}: {}", endpoint, e.toString());
+                failure = describe(servedFromNs, e);
             } catch (IOException e) {
-                LOG.debug("{}: {}", endpoint, e.toString());
+                failure = describe(servedFromNs, e);
             } catch (NetProtocolException e) {
-                LOG.warn("{}: {}", endpoint, e.getMessage());
+                failure = e.getMessage();
             } catch (RuntimeException e) {
                 // A bug in the session body (or a listener it calls) must not end the link for good.
                 LOG.error("{}: the session failed; reconnecting", endpoint, e);
+                failure = "the session failed: " + e;
             } finally {
                 current = null;
             }
             if (servedFromNs != 0) {
                 backoff.sessionEnded(TimeUnit.NANOSECONDS.toMillis(System.nanoTime() - servedFromNs));
             }
-            if (closed || !sleep(backoff.nextDelayMs())) {
+            if (closed) {
                 return;
             }
+            long delayMs = backoff.nextDelayMs();
+            logFailure(outage, failure, delayMs);
+            if (!sleep(delayMs)) {
+                return;
+            }
+        }
+    }
+
+    /** Why a session ended or an attempt failed, in words for the log. */
+    private static String describe(long servedFromNs, IOException e) {
+        String what = e.getMessage() != null ? e.getMessage() : e.getClass().getSimpleName();
+        return (servedFromNs != 0 ? "connection lost: " : "cannot connect: ") + what;
+    }
+
+    /** One line when the server goes away and one per new reason, never one per attempt ({@link Outage}). */
+    private void logFailure(Outage outage, String failure, long delayMs) {
+        if (outage.failed(failure, TimeUnit.NANOSECONDS.toMillis(System.nanoTime()))) {
+            LOG.warn("server {}: {}; retrying in {} ms, then at most {} ms apart, until it is back", endpoint,
+                    failure, delayMs, timing.maxBackoffMs());
+        } else {
+            LOG.debug("server {}: {}; retrying in {} ms", endpoint, failure, delayMs);
+        }
+    }
+
+    private void logConnected(Outage outage, long connectedNs) {
+        long downMs = outage.recovered(TimeUnit.NANOSECONDS.toMillis(connectedNs));
+        if (downMs < 0) {
+            LOG.info("server {}: connected as {}", endpoint, role.wireName());
+        } else {
+            LOG.info("server {}: connected again as {}, {} ms after it went away", endpoint, role.wireName(), downMs);
         }
     }
 

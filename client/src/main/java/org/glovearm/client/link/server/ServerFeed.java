@@ -117,8 +117,7 @@ public final class ServerFeed implements AutoCloseable {
                 silentPeriods = 0;
             } catch (SocketTimeoutException quiet) {
                 if (++silentPeriods > 2) {
-                    LOG.warn("server silent for {} ms, reconnecting", 3L * periodMs);
-                    return;
+                    throw new IOException("server silent for " + 3L * periodMs + " ms"); // half-open
                 }
             }
             // The server counts only our lines as signs of life, so ping even while commands flow.

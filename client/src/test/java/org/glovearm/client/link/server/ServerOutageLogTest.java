@@ -1,0 +1,82 @@
+package org.glovearm.client.link.server;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.ByteArrayOutputStream;
+import java.io.PrintStream;
+import java.nio.file.Path;
+import java.security.SecureRandom;
+import java.util.List;
+import java.util.function.BooleanSupplier;
+import org.glovearm.client.link.LogCapture;
+import org.glovearm.protocol.net.Role;
+import org.glovearm.server.GloveServer;
+import org.glovearm.server.ServerConfig;
+import org.glovearm.server.Tokens;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.Timeout;
+import org.junit.jupiter.api.io.TempDir;
+
+/**
+ * What a user reads in the log when the server goes away and comes back: the glove's
+ * {@link ServerLink} and the arm's {@link ServerFeed} each say once that the connection was lost
+ * (and once more when the reason changes, here to a refused connect), and once that it is back;
+ * not a line per reconnection attempt, and not nothing at all.
+ */
+@Timeout(60)
+class ServerOutageLogTest {
+    /** 20 ms doubling to 200 ms: about ten failed attempts in the 1.5 s the server is away. */
+    private static final ClientTiming FAST = new ClientTiming(2_000, 20, 200);
+    private final Tokens tokens = Tokens.generate(new SecureRandom());
+
+    @TempDir
+    Path dir;
+
+    private GloveServer start(int port) throws Exception {
+        return GloveServer.start(ServerConfig.builder(dir).port(port).tokens(tokens)
+                .announce(new PrintStream(new ByteArrayOutputStream())).closeGraceMs(300).build());
+    }
+
+    private static void await(BooleanSupplier condition, String what) throws InterruptedException {
+        long deadline = System.nanoTime() + 10_000_000_000L;
+        while (!condition.getAsBoolean()) {
+            if (System.nanoTime() > deadline) {
+                throw new AssertionError("timed out waiting for " + what);
+            }
+            Thread.sleep(5);
+        }
+    }
+
+    @Test
+    void aServerRestartIsOneLineDownAndOneLineBackNotOneLinePerAttempt() throws Exception {
+        GloveServer server = start(0);
+        int port = server.port();
+        try (LogCapture log = new LogCapture();
+             ServerLink glove = new ServerLink(ServerEndpoint.plain("127.0.0.1", port, "glove-1",
+                     tokens.of(Role.SOURCE)), FAST);
+             ServerFeed arm = ServerFeed.arm(ServerEndpoint.plain("127.0.0.1", port, "arm-1", tokens.of(Role.ARM)),
+                     "glove-1", new ServerLinkTest.CapturingArm(), FAST)) {
+            await(() -> glove.isConnected() && arm.isConnected(), "first connections");
+            server.close();
+            await(() -> !glove.isConnected() && !arm.isConnected(), "both see the server gone");
+            Thread.sleep(1_500);
+            server = start(port);
+            await(() -> glove.isConnected() && arm.isConnected(), "both back");
+            await(() -> log.linesContaining("connected again").size() == 2, "both say they are back");
+            assertOneLineDownAndOneBack(log.linesContaining("glove-1@127.0.0.1:" + port), "source");
+            assertOneLineDownAndOneBack(log.linesContaining("arm-1@127.0.0.1:" + port), "arm");
+        } finally {
+            server.close();
+        }
+    }
+
+    private static void assertOneLineDownAndOneBack(List<String> lines, String role) {
+        assertTrue(lines.get(0).contains("connected as " + role), lines.toString());
+        assertTrue(lines.get(1).contains("WARN") && lines.get(1).contains("connection lost"), lines.toString());
+        assertTrue(lines.get(lines.size() - 1).contains("connected again as " + role), lines.toString());
+        // Between them only a change of reason (the refused connects) may add a line.
+        assertTrue(lines.size() <= 4, lines.size() + " lines for one outage: " + lines);
+        assertEquals(1, lines.stream().filter(l -> l.contains("cannot connect")).count(), lines.toString());
+    }
+}
