@@ -144,6 +144,9 @@ static void run_realtime(void)
     uint8_t requests = serial_take_realtime();
     if (requests & SERIAL_RT_RESET) {
         serial_flush();
+        /* With interrupts off until the watchdog fires, a pulse under way would stay high (on
+         * the chip 15 ms, a servo's "far beyond 180"): end it at its own edge first. */
+        servo_quiesce();
         system_soft_reset();
     }
     if (requests & SERIAL_RT_STOP) {

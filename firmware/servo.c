@@ -72,6 +72,17 @@ void servo_enable(uint8_t on)
     pulses_on = on;
 }
 
+void servo_quiesce(void)
+{
+    uint8_t all = 0;
+    for (uint8_t ch = 0; ch < SERVO_COUNT; ch++) {
+        all |= SERVO_PIN_MASK(ch);
+    }
+    pulses_on = 0;
+    while (SERVO_PORT & all) {
+    }
+}
+
 uint8_t servo_take_frames(void)
 {
     uint8_t frames;

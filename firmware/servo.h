@@ -16,6 +16,10 @@ void servo_init(void);
 void servo_set_ticks(uint8_t ch, uint16_t ticks);
 /* Switches all pulses on or off (off: the pins stay low, the servos go limp). */
 void servo_enable(uint8_t on);
+/* Starts no new pulse and returns once the one under way has ended at its own edge (within one
+ * pulse width; needs interrupts on): a reset that follows then cuts no pulse short and holds none
+ * high. Pulses stay off until servo_enable(1). */
+void servo_quiesce(void);
 /* Frames begun since the last call; each one is 20 ms. */
 uint8_t servo_take_frames(void);
 uint8_t servo_has_work(void);

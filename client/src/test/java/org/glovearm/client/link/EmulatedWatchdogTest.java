@@ -94,4 +94,37 @@ class EmulatedWatchdogTest {
             assertTrue(link.isConnected(), "the link kept its device");
         }
     }
+
+    /**
+     * A soft reset (ctrl-x; {@code glovearm-client doctor} sends one to read the banner) waits
+     * for the watchdog with interrupts off. A pulse under way at that moment must not stay high
+     * meanwhile, which a servo reads as far beyond its range, nor be cut short: every width
+     * measured through a dozen resets is the pose's own, or the channel is silent.
+     */
+    @Test
+    void aSoftResetNeitherStretchesNorCutsAPulse() throws Exception {
+        int[] pose = {45, 90, 135, 90, 90};
+        double[] widthsUs = new double[pose.length];
+        for (int ch = 0; ch < pose.length; ch++) {
+            widthsUs[ch] = expectedUs(pose[ch]);
+        }
+        try (EmulatedBoard board = new EmulatedBoard(dir.resolve("arm"), dir.resolve("eeprom.bin"), 10);
+             BoardConsole console = new BoardConsole(board.link())) {
+            assertEquals("ok", console.command("$0=0"));
+            for (int reset = 0; reset < 12; reset++) {
+                assertEquals("ok", console.command("(45,90,135)"), "reset " + reset);
+                for (int ch = 0; ch < pose.length; ch++) {
+                    board.awaitWidth(ch, widthsUs[ch], TOLERANCE_US, Duration.ofSeconds(5));
+                }
+                long mark = board.mark();
+                Thread.sleep(reset * 3); // the ctrl-x lands at another point of the 20 ms frame each time
+                console.send("\u0018");
+                assertEquals("glovearm 0.1.0 reset:soft", console.awaitLineStartingWith("glovearm", 3_000));
+                List<EmulatedBoard.Pulse> odd = board.pulsesAwayFrom(mark, widthsUs, TOLERANCE_US).stream()
+                        .filter(p -> p.widthUs() != 0)
+                        .toList();
+                assertTrue(odd.isEmpty(), "reset " + reset + ": pulses of other widths " + odd);
+            }
+        }
+    }
 }
