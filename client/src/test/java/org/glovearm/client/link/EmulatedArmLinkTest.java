@@ -156,12 +156,21 @@ class EmulatedArmLinkTest {
             List<String> lines = log.linesContaining(link.toString());
             assertTrue(lines.get(0).contains("arm link open on"), lines.toString());
             assertTrue(lines.get(lines.size() - 1).contains("open on " + link + " again"), lines.toString());
-            long warnings = lines.stream().filter(l -> l.contains("WARN")).count();
-            assertTrue(warnings >= 1 && warnings <= 2, warnings + " warnings for one outage: " + lines);
-            assertTrue(lines.size() <= 4, lines.toString());
+            // A warning per new reason: the device vanishing, the port not there, the port there
+            // but not yet openable while the emulator comes up. Never the same one twice running.
+            List<String> warnings = lines.stream().filter(l -> l.contains("WARN")).toList();
+            assertTrue(!warnings.isEmpty() && warnings.size() <= 3, warnings.size() + " warnings for one outage: " + lines);
+            for (int i = 1; i < warnings.size(); i++) {
+                assertTrue(!reason(warnings.get(i)).equals(reason(warnings.get(i - 1))), "repeated: " + warnings);
+            }
         } finally {
             board.close();
         }
+    }
+
+    /** A warning's reason: what the link says between the port's name and its retry plan. */
+    private static String reason(String warning) {
+        return warning.substring(0, warning.indexOf("; retrying"));
     }
 
     @Test
