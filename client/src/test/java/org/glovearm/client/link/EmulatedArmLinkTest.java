@@ -157,12 +157,11 @@ class EmulatedArmLinkTest {
             assertTrue(lines.get(0).contains("arm link open on"), lines.toString());
             assertTrue(lines.get(lines.size() - 1).contains("open on " + link + " again"), lines.toString());
             // A warning per new reason: the device vanishing, the port not there, the port there
-            // but not yet openable while the emulator comes up. Never the same one twice running.
+            // but not yet openable while the emulator comes up. Never the same one twice.
             List<String> warnings = lines.stream().filter(l -> l.contains("WARN")).toList();
             assertTrue(!warnings.isEmpty() && warnings.size() <= 3, warnings.size() + " warnings for one outage: " + lines);
-            for (int i = 1; i < warnings.size(); i++) {
-                assertTrue(!reason(warnings.get(i)).equals(reason(warnings.get(i - 1))), "repeated: " + warnings);
-            }
+            assertEquals(warnings.size(), warnings.stream().map(EmulatedArmLinkTest::reason).distinct().count(),
+                    "a reason repeated: " + warnings);
         } finally {
             board.close();
         }

@@ -14,8 +14,18 @@ class OutageTest {
         assertTrue(o.failed("port is not there", 1_100));
         assertFalse(o.failed("port is not there", 1_300));
         assertFalse(o.failed("port is not there", 3_300));
-        assertTrue(o.failed("device vanished", 5_300), "a reason that comes back after another is news");
         assertTrue(o.isDown());
+    }
+
+    @Test
+    void reasonsThatTakeTurnsAreEachNewsOnce() {
+        Outage o = new Outage(); // a proxy before a dead server: reset, then closed before the welcome, ...
+        assertTrue(o.failed("lost", 0));
+        assertTrue(o.failed("reset", 100));
+        assertTrue(o.failed("closed before welcoming", 300));
+        for (int i = 0; i < 10; i++) {
+            assertFalse(o.failed(i % 2 == 0 ? "reset" : "closed before welcoming", 700 + i * 5_000L));
+        }
     }
 
     @Test
@@ -29,5 +39,15 @@ class OutageTest {
         assertEquals(-1, o.recovered(4_000));
         assertTrue(o.failed("refused", 5_000), "the next outage is news again, whatever its reason");
         assertEquals(100, o.recovered(5_100));
+    }
+
+    @Test
+    void reasonsThatNeverRepeatStopBeingNewsAfterAFew() {
+        Outage o = new Outage();
+        int news = 0;
+        for (int i = 0; i < 100; i++) {
+            news += o.failed("stalled with " + i + " bytes queued", i) ? 1 : 0;
+        }
+        assertEquals(Outage.MAX_REASONS, news);
     }
 }

@@ -1,7 +1,6 @@
 package org.glovearm.client.link.server;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
-import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.ByteArrayOutputStream;
@@ -76,13 +75,12 @@ class ServerOutageLogTest {
         assertTrue(lines.get(0).contains("connected as " + role), lines.toString());
         assertTrue(lines.get(1).contains("WARN") && lines.get(1).contains("connection lost"), lines.toString());
         assertTrue(lines.get(lines.size() - 1).contains("connected again as " + role), lines.toString());
-        // Between them only a change of reason (the refused connects) may add a line, never a
-        // repeat: about ten attempts failed.
+        // Between them only a new reason (the refused connects) may add a line, never a repeat:
+        // about ten attempts failed.
         List<String> warnings = lines.stream().filter(l -> l.contains("WARN")).toList();
         assertTrue(warnings.size() <= 3, warnings.size() + " warnings for one outage: " + lines);
-        for (int i = 1; i < warnings.size(); i++) {
-            assertNotEquals(reason(warnings.get(i - 1)), reason(warnings.get(i)), "repeated: " + warnings);
-        }
+        assertEquals(warnings.size(), warnings.stream().map(ServerOutageLogTest::reason).distinct().count(),
+                "a reason repeated: " + warnings);
         assertEquals(warnings.size() + 2, lines.size(), "connected, the warnings, connected again: " + lines);
     }
 
