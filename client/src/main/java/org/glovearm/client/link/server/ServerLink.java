@@ -1,7 +1,9 @@
 package org.glovearm.client.link.server;
 
 import java.io.IOException;
+import java.net.SocketTimeoutException;
 import java.util.concurrent.atomic.AtomicLong;
+import java.util.concurrent.atomic.AtomicReference;
 import org.glovearm.client.link.ArmLink;
 import org.glovearm.client.link.LatestValue;
 import org.glovearm.client.link.LinkStats;
@@ -163,16 +165,27 @@ public final class ServerLink implements ArmLink {
         reconnector.close();
     }
 
+    /**
+     * Serves one connection until its reader ends; the reader's reason for ending (the server
+     * closed, went silent, or the read failed) becomes the session's, so the log names it rather
+     * than the closed channel the sender then trips over.
+     */
     private void serve(ServerConnection c) throws IOException {
-        Thread reader = new Thread(() -> readReplies(c), reconnector.threadName() + "-read");
+        AtomicReference<String> ended = new AtomicReference<>();
+        Thread reader = new Thread(() -> readReplies(c, ended), reconnector.threadName() + "-read");
         reader.setDaemon(true);
         reader.start();
         queueResend();
         ready = c;
         try {
             sendUntilEnd(c, reader);
+        } catch (IOException e) {
+            throw ended.get() == null ? e : new IOException(ended.get(), e);
         } finally {
             ready = null;
+        }
+        if (ended.get() != null) {
+            throw new IOException(ended.get());
         }
     }
 
@@ -264,16 +277,22 @@ public final class ServerLink implements ArmLink {
         return c.trySend("ping");
     }
 
-    private void readReplies(ServerConnection c) {
+    /** Reads until the connection ends, then says why in {@code ended} before closing it. */
+    private void readReplies(ServerConnection c, AtomicReference<String> ended) {
+        int silentMs = (int) Math.min(Integer.MAX_VALUE, 2 * c.keepAliveMs() + reconnectorTimeoutMs);
         try {
-            c.setReadTimeoutMs((int) Math.min(Integer.MAX_VALUE, 2 * c.keepAliveMs() + reconnectorTimeoutMs));
+            c.setReadTimeoutMs(silentMs);
             for (ServerMessage m = c.read(); m != null; m = c.read()) {
                 if (m instanceof ServerMessage.Error) {
                     rejected.incrementAndGet();
                 }
             }
-        } catch (IOException ended) {
+            ended.set("the server closed the connection");
+        } catch (SocketTimeoutException e) {
+            ended.set("server silent for " + silentMs + " ms"); // half-open: no pong to our pings
+        } catch (IOException e) {
             // The connection broke: the sender notices the reader ended and reconnects.
+            ended.set(e.getMessage() != null ? e.getMessage() : e.getClass().getSimpleName());
         } finally {
             c.close();
         }

@@ -3,10 +3,18 @@ package org.glovearm.client.link.server;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.io.BufferedReader;
 import java.io.ByteArrayOutputStream;
+import java.io.IOException;
+import java.io.InputStreamReader;
 import java.io.PrintStream;
+import java.net.InetAddress;
+import java.net.ServerSocket;
+import java.net.Socket;
+import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
 import java.security.SecureRandom;
+import java.util.ArrayList;
 import java.util.List;
 import java.util.function.BooleanSupplier;
 import org.glovearm.client.link.LogCapture;
@@ -86,5 +94,43 @@ class ServerOutageLogTest {
 
     private static String reason(String warning) {
         return warning.substring(0, warning.indexOf("; retrying"));
+    }
+
+    /**
+     * A half-open connection: the server welcomed the glove, then went silent (frozen, or its
+     * network gone without a reset), answering no ping. The log must say so, not name the closed
+     * channel the sender trips over afterwards.
+     */
+    @Test
+    void aServerThatGoesSilentIsNamedAsSilent() throws Exception {
+        try (ServerSocket silent = new ServerSocket(0, 4, InetAddress.getLoopbackAddress());
+             LogCapture log = new LogCapture()) {
+            Thread server = new Thread(() -> welcomeThenSayNothing(silent), "silent-server");
+            server.setDaemon(true);
+            server.start();
+            // idle_ms 300: pings every 100 ms, silent after two of them plus the 2 s connect timeout
+            try (ServerLink glove = new ServerLink(ServerEndpoint.plain("127.0.0.1", silent.getLocalPort(),
+                    "glove-1", "t"), FAST)) {
+                await(() -> !log.linesContaining("connection lost").isEmpty(), "the link gives up on the server");
+                List<String> lost = log.linesContaining("connection lost");
+                assertTrue(lost.get(0).contains("server silent for 2200 ms"), lost.toString());
+            }
+        }
+    }
+
+    /** Accepts connections, answers each hello with a welcome, and then never sends or closes. */
+    private static void welcomeThenSayNothing(ServerSocket listener) {
+        List<Socket> held = new ArrayList<>();
+        try {
+            while (true) {
+                Socket s = listener.accept();
+                held.add(s);
+                new BufferedReader(new InputStreamReader(s.getInputStream(), StandardCharsets.US_ASCII)).readLine();
+                s.getOutputStream().write("welcome v=1 name=glove-1 role=source idle_ms=300\n"
+                        .getBytes(StandardCharsets.US_ASCII));
+            }
+        } catch (IOException closed) {
+            // the test closed the listener
+        }
     }
 }
