@@ -1,10 +1,13 @@
 package org.glovearm.client.link.server;
 
 import java.io.IOException;
+import java.net.ConnectException;
 import java.net.SocketTimeoutException;
+import java.net.UnknownHostException;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicLong;
 import org.glovearm.client.link.Backoff;
+import org.glovearm.protocol.net.NetError;
 import org.glovearm.protocol.net.NetProtocolException;
 import org.glovearm.protocol.net.Role;
 import org.slf4j.Logger;
@@ -57,31 +60,65 @@ final class Reconnector {
         Backoff backoff = new Backoff(timing.minBackoffMs(), timing.maxBackoffMs());
         while (!closed) {
             long servedFromNs = 0;
+            String ending;
             try (ServerConnection c = ServerConnection.open(endpoint, role, follow, timing.connectTimeoutMs())) {
                 current = c;
                 sessions.incrementAndGet();
                 servedFromNs = System.nanoTime();
+                LOG.info("server link {} connected", endpoint);
                 body.serve(c);
+                ending = "the connection ended";
             } catch (SocketTimeoutException e) {
                 timeouts.incrementAndGet();
-                LOG.debug("{}: {}", endpoint, e.toString());
+                ending = "no answer within " + timing.connectTimeoutMs() + " ms";
             } catch (IOException e) {
-                LOG.debug("{}: {}", endpoint, e.toString());
+                ending = failure(e, endpoint);
             } catch (NetProtocolException e) {
-                LOG.warn("{}: {}", endpoint, e.getMessage());
+                ending = e.getMessage() + advice(e.error(), role);
             } catch (RuntimeException e) {
                 // A bug in the session body (or a listener it calls) must not end the link for good.
                 LOG.error("{}: the session failed; reconnecting", endpoint, e);
+                ending = "the session failed";
             } finally {
                 current = null;
             }
             if (servedFromNs != 0) {
                 backoff.sessionEnded(TimeUnit.NANOSECONDS.toMillis(System.nanoTime() - servedFromNs));
             }
-            if (closed || !sleep(backoff.nextDelayMs())) {
+            long delayMs = backoff.nextDelayMs();
+            if (closed) {
+                return;
+            }
+            // Said at warn level, like the serial link's retries: a wrong address or port is otherwise
+            // silent, and a run on a camera never ends to show its summary.
+            LOG.warn("server link {}: {}; retrying in {} ms", endpoint, ending, delayMs);
+            if (!sleep(delayMs)) {
                 return;
             }
         }
+    }
+
+    /** A connection failure in plain words, with what to check. */
+    static String failure(IOException e, ServerEndpoint endpoint) {
+        if (e instanceof ConnectException) {
+            return "nothing listens on " + endpoint.host() + ":" + endpoint.port()
+                    + " (is glovearm-server running there, and does a firewall let the port through?)";
+        }
+        if (e instanceof UnknownHostException) {
+            return "unknown host " + endpoint.host() + " (check server.host)";
+        }
+        return e.getMessage() == null ? e.toString() : e.getMessage();
+    }
+
+    /** What to change when the server refused the hello. */
+    static String advice(NetError error, Role role) {
+        return switch (error) {
+            case AUTH_FAILED -> " (set server.token, or --token, to the " + role.wireName()
+                    + "= line of the server's tokens.properties)";
+            case NAME_IN_USE -> " (another client runs under this name: stop it, or choose another with --name)";
+            case UNSUPPORTED_VERSION -> " (update the client or the server so that both speak the same version)";
+            default -> "";
+        };
     }
 
     /** The source to follow on the next (re)connection. */

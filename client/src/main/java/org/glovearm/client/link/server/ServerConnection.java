@@ -60,9 +60,9 @@ abstract sealed class ServerConnection implements AutoCloseable permits ChannelC
             welcome = w;
         } else if (first instanceof ServerMessage.Error e) {
             throw new NetProtocolException(e.error() == null ? NetError.BAD_SYNTAX : e.error(),
-                    "server refused " + endpoint + ": " + e.line());
+                    "the server refused: " + e.line());
         } else {
-            throw new IOException("server closed before welcoming " + endpoint);
+            throw new IOException("the server closed the connection before welcoming this client");
         }
     }
 
