@@ -138,6 +138,21 @@ class ClientMainTest {
     }
 
     @Test
+    void aMissingFileIsNamedWithWhatIsWrongWithIt() {
+        String video = ROOT.resolve("test-videos/rest_640x480.avi").toString();
+        Path rules = dir.resolve("my.fcl");
+        Outcome noRules = run("run", "--video", video, "--fast", "--warmup-frames", "0", "--quiet", "--rules",
+                rules.toString());
+        assertEquals(2, noRules.status(), noRules.err());
+        assertEquals("glovearm-client: " + rules + ": no such file or folder", noRules.err().strip());
+        Path trace = dir.resolve("no-such-folder/trace.csv");
+        Outcome noFolder = run("run", "--video", video, "--fast", "--warmup-frames", "0", "--quiet", "--trace",
+                trace.toString());
+        assertEquals(2, noFolder.status(), noFolder.err());
+        assertTrue(noFolder.err().contains("glovearm-client: " + trace + ": no such file or folder"), noFolder.err());
+    }
+
+    @Test
     void calibrateSavesItsResultIntoTheConfigFile() throws IOException {
         Path config = dir.resolve("client.properties");
         Files.writeString(config, "serial.port=/dev/ttyACM0\n");
