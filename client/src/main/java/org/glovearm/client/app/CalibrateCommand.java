@@ -17,14 +17,14 @@ import picocli.CommandLine.Option;
 /** {@code calibrate}: a live report of what the detector sees, with advice, until five LEDs are steady. */
 @Command(name = "calibrate", mixinStandardHelpOptions = true,
         description = {"Show what the detector sees and what to change, until five LEDs are found steadily.",
-            "Reports LEDs, bright spots, LED size and brightness and the stretch range; --save writes the result",
-            "into the config file."})
+            "Reports LEDs, bright spots, LED size and brightness and the stretch range; --save writes the result"
+                + " into the config file."})
 final class CalibrateCommand implements Callable<Integer> {
     @Mixin
     SourceOptions source;
 
-    @Option(names = "--save", description = {"Write the result into the config file (--config, or /etc/glovearm/client.properties),",
-        "with the camera options given here; --video, --fast and --detector are not saved."})
+    @Option(names = "--save", description = "Write the result into the config file (--config, or /etc/glovearm/client.properties),"
+            + " with the camera options given here; --video, --fast and --detector are not saved.")
     boolean save;
 
     @Option(names = "--seconds", defaultValue = "120", description = "Give up after this long (default: ${DEFAULT-VALUE}).")

@@ -20,6 +20,7 @@ import java.util.concurrent.LinkedBlockingQueue;
 import java.util.concurrent.TimeUnit;
 import org.glovearm.client.capture.CameraSettings;
 import org.glovearm.client.capture.Clock;
+import org.glovearm.client.capture.VideoFileSource;
 import org.glovearm.client.capture.WebcamSource;
 import org.glovearm.client.link.DeviceConnection;
 import org.glovearm.client.link.SerialPortOpener;
@@ -74,6 +75,9 @@ public final class Doctor {
         report.add(openCv());
         if (config.isSet("video")) {
             report.add(new Finding(Verdict.SKIP, "camera: not used, replaying " + config.string("video")));
+            if (report.get(0).verdict() == Verdict.OK) {
+                report.add(video(config.path("video")));
+            }
         } else if (report.get(0).verdict() == Verdict.OK) {
             report.addAll(camera(config.camera()));
         }
@@ -119,6 +123,16 @@ public final class Doctor {
             frame.release();
         }
         return found;
+    }
+
+    /** The recording a replay would read: present, and decoded by OpenCV. */
+    Finding video(Path path) {
+        try (VideoFileSource v = new VideoFileSource(path)) {
+            return new Finding(Verdict.OK, String.format(Locale.ROOT, "video %s opens: %dx%d at %.1f fps",
+                    path, v.widthPx(), v.heightPx(), v.fps()));
+        } catch (IOException e) {
+            return new Finding(Verdict.FAIL, e.getMessage());
+        }
     }
 
     private static String videoDevicesHint() {

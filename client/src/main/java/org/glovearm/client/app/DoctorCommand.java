@@ -8,8 +8,8 @@ import picocli.CommandLine.Mixin;
 /** {@code doctor}: checks the set-up and says what is wrong in plain words; exit status 1 if anything failed. */
 @Command(name = "doctor", mixinStandardHelpOptions = true,
         description = {"Check the set-up and say what is wrong, one plain line per check.",
-            "Checks OpenCV's native library, the camera, the serial port and its permissions, the firmware's",
-            "banner, the server and its token."})
+            "Checks OpenCV's native library, the camera (or the --video file), the serial port and its"
+                + " permissions, the firmware's banner, the server and its token."})
 final class DoctorCommand implements Callable<Integer> {
     @Mixin
     SourceOptions source;

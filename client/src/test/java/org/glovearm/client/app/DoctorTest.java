@@ -203,6 +203,20 @@ class DoctorTest {
     }
 
     @Test
+    void aReplaysVideoIsCheckedInsteadOfTheCamera() throws IOException {
+        Path missing = dir.resolve("glove.avi");
+        List<Finding> absent = doctor.examine(ClientConfig.defaults().override("video", missing));
+        assertEquals(List.of(Verdict.OK, Verdict.SKIP, Verdict.FAIL, Verdict.SKIP, Verdict.SKIP),
+                absent.stream().map(Finding::verdict).toList(), absent.toString());
+        assertEquals("video " + missing + " does not exist or is not readable", absent.get(2).words());
+        java.nio.file.Files.writeString(missing, "not a video");
+        assertEquals("OpenCV cannot decode video " + missing, doctor.video(missing).words());
+        Finding good = doctor.video(Path.of(System.getProperty("glovearm.repo.root", "..")).resolve("test-videos/rest_640x480.avi"));
+        assertEquals(Verdict.OK, good.verdict(), good.line());
+        assertTrue(good.words().endsWith("opens: 640x480 at 30.0 fps"), good.words());
+    }
+
+    @Test
     void theDefaultSetUpOnThisMachineIsUnhealthyOnlyForTheMissingCamera() {
         List<Finding> report = doctor.examine(ClientConfig.defaults());
         assertEquals(List.of(Verdict.OK, Verdict.FAIL, Verdict.SKIP, Verdict.SKIP),
