@@ -128,11 +128,15 @@ public final class LatencyLog {
         return new double[] {LatencyRecorder.percentile(s, 50) / 1e3, LatencyRecorder.percentile(s, 99) / 1e3};
     }
 
+    /** Percentiles of the samples, or "none" when there are none (a link that never came up). */
     private static String line(String what, Ring r, long missing) {
         long[] s = r.samples();
+        String unwritten = missing == 0 ? "" : " (" + missing + " commands never written: superseded or link down)";
+        if (s.length == 0) {
+            return what + ": none measured" + unwritten;
+        }
         return String.format(Locale.ROOT, "%s: p50 %.1f us, p99 %.1f us over %d frames%s", what,
-                LatencyRecorder.percentile(s, 50) / 1e3, LatencyRecorder.percentile(s, 99) / 1e3, s.length,
-                missing == 0 ? "" : " (" + missing + " commands never written: superseded or link down)");
+                LatencyRecorder.percentile(s, 50) / 1e3, LatencyRecorder.percentile(s, 99) / 1e3, s.length, unwritten);
     }
 
     /** The last {@link #WINDOW} samples. */

@@ -64,6 +64,16 @@ class LatencyTest {
     }
 
     @Test
+    void aSummaryWithNothingMeasuredSaysSoNotNaN() {
+        LatencyLog log = new LatencyLog(new LatencyRecorder(new FakeClock()), List.of("serial"), null, 3);
+        assertEquals(List.of("frame ready to command ready (vision, controller): none measured",
+                "the same, CPU time of the capture thread: none measured",
+                "command ready to handed to every link: none measured",
+                "command ready to bytes written on serial: none measured",
+                "frame ready to bytes written on serial: none measured"), log.summary());
+    }
+
+    @Test
     void theServerHookStampsOnTheRecordersClockWhatTheKernelTook() {
         FakeClock clock = new FakeClock();
         LatencyRecorder r = new LatencyRecorder(clock);
