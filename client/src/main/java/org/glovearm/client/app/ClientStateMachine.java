@@ -270,6 +270,7 @@ public final class ClientStateMachine {
         frames.onFrame(gray, pipeline.result(tMs, detection, sent), timing);
     }
 
+    /** Logged at info: the warning is the retry line of {@link #recover}, or the run's end for a recording. */
     private void fail(String why) {
         errors++;
         lastError = why;
@@ -279,9 +280,7 @@ public final class ClientStateMachine {
     private void moveTo(ClientState to, String reason) {
         ClientState from = state;
         state = to;
-        if (to == ClientState.ERROR) {
-            log.warn("{} -> {}: {}", from, to, reason);
-        } else if (isPerFrame(from, to)) {
+        if (isPerFrame(from, to)) {
             log.debug("{} -> {}: {}", from, to, reason);
         } else {
             log.info("{} -> {}: {}", from, to, reason);

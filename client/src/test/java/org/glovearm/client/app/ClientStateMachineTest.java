@@ -14,6 +14,9 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.io.ByteArrayOutputStream;
+import java.io.PrintStream;
+import java.nio.charset.StandardCharsets;
 import java.util.ArrayList;
 import java.util.List;
 import org.glovearm.client.link.Backoff;
@@ -202,6 +205,27 @@ class ClientStateMachineTest {
         assertTrue(first.closed() && second.closed());
         assertEquals(5, m.errors());
         assertEquals(STOPPED, m.state());
+    }
+
+    @Test
+    void aMissingCameraIsOneWarningPerAttempt() throws Exception {
+        PrintStream oldErr = System.err;
+        ByteArrayOutputStream err = new ByteArrayOutputStream();
+        System.setErr(new PrintStream(err, true, StandardCharsets.UTF_8));
+        try {
+            ClientStateMachine m = machine(new ScriptedSources(true).thenMissing().thenMissing());
+            for (int guard = 0; guard < 50 && (m.errors() < 2 || m.state() == ERROR); guard++) {
+                m.step();
+            }
+        } finally {
+            System.setErr(oldErr);
+        }
+        List<String> warnings = err.toString(StandardCharsets.UTF_8).lines().filter(l -> l.contains(" WARN ")).toList();
+        assertEquals(2, warnings.size(), warnings.toString());
+        for (String w : warnings) {
+            assertTrue(w.endsWith("cannot open camera twin: no such device; the arm holds, retrying in "
+                    + (w == warnings.get(0) ? 100 : 200) + " ms"), w);
+        }
     }
 
     @Test
