@@ -147,6 +147,8 @@ public final class SerialArmLink implements ArmLink {
     private final AtomicLong timeouts = new AtomicLong();
     private final AtomicLong reconnects = new AtomicLong();
     private final AtomicLong boardResets = new AtomicLong();
+    /** A reply came on the current connection; a banner before one is the reset that opening caused. */
+    private volatile boolean answeredThisSession;
     private final AtomicLong droppedWhileStopped = new AtomicLong();
     private final AtomicLong strayReplies = new AtomicLong();
     private final Runnable threadSetup;
@@ -402,6 +404,7 @@ public final class SerialArmLink implements ArmLink {
         log.info("arm link open on {}", opener.describe());
         synchronized (lock) {
             session = s;
+            answeredThisSession = false;
             forgetInFlight(); // whatever was in flight went to the previous connection
             resynchronising = false;
             if (everStopped) {
@@ -457,6 +460,7 @@ public final class SerialArmLink implements ArmLink {
         synchronized (lock) {
             head = inFlight.poll();
             if (head != null) {
+                answeredThisSession = true;
                 inFlightBytes -= head.bytes();
                 restartHeadDeadline();
                 sendWaiting();
@@ -475,12 +479,30 @@ public final class SerialArmLink implements ArmLink {
 
     private void onBoardReset(String banner) {
         boardResets.incrementAndGet();
-        log.warn("arm board reset: {}", banner);
+        String advice = resetAdvice(banner);
+        if (!answeredThisSession && advice.isEmpty()) {
+            // Opening an Uno's port resets it (DTR): a banner before any reply is the board starting.
+            log.info("arm board started: {}", banner);
+        } else {
+            log.warn("arm board reset: {}{}", banner, advice);
+        }
         synchronized (lock) {
             forgetInFlight(); // the reset emptied the board's receive ring: no reply will come
             resendLastPose();
             sendWaiting();
         }
+    }
+
+    /** What a reset's cause tells the user; empty when it needs nothing done. */
+    static String resetAdvice(String banner) {
+        if (banner.endsWith(" reset:brownout")) {
+            return " (the board's supply dipped: never power the servos from the board's 5 V pin; give them"
+                    + " their own 5-6 V supply and join the grounds, README \"Power\")";
+        }
+        if (banner.endsWith(" reset:watchdog")) {
+            return " (the firmware stopped responding and its watchdog restarted it)";
+        }
+        return "";
     }
 
     private void recoverFromTimeout(Session s) throws IOException, InterruptedException {
