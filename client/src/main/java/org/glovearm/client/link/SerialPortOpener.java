@@ -33,6 +33,20 @@ public final class SerialPortOpener implements DeviceConnection.Opener {
         this.baud = baud;
     }
 
+    /** Why the port did not open, from the errno jSerialComm reports, with what to do. */
+    static String openFailure(String path, int errno) {
+        return switch (errno) {
+            case 2 -> "serial port " + path + " does not exist (is the board plugged in? `glovearm-client doctor`"
+                    + " checks it)";
+            case 13 -> "no permission to open serial port " + path + " (add the user to its group, usually"
+                    + " dialout: sudo usermod -aG dialout $USER, then log in again)";
+            case 16 -> "serial port " + path + " is busy: another program holds it (the glovearm-client"
+                    + " service? sudo systemctl stop glovearm-client)";
+            default -> "cannot open serial port " + path + " (error " + errno
+                    + "; is the device there, and are you in the dialout group?)";
+        };
+    }
+
     @Override
     public DeviceConnection open() throws IOException {
         SerialPort port;
@@ -41,7 +55,8 @@ public final class SerialPortOpener implements DeviceConnection.Opener {
         } catch (SerialPortInvalidPortException e) {
             // A vanished USB port (or a pty whose emulator died) is an I/O condition to retry, not
             // a programming error: it must not end the link's thread.
-            throw new IOException("serial port " + path + " is not there", e);
+            throw new IOException("serial port " + path + " is not there (is the board plugged in?"
+                    + " `glovearm-client doctor` checks it)", e);
         }
         port.setComPortParameters(baud, 8, SerialPort.ONE_STOP_BIT, SerialPort.NO_PARITY);
         // No TIMEOUT_WRITE_BLOCKING: in jSerialComm 2.11.4 on Linux that mode calls tcdrain() after
@@ -51,8 +66,7 @@ public final class SerialPortOpener implements DeviceConnection.Opener {
         // (semi-blocking reads), and MAX_QUEUED_OUTPUT_BYTES keeps a write from ever waiting on it.
         port.setComPortTimeouts(SerialPort.TIMEOUT_READ_SEMI_BLOCKING, READ_TIMEOUT_MS, 0);
         if (!port.openPort()) {
-            throw new IOException("cannot open serial port " + path + " (error " + port.getLastErrorCode()
-                    + "; is the device there, and are you in the dialout group?)");
+            throw new IOException(openFailure(path, port.getLastErrorCode()));
         }
         return new Connection(port, path);
     }
