@@ -1,7 +1,11 @@
 package org.glovearm.server;
 
+import java.io.IOException;
+import java.net.BindException;
 import java.net.InetAddress;
+import java.nio.file.AccessDeniedException;
 import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
 import java.util.concurrent.CountDownLatch;
@@ -15,6 +19,10 @@ import picocli.CommandLine.Option;
 @Command(name = "glovearm-server", mixinStandardHelpOptions = true, version = "glovearm server 0.1.0",
         description = "Routes glove sources to arms and observers over TCP (docs/protocol.md).")
 public final class ServerMain implements Callable<Integer> {
+    /** This command as picocli runs it: its mistakes are reported through its own err stream. */
+    @CommandLine.Spec
+    private CommandLine.Model.CommandSpec spec;
+
     @Option(names = "--bind", description = "Address to listen on (default ${DEFAULT-VALUE}).", defaultValue = "0.0.0.0")
     private String bind;
 
@@ -63,15 +71,16 @@ public final class ServerMain implements Callable<Integer> {
                 .idleTimeoutMs(idleTimeoutMs);
         if (tlsKeyStore != null) {
             if (tlsPasswordFile == null) {
-                throw new CommandLine.ParameterException(new CommandLine(this), "--tls-keystore needs --tls-password-file");
+                throw new CommandLine.ParameterException(spec.commandLine(), "--tls-keystore needs --tls-password-file");
             }
             String password = Files.readAllLines(tlsPasswordFile).get(0).trim();
             b.tls(new TlsConfig(tlsKeyStore, password.toCharArray()));
         }
         if (mqttBroker != null) {
             int colon = mqttBroker.lastIndexOf(':');
-            if (colon <= 0) {
-                throw new CommandLine.ParameterException(new CommandLine(this), "--mqtt-broker wants HOST:PORT");
+            if (colon <= 0 || !mqttBroker.substring(colon + 1).matches("[0-9]{1,5}")) {
+                throw new CommandLine.ParameterException(spec.commandLine(),
+                        "--mqtt-broker wants HOST:PORT, got " + mqttBroker);
             }
             b.mqtt(new MqttConfig(mqttBroker.substring(0, colon), Integer.parseInt(mqttBroker.substring(colon + 1)),
                     mqttPrefix, "glovearm-server-" + ProcessHandle.current().pid()));
@@ -95,6 +104,38 @@ public final class ServerMain implements Callable<Integer> {
     }
 
     public static void main(String[] args) {
-        System.exit(new CommandLine(new ServerMain()).execute(args));
+        System.exit(commandLine().execute(args));
+    }
+
+    /** The command line; a user's mistake (a port in use, a missing file) is one plain line and status 2. */
+    static CommandLine commandLine() {
+        CommandLine cl = new CommandLine(new ServerMain());
+        cl.setExecutionExceptionHandler((e, line, parsed) -> {
+            if (e instanceof IOException || e instanceof IllegalArgumentException) {
+                line.getErr().println("glovearm-server: " + plainMessage(e));
+                return 2;
+            }
+            throw e;
+        });
+        return cl;
+    }
+
+    /**
+     * What went wrong in words: a bind failure names the port and what usually holds it, and a
+     * file the system refused is named with the reason (java.nio gives only the path).
+     */
+    static String plainMessage(Exception e) {
+        if (e instanceof NoSuchFileException f) {
+            return f.getFile() + ": no such file or folder";
+        }
+        if (e instanceof AccessDeniedException f) {
+            return f.getFile() + ": permission denied";
+        }
+        if (e.getCause() instanceof BindException || e.getCause() instanceof IOException c
+                && c.getCause() instanceof BindException) {
+            return e.getMessage() + " (another program, e.g. a running glovearm-server service, holds the"
+                    + " port: stop it or choose another port)";
+        }
+        return e.getMessage() == null ? e.toString() : e.getMessage();
     }
 }
