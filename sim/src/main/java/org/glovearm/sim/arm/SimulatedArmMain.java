@@ -5,6 +5,7 @@ import java.io.FileOutputStream;
 import java.io.IOException;
 import java.io.InputStream;
 import java.io.OutputStream;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.concurrent.Callable;
@@ -27,11 +28,28 @@ public final class SimulatedArmMain implements Callable<Integer> {
     private boolean quiet;
 
     public static void main(String[] args) {
-        System.exit(new CommandLine(new SimulatedArmMain()).execute(args));
+        System.exit(commandLine().execute(args));
+    }
+
+    /** The command line; a port that is not there is one plain line and status 2. */
+    static CommandLine commandLine() {
+        CommandLine cl = new CommandLine(new SimulatedArmMain());
+        cl.setExecutionExceptionHandler((e, line, parsed) -> {
+            if (e instanceof IOException) {
+                line.getErr().println("glovearm-sim-arm: " + e.getMessage());
+                return 2;
+            }
+            throw e;
+        });
+        return cl;
     }
 
     @Override
     public Integer call() throws IOException {
+        if (!Files.exists(port)) {
+            throw new IOException(port + " does not exist: make a pty pair first, e.g. socat pty,raw,echo=0,link="
+                    + port + " pty,raw,echo=0,link=/tmp/pty-client & (the client then uses --serial /tmp/pty-client)");
+        }
         long startNs = System.nanoTime();
         try (InputStream in = new FileInputStream(port.toFile());
              OutputStream out = new FileOutputStream(port.toFile())) {
