@@ -54,3 +54,6 @@ else
   grep "accepted" "$run/arm.log" | sed 's/^/demo: /' || true
 fi
 echo "demo: trace in $out/trace.csv, figures in $out/fig2-binary.png and $out/fig3-annotated.png"
+echo "demo: next, with hardware: wire the glove and the arm (README, \"Wiring\"), flash the board"
+echo "      (make -C firmware flash PORT=/dev/ttyACM0) and check the set-up with the client's doctor:"
+echo "      java -Djava.library.path=/usr/lib/jni -jar client/target/client-0.1.0-SNAPSHOT.jar doctor --serial /dev/ttyACM0"
