@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Installs what glovearm needs on Debian 12 / Raspberry Pi OS, idempotently:
 #  1. the Debian packages listed in scripts/debian-packages.txt (apt-get, only when missing);
-#  2. Debian's OpenCV jar into the local Maven repository as org.opencv:opencv:4.6.0, because
-#     Debian's /usr/share/maven-repo carries only its pom;
-#  3. every Maven dependency and plugin of the build (mvn dependency:go-offline).
+#  2. Debian's OpenCV jar into the local Maven repository (MAVEN_REPO_LOCAL, default ~/.m2/repository)
+#     as org.opencv:opencv:4.6.0, because Debian's /usr/share/maven-repo carries only its pom.
+# The build's other dependencies come from Maven Central when mvn first runs.
 # Run by `make deps`, which `make test` and `make demo` call first.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -32,7 +32,7 @@ repo="${MAVEN_REPO_LOCAL:-$HOME/.m2/repository}"
 if [ ! -f "$repo/org/opencv/opencv/4.6.0/opencv-4.6.0.jar" ] \
    || ! cmp -s "$opencv_jar" "$repo/org/opencv/opencv/4.6.0/opencv-4.6.0.jar"; then
   echo "setup: installing $opencv_jar into $repo as org.opencv:opencv:4.6.0"
-  mvn -B -q org.apache.maven.plugins:maven-install-plugin:3.1.3:install-file \
+  mvn -B -q -Dmaven.repo.local="$repo" org.apache.maven.plugins:maven-install-plugin:3.1.3:install-file \
     -Dfile="$opencv_jar" -DgroupId=org.opencv -DartifactId=opencv -Dversion=4.6.0 -Dpackaging=jar
 fi
 echo "setup: done"
