@@ -171,10 +171,11 @@ class ClientMainTest {
 
     @Test
     void doctorOnThisMachineReportsTheMissingCameraAndFails() {
-        Outcome o = run("doctor", "--camera", "/dev/video0");
+        // A device no machine has, so that the test holds on a Pi with its camera plugged in.
+        Outcome o = run("doctor", "--camera", "/dev/video-absent");
         assertEquals(1, o.status());
         assertTrue(o.out().contains("ok    OpenCV native library found"), o.out());
-        assertTrue(o.out().contains("FAIL  camera /dev/video0 does not exist"), o.out());
+        assertTrue(o.out().contains("FAIL  camera /dev/video-absent does not exist"), o.out());
     }
 
     @Test

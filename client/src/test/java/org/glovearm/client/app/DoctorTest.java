@@ -48,11 +48,13 @@ class DoctorTest {
 
     @Test
     void noCameraOnThisMachineIsSaidPlainly() {
-        List<Finding> f = doctor.camera(new CameraSettings("/dev/video0", 640, 480, 30, "MJPG", Double.NaN));
+        // A device no machine has, so that the test holds on a Pi with its camera plugged in.
+        List<Finding> f = doctor.camera(new CameraSettings("/dev/video-absent", 640, 480, 30, "MJPG", Double.NaN));
         assertEquals(1, f.size());
         assertEquals(Verdict.FAIL, f.get(0).verdict());
-        assertTrue(f.get(0).words().contains("camera /dev/video0 does not exist")
-                && f.get(0).words().contains("no camera is plugged in"), f.get(0).words());
+        String hint = hasVideoDevices() ? "cameras present: video" : "no camera is plugged in";
+        assertTrue(f.get(0).words().contains("camera /dev/video-absent does not exist")
+                && f.get(0).words().contains(hint), f.get(0).words());
     }
 
     @Test
@@ -216,9 +218,17 @@ class DoctorTest {
         assertTrue(good.words().endsWith("opens: 640x480 at 30.0 fps"), good.words());
     }
 
+    private static boolean hasVideoDevices() {
+        try (var list = java.nio.file.Files.list(Path.of("/dev"))) {
+            return list.anyMatch(p -> p.getFileName().toString().startsWith("video"));
+        } catch (IOException e) {
+            throw new java.io.UncheckedIOException(e);
+        }
+    }
+
     @Test
     void theDefaultSetUpOnThisMachineIsUnhealthyOnlyForTheMissingCamera() {
-        List<Finding> report = doctor.examine(ClientConfig.defaults());
+        List<Finding> report = doctor.examine(ClientConfig.defaults().override("camera.device", "/dev/video-absent"));
         assertEquals(List.of(Verdict.OK, Verdict.FAIL, Verdict.SKIP, Verdict.SKIP),
                 report.stream().map(Finding::verdict).toList(), report.toString());
         assertFalse(Doctor.healthy(report));
