@@ -290,7 +290,10 @@ public final class Doctor {
             if (reply == null) {
                 return new Finding(Verdict.FAIL, "server " + where + " closed the connection without answering");
             }
-            Finding f = verdictOn(where, name, reply);
+            Finding f = token.isEmpty() && reply.startsWith("error:12")
+                    ? new Finding(Verdict.FAIL, "server " + where + " wants a token: set server.token (or --token) to"
+                            + " the source= line of the server's tokens.properties")
+                    : verdictOn(where, name, reply);
             if (f.verdict() == Verdict.OK) {
                 s.getOutputStream().write("bye\n".getBytes(StandardCharsets.US_ASCII));
             }

@@ -192,6 +192,11 @@ class DoctorTest {
             Finding refused = doctor.server("127.0.0.1", server.port(), "glove", tokens.of(Role.ARM));
             assertEquals(Verdict.FAIL, refused.verdict(), refused.line());
             assertTrue(refused.words().contains("refused the token"), refused.words());
+
+            Finding none = doctor.server("127.0.0.1", server.port(), "glove", "");
+            assertEquals(Verdict.FAIL, none.verdict(), none.line());
+            assertEquals("server 127.0.0.1:" + server.port() + " wants a token: set server.token (or --token) to the"
+                    + " source= line of the server's tokens.properties", none.words());
         }
     }
 
