@@ -123,6 +123,7 @@ final class ClientRun {
         Path tracePath = config.path("trace");
         List<String> linkNames = new ArrayList<>(links.keySet());
         boolean ok;
+        List<String> unreached = List.of();
         try (FigureWriter figureWriter = new FigureWriter();
              TraceWriter trace = tracePath == null ? null : new TraceWriter(tracePath, LatencyLog.columns(linkNames));
              Preview preview = new Preview(config.flag("preview"), config.path("preview.record"), fps, figureWriter)) {
@@ -161,7 +162,7 @@ final class ClientRun {
                     progress.finish(clock.nowNs());
                 }
             } finally {
-                drainAndClose();
+                unreached = drainAndClose();
             }
             latencyLog.finish();
             if (!ok) {
@@ -170,7 +171,10 @@ final class ClientRun {
             latencyLog.summary().forEach(l -> out.println("client: " + l));
         }
         out.println("client: " + summary);
-        return ok ? 0 : 1;
+        // A replay into a mistyped port or a refused token must not end as a success.
+        unreached.forEach(name -> err.println("client: nothing reached the " + name
+                + " link: it never got through (its warnings above say why)"));
+        return ok && unreached.isEmpty() ? 0 : 1;
     }
 
     /**
@@ -264,8 +268,12 @@ final class ClientRun {
         links.clear();
     }
 
-    /** Gives each link a moment to deliver its last command, then prints its counters. */
-    private void drainAndClose() throws InterruptedException {
+    /**
+     * Gives each link a moment to deliver its last command, then prints its counters; returns the
+     * links that were given commands and sent none.
+     */
+    private List<String> drainAndClose() throws InterruptedException {
+        List<String> unreached = new ArrayList<>();
         long deadlineNs = System.nanoTime() + TimeUnit.MILLISECONDS.toNanos(DRAIN_MS);
         for (Map.Entry<String, ArmLink> e : links.entrySet()) {
             ArmLink link = e.getValue();
@@ -277,8 +285,12 @@ final class ClientRun {
             out.printf("client: %s: submitted %d, sent %d, acknowledged %d, rejected %d, superseded %d,"
                     + " timeouts %d, reconnects %d%n", e.getKey(), s.submitted(), s.sent(), s.acknowledged(),
                     s.rejected(), s.superseded(), s.timeouts(), s.reconnects());
+            if (s.submitted() > 0 && s.sent() == 0) {
+                unreached.add(e.getKey());
+            }
         }
         links.clear();
+        return unreached;
     }
 
     private static void awaitQuietly(CountDownLatch finished) {

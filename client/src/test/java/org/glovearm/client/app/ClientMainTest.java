@@ -153,6 +153,16 @@ class ClientMainTest {
     }
 
     @Test
+    void aReplayIntoAPortThatIsNotThereFails() {
+        Path port = dir.resolve("ttyACM0");
+        Outcome o = run("run", "--video", ROOT.resolve("test-videos/rest_640x480.avi").toString(), "--fast",
+                "--warmup-frames", "0", "--quiet", "--serial", port.toString());
+        assertEquals(1, o.status(), o.err());
+        assertTrue(o.err().contains("serial port " + port + " is not there"), o.err());
+        assertTrue(o.err().contains("client: nothing reached the serial link: it never got through"), o.err());
+    }
+
+    @Test
     void calibrateSavesItsResultIntoTheConfigFile() throws IOException {
         Path config = dir.resolve("client.properties");
         Files.writeString(config, "serial.port=/dev/ttyACM0\n");
