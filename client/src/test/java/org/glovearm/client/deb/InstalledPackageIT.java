@@ -94,8 +94,9 @@ class InstalledPackageIT {
             }
             // Its config pointed at a recording, as an admin would edit the conffile: the service
             // tracks the glove in every frame as that user (OpenCV loaded with the unit's lean JVM).
+            // No serial port: a replay whose link never got a command through ends with status 1.
             root.copyIn(Path.of("../test-videos/rest_640x480.avi"), "/var/lib/glovearm-client/rest.avi");
-            root.check("sh", "-c", "printf 'video=/var/lib/glovearm-client/rest.avi\\nvideo.fast=true\\n'"
+            root.check("sh", "-c", "printf 'video=/var/lib/glovearm-client/rest.avi\\nvideo.fast=true\\nserial.port=\\n'"
                     + " >> /etc/glovearm/client.properties");
             try (EmulatedService client = EmulatedService.start(root, unit, "glovearm-client-video")) {
                 Stopped run = client.awaitExit(Duration.ofSeconds(60));
