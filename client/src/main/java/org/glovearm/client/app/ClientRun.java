@@ -20,6 +20,7 @@ import org.glovearm.client.control.fuzzy.Fcl;
 import org.glovearm.client.control.fuzzy.FclException;
 import org.glovearm.client.link.ArmLink;
 import org.glovearm.client.link.Backoff;
+import org.glovearm.client.link.LinkStats;
 import org.glovearm.client.link.SerialArmLink;
 import org.glovearm.client.link.SerialPortOpener;
 import org.glovearm.client.link.server.ClientTiming;
@@ -119,6 +120,7 @@ final class ClientRun {
         Path tracePath = config.path("trace");
         List<String> linkNames = new ArrayList<>(links.keySet());
         boolean ok;
+        List<String> unreached = List.of();
         try (FigureWriter figureWriter = new FigureWriter();
              TraceWriter trace = tracePath == null ? null : new TraceWriter(tracePath, LatencyLog.columns(linkNames));
              Preview preview = new Preview(config.flag("preview"), config.path("preview.record"), fps, figureWriter)) {
@@ -157,7 +159,7 @@ final class ClientRun {
                     progress.finish(clock.nowNs());
                 }
             } finally {
-                drainAndClose();
+                unreached = drainAndClose();
             }
             latencyLog.finish();
             if (!ok) {
@@ -166,7 +168,10 @@ final class ClientRun {
             latencyLog.summary().forEach(l -> out.println("client: " + l));
         }
         out.println("client: " + summary);
-        return ok ? 0 : 1;
+        // A replay into a mistyped port or a refused token must not end as a success.
+        unreached.forEach(name -> err.println("client: nothing reached the " + name
+                + " link: it never got through (its warnings above say why)"));
+        return ok && unreached.isEmpty() ? 0 : 1;
     }
 
     /**
@@ -260,16 +265,25 @@ final class ClientRun {
         links.clear();
     }
 
-    /** Gives each link a moment to deliver its last command, then prints its counters. */
-    private void drainAndClose() throws InterruptedException {
+    /**
+     * Gives each link a moment to deliver its last command, then prints its counters; returns the
+     * links that were given commands and sent none.
+     */
+    private List<String> drainAndClose() throws InterruptedException {
+        List<String> unreached = new ArrayList<>();
         long deadlineNs = System.nanoTime() + TimeUnit.MILLISECONDS.toNanos(DRAIN_MS);
         for (Map.Entry<String, ArmLink> e : links.entrySet()) {
             ArmLink link = e.getValue();
             link.awaitIdle(deadlineNs);
             link.close();
-            out.println("client: " + e.getKey() + ": " + link.stats().summary());
+            LinkStats s = link.stats();
+            out.println("client: " + e.getKey() + ": " + s.summary());
+            if (s.submitted() > 0 && s.sent() == 0) {
+                unreached.add(e.getKey());
+            }
         }
         links.clear();
+        return unreached;
     }
 
     /** The fuzzy controller of docs/fuzzy.md, on the user's rule file when one is configured. */

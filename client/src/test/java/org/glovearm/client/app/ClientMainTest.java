@@ -155,6 +155,31 @@ class ClientMainTest {
     }
 
     @Test
+    void aMissingFileIsNamedWithWhatIsWrongWithIt() {
+        String video = ROOT.resolve("test-videos/rest_640x480.avi").toString();
+        Path rules = dir.resolve("my.fcl");
+        Outcome noRules = run("run", "--video", video, "--fast", "--warmup-frames", "0", "--quiet", "--rules",
+                rules.toString());
+        assertEquals(2, noRules.status(), noRules.err());
+        assertEquals("glovearm-client: " + rules + ": no such file or folder", noRules.err().strip());
+        Path trace = dir.resolve("no-such-folder/trace.csv");
+        Outcome noFolder = run("run", "--video", video, "--fast", "--warmup-frames", "0", "--quiet", "--trace",
+                trace.toString());
+        assertEquals(2, noFolder.status(), noFolder.err());
+        assertTrue(noFolder.err().contains("glovearm-client: " + trace + ": no such file or folder"), noFolder.err());
+    }
+
+    @Test
+    void aReplayIntoAPortThatIsNotThereFails() {
+        Path port = dir.resolve("ttyACM0");
+        Outcome o = run("run", "--video", ROOT.resolve("test-videos/rest_640x480.avi").toString(), "--fast",
+                "--warmup-frames", "0", "--quiet", "--serial", port.toString());
+        assertEquals(1, o.status(), o.err());
+        assertTrue(o.err().contains("serial port " + port + " is not there"), o.err());
+        assertTrue(o.err().contains("client: nothing reached the serial link: it never got through"), o.err());
+    }
+
+    @Test
     void calibrateSavesItsResultIntoTheConfigFile() throws IOException {
         Path config = dir.resolve("client.properties");
         Files.writeString(config, "serial.port=/dev/ttyACM0\n");
@@ -173,10 +198,11 @@ class ClientMainTest {
 
     @Test
     void doctorOnThisMachineReportsTheMissingCameraAndFails() {
-        Outcome o = run("doctor", "--camera", "/dev/video0");
+        // A device no machine has, so that the test holds on a Pi with its camera plugged in.
+        Outcome o = run("doctor", "--camera", "/dev/video-absent");
         assertEquals(1, o.status());
         assertTrue(o.out().contains("ok    OpenCV native library found"), o.out());
-        assertTrue(o.out().contains("FAIL  camera /dev/video0 does not exist"), o.out());
+        assertTrue(o.out().contains("FAIL  camera /dev/video-absent does not exist"), o.out());
     }
 
     @Test

@@ -1,11 +1,14 @@
 package org.glovearm.client.link.server;
 
 import java.io.IOException;
+import java.net.ConnectException;
 import java.net.SocketTimeoutException;
+import java.net.UnknownHostException;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicLong;
 import org.glovearm.client.link.Backoff;
 import org.glovearm.client.link.Outage;
+import org.glovearm.protocol.net.NetError;
 import org.glovearm.protocol.net.NetProtocolException;
 import org.glovearm.protocol.net.Role;
 import org.slf4j.Logger;
@@ -69,11 +72,12 @@ final class Reconnector {
                 failure = "connection lost";
             } catch (SocketTimeoutException e) {
                 timeouts.incrementAndGet();
-                failure = describe(servedFromNs, e);
+                failure = servedFromNs != 0 ? describe(servedFromNs, e, endpoint)
+                        : "cannot connect: no answer within " + timing.connectTimeoutMs() + " ms";
             } catch (IOException e) {
-                failure = describe(servedFromNs, e);
+                failure = describe(servedFromNs, e, endpoint);
             } catch (NetProtocolException e) {
-                failure = e.getMessage();
+                failure = e.getMessage() + advice(e.error(), role);
             } catch (RuntimeException e) {
                 // A bug in the session body (or a listener it calls) must not end the link for good.
                 LOG.error("{}: the session failed; reconnecting", endpoint, e);
@@ -96,9 +100,8 @@ final class Reconnector {
     }
 
     /** Why a session ended or an attempt failed, in words for the log. */
-    private static String describe(long servedFromNs, IOException e) {
-        String what = e.getMessage() != null ? e.getMessage() : e.getClass().getSimpleName();
-        return (servedFromNs != 0 ? "connection lost: " : "cannot connect: ") + what;
+    private static String describe(long servedFromNs, IOException e, ServerEndpoint endpoint) {
+        return (servedFromNs != 0 ? "connection lost: " : "cannot connect: ") + failure(e, endpoint);
     }
 
     /** One line when the server goes away and one per new reason, never one per attempt ({@link Outage}). */
@@ -118,6 +121,29 @@ final class Reconnector {
         } else {
             LOG.info("server {}: connected again as {}, {} ms after it went away", endpoint, role.wireName(), downMs);
         }
+    }
+
+    /** A connection failure in plain words, with what to check. */
+    static String failure(IOException e, ServerEndpoint endpoint) {
+        if (e instanceof ConnectException) {
+            return "nothing listens on " + endpoint.host() + ":" + endpoint.port()
+                    + " (is glovearm-server running there, and does a firewall let the port through?)";
+        }
+        if (e instanceof UnknownHostException) {
+            return "unknown host " + endpoint.host() + " (check server.host)";
+        }
+        return e.getMessage() == null ? e.toString() : e.getMessage();
+    }
+
+    /** What to change when the server refused the hello. */
+    static String advice(NetError error, Role role) {
+        return switch (error) {
+            case AUTH_FAILED -> " (set server.token, or --token, to the " + role.wireName()
+                    + "= line of the server's tokens.properties)";
+            case NAME_IN_USE -> " (another client runs under this name: stop it, or choose another with --name)";
+            case UNSUPPORTED_VERSION -> " (update the client or the server so that both speak the same version)";
+            default -> "";
+        };
     }
 
     /** The source to follow on the next (re)connection. */
