@@ -26,6 +26,9 @@ import org.glovearm.client.link.DeviceConnection;
 import org.glovearm.client.link.SerialPortOpener;
 import org.glovearm.client.vision.OpenCv;
 import org.glovearm.protocol.LineFramer;
+import org.glovearm.protocol.net.ClientMessage;
+import org.glovearm.protocol.net.NetCodec;
+import org.glovearm.protocol.net.Role;
 import org.opencv.core.Core;
 import org.opencv.core.Mat;
 
@@ -69,11 +72,22 @@ public final class Doctor {
         this.timeouts = timeouts;
     }
 
-    /** Every check the config calls for, in the order a user would fix them. */
+    /** Every check {@code run} calls for, in the order a user would fix them. */
     public List<Finding> examine(ClientConfig config) {
+        return examine(config, false);
+    }
+
+    /**
+     * Every check {@code run} or, with {@code follow}, the {@code follow} command calls for: a
+     * remote arm has no camera and says hello as an arm, with the arm token.
+     */
+    public List<Finding> examine(ClientConfig config, boolean follow) {
         List<Finding> report = new ArrayList<>();
         report.add(openCv());
-        if (config.isSet("video")) {
+        if (follow) {
+            report.add(new Finding(Verdict.SKIP, "camera: not used, this arm follows " + config.string("follow.source")
+                    + " through the server"));
+        } else if (config.isSet("video")) {
             report.add(new Finding(Verdict.SKIP, "camera: not used, replaying " + config.string("video")));
             if (report.get(0).verdict() == Verdict.OK) {
                 report.add(video(config.path("video")));
@@ -87,8 +101,11 @@ public final class Doctor {
             report.add(new Finding(Verdict.SKIP, "serial: no serial.port configured, the arm is not driven directly"));
         }
         if (config.isSet("server.host")) {
-            report.add(server(config.string("server.host"), config.integer("server.port"),
-                    config.string("server.name"), config.string("server.token")));
+            report.add(follow
+                    ? server(config.string("server.host"), config.integer("server.port"), Role.ARM,
+                            config.string("follow.name"), config.string("server.token"), config.string("follow.source"))
+                    : server(config.string("server.host"), config.integer("server.port"), Role.SOURCE,
+                            config.string("server.name"), config.string("server.token"), null));
         } else {
             report.add(new Finding(Verdict.SKIP, "server: no server.host configured, nothing is sent to a server"));
         }
@@ -277,13 +294,22 @@ public final class Doctor {
         }
     }
 
-    /** Connects, says hello as a source and reads the server's verdict (docs/protocol.md, TCP). */
+    /** Connects, says hello as a source and reads the server's verdict. */
     Finding server(String host, int port, String name, String token) {
+        return server(host, port, Role.SOURCE, name, token, null);
+    }
+
+    /**
+     * Connects, says hello as {@code role} ({@code follow}: the source an arm follows, else null)
+     * and reads the server's verdict (docs/protocol.md, TCP).
+     */
+    Finding server(String host, int port, Role role, String name, String token, String follow) {
         String where = host + ":" + port;
         try (Socket s = new Socket()) {
             s.connect(new InetSocketAddress(host, port), (int) timeouts.connectMs());
             s.setSoTimeout((int) timeouts.connectMs());
-            String hello = "hello v=1 role=source name=" + name + (token.isEmpty() ? "" : " token=" + token) + "\n";
+            String hello = new ClientMessage.Hello(NetCodec.VERSION, role, name, token.isEmpty() ? null : token, follow)
+                    .line() + "\n";
             s.getOutputStream().write(hello.getBytes(StandardCharsets.US_ASCII));
             s.getOutputStream().flush();
             String reply = firstLine(s.getInputStream());
@@ -292,8 +318,8 @@ public final class Doctor {
             }
             Finding f = token.isEmpty() && reply.startsWith("error:12")
                     ? new Finding(Verdict.FAIL, "server " + where + " wants a token: set server.token (or --token) to"
-                            + " the source= line of the server's tokens.properties")
-                    : verdictOn(where, name, reply);
+                            + " the " + role.wireName() + "= line of the server's tokens.properties")
+                    : verdictOn(where, role, name, reply);
             if (f.verdict() == Verdict.OK) {
                 s.getOutputStream().write("bye\n".getBytes(StandardCharsets.US_ASCII));
             }
@@ -312,13 +338,14 @@ public final class Doctor {
     }
 
     /** Turns the server's first reply into words; pure, so every reply is tested. */
-    static Finding verdictOn(String where, String name, String reply) {
+    static Finding verdictOn(String where, Role role, String name, String reply) {
         if (reply.startsWith("welcome ")) {
-            return new Finding(Verdict.OK, "server " + where + " accepted " + name + " as a source (" + reply + ")");
+            return new Finding(Verdict.OK, "server " + where + " accepted " + name + " as " + article(role) + " "
+                    + role.wireName() + " (" + reply + ")");
         }
         if (reply.startsWith("error:12")) {
             return new Finding(Verdict.FAIL, "server " + where + " refused the token: set server.token to the"
-                    + " server's source token");
+                    + " server's " + role.wireName() + " token (the " + role.wireName() + "= line of its tokens.properties)");
         }
         if (reply.startsWith("error:13")) {
             return new Finding(Verdict.WARN, "server " + where + " is reachable and the token was not refused, but"
@@ -329,6 +356,10 @@ public final class Doctor {
                     + " or server (" + reply + ")");
         }
         return new Finding(Verdict.FAIL, "server " + where + " answered '" + printable(reply) + "'");
+    }
+
+    private static String article(Role role) {
+        return "aeiou".indexOf(role.wireName().charAt(0)) >= 0 ? "an" : "a";
     }
 
     private static final Set<Character> SAFE = Set.of(' ', ':', '=', '.', '_', '-', '(', ')', ',');

@@ -200,11 +200,35 @@ class DoctorTest {
         }
     }
 
+    /** {@code doctor --follow}: a remote arm says hello as an arm, following its glove, with the arm token. */
+    @Test
+    void theRealServerAcceptsAnArmsTokenForFollowAndRefusesTheSourceToken() throws Exception {
+        Tokens tokens = Tokens.generate(new SecureRandom());
+        try (GloveServer server = GloveServer.start(ServerConfig.builder(dir.resolve("server")).port(0).tokens(tokens)
+                .announce(new PrintStream(OutputStream.nullOutputStream())).build())) {
+            ClientConfig arm = ClientConfig.defaults().override("server.host", "127.0.0.1")
+                    .override("server.port", server.port()).override("server.token", tokens.of(Role.ARM))
+                    .override("follow.name", "arm-2").override("follow.source", "glove-1");
+            List<Finding> report = doctor.examine(arm, true);
+            assertEquals(Verdict.SKIP, report.get(1).verdict(), report.toString());
+            assertTrue(report.get(1).words().contains("this arm follows glove-1"), report.toString());
+            Finding ok = report.get(report.size() - 1);
+            assertEquals(Verdict.OK, ok.verdict(), ok.line());
+            assertTrue(ok.words().contains("accepted arm-2 as an arm (welcome "), ok.words());
+
+            Finding refused = doctor.server("127.0.0.1", server.port(), Role.ARM, "arm-2", tokens.of(Role.SOURCE),
+                    "glove-1");
+            assertEquals(Verdict.FAIL, refused.verdict(), refused.line());
+            assertTrue(refused.words().contains("set server.token to the server's arm token (the arm= line"),
+                    refused.words());
+        }
+    }
+
     @Test
     void otherRepliesAreNamedAndHostileTextIsDefused() {
-        assertEquals(Verdict.WARN, Doctor.verdictOn("h:1", "glove", "error:13 name in use").verdict());
-        assertTrue(Doctor.verdictOn("h:1", "g", "error:10 v").words().contains("another protocol version"));
-        Finding f = Doctor.verdictOn("h:1", "g", "\u001b[2Jgarbage\u0007");
+        assertEquals(Verdict.WARN, Doctor.verdictOn("h:1", Role.SOURCE, "glove", "error:13 name in use").verdict());
+        assertTrue(Doctor.verdictOn("h:1", Role.SOURCE, "g", "error:10 v").words().contains("another protocol version"));
+        Finding f = Doctor.verdictOn("h:1", Role.SOURCE, "g", "\u001b[2Jgarbage\u0007");
         assertEquals(Verdict.FAIL, f.verdict());
         assertEquals("server h:1 answered '??2Jgarbage?'", f.words());
     }
