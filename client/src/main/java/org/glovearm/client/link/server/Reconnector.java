@@ -70,6 +70,12 @@ final class Reconnector {
                 logConnected(outage, servedFromNs);
                 body.serve(c);
                 failure = "connection lost";
+            } catch (Replaced e) {
+                LOG.error("server {}: {}: another client runs as {} under the name {} and took this one's place; not"
+                        + " reconnecting, or the two would take turns throwing each other off: give each client its"
+                        + " own name (--name; follow.name for follow, server.name for run), then restart this one",
+                        endpoint, e.getMessage(), role.wireName(), endpoint.name());
+                return;
             } catch (SocketTimeoutException e) {
                 timeouts.incrementAndGet();
                 failure = servedFromNs != 0 ? describe(servedFromNs, e, endpoint)

@@ -6,6 +6,7 @@ import java.util.concurrent.atomic.AtomicLong;
 import org.glovearm.client.link.ArmLink;
 import org.glovearm.protocol.ArmCommand;
 import org.glovearm.protocol.net.ClientMessage;
+import org.glovearm.protocol.net.NetError;
 import org.glovearm.protocol.net.Role;
 import org.glovearm.protocol.net.ServerMessage;
 import org.slf4j.Logger;
@@ -131,7 +132,7 @@ public final class ServerFeed implements AutoCloseable {
         }
     }
 
-    private void dispatch(ServerMessage m) {
+    private void dispatch(ServerMessage m) throws Replaced {
         if (m instanceof ServerMessage.Deliver) {
             ServerMessage.Deliver d = (ServerMessage.Deliver) m;
             received.incrementAndGet();
@@ -140,8 +141,11 @@ public final class ServerFeed implements AutoCloseable {
             boolean stopped = ((ServerMessage.Halt) m).stopped();
             LOG.info("server: {}", stopped ? "stop" : "resume");
             listener.onHalt(stopped);
-        } else if (m instanceof ServerMessage.Error) {
+        } else if (m instanceof ServerMessage.Error e) {
             errors.incrementAndGet();
+            if (e.error() == NetError.NAME_IN_USE) {
+                throw new Replaced(e.line());
+            }
             LOG.warn("server: {}", m.line());
         }
     }

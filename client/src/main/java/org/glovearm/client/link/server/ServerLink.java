@@ -9,6 +9,7 @@ import org.glovearm.client.link.LatestValue;
 import org.glovearm.client.link.LinkStats;
 import org.glovearm.protocol.ArmCommand;
 import org.glovearm.protocol.ArmCommandCodec;
+import org.glovearm.protocol.net.NetError;
 import org.glovearm.protocol.net.Role;
 import org.glovearm.protocol.net.ServerMessage;
 
@@ -171,7 +172,7 @@ public final class ServerLink implements ArmLink {
      * than the closed channel the sender then trips over.
      */
     private void serve(ServerConnection c) throws IOException {
-        AtomicReference<String> ended = new AtomicReference<>();
+        AtomicReference<IOException> ended = new AtomicReference<>();
         Thread reader = new Thread(() -> readReplies(c, ended), reconnector.threadName() + "-read");
         reader.setDaemon(true);
         reader.start();
@@ -180,12 +181,17 @@ public final class ServerLink implements ArmLink {
         try {
             sendUntilEnd(c, reader);
         } catch (IOException e) {
-            throw ended.get() == null ? e : new IOException(ended.get(), e);
+            IOException why = ended.get();
+            if (why == null) {
+                throw e;
+            }
+            why.addSuppressed(e);
+            throw why;
         } finally {
             ready = null;
         }
         if (ended.get() != null) {
-            throw new IOException(ended.get());
+            throw ended.get();
         }
     }
 
@@ -278,21 +284,27 @@ public final class ServerLink implements ArmLink {
     }
 
     /** Reads until the connection ends, then says why in {@code ended} before closing it. */
-    private void readReplies(ServerConnection c, AtomicReference<String> ended) {
+    private void readReplies(ServerConnection c, AtomicReference<IOException> ended) {
         int silentMs = (int) Math.min(Integer.MAX_VALUE, 2 * c.keepAliveMs() + reconnectorTimeoutMs);
         try {
             c.setReadTimeoutMs(silentMs);
             for (ServerMessage m = c.read(); m != null; m = c.read()) {
-                if (m instanceof ServerMessage.Error) {
+                if (m instanceof ServerMessage.Error e) {
                     rejected.incrementAndGet();
+                    if (e.error() == NetError.NAME_IN_USE) {
+                        throw new Replaced(e.line());
+                    }
                 }
             }
-            ended.set("the server closed the connection");
+            ended.set(new IOException("the server closed the connection"));
         } catch (SocketTimeoutException e) {
-            ended.set("server silent for " + silentMs + " ms"); // half-open: no pong to our pings
+            // half-open: no pong to our pings
+            ended.set(new IOException("server silent for " + silentMs + " ms"));
+        } catch (Replaced e) {
+            ended.set(e);
         } catch (IOException e) {
             // The connection broke: the sender notices the reader ended and reconnects.
-            ended.set(e.getMessage() != null ? e.getMessage() : e.getClass().getSimpleName());
+            ended.set(new IOException(e.getMessage() != null ? e.getMessage() : e.getClass().getSimpleName()));
         } finally {
             c.close();
         }

@@ -1,0 +1,17 @@
+package org.glovearm.client.link.server;
+
+import java.io.IOException;
+
+/**
+ * The server gave this client's name to a newer connection and closed this one ({@code error:13}
+ * in mid-session). The server replaces a connection of the same name and role so that a client
+ * coming back after a half-open connection is not locked out; that old connection is dead, so
+ * its client never reads the kick. A client that does read it is alive: another live client runs
+ * under the same name (two follow Pis left at the default name, say), and reconnecting would only
+ * throw that one off in turn, the two taking turns for ever.
+ */
+final class Replaced extends IOException {
+    Replaced(String serverLine) {
+        super(serverLine);
+    }
+}
