@@ -8,6 +8,7 @@ import org.glovearm.client.capture.FrameSourceFactory;
 import org.glovearm.client.control.HandSample;
 import org.glovearm.client.control.TrackingStatus;
 import org.glovearm.client.link.Backoff;
+import org.glovearm.client.link.Outage;
 import org.glovearm.client.vision.HandDetection;
 import org.glovearm.protocol.ArmCommand;
 import org.opencv.core.Mat;
@@ -52,6 +53,8 @@ public final class ClientStateMachine {
     private final ClientPipeline pipeline;
     private final Clock clock;
     private final Backoff backoff;
+    /** A camera away for an hour is one warning and one line when it is back, not one per attempt. */
+    private final Outage outage = new Outage();
     private final TransitionListener transitions;
     private final FrameListener frames;
     private final Mat gray = new Mat();
@@ -208,7 +211,12 @@ public final class ClientStateMachine {
             return;
         }
         long delayMs = backoff.nextDelayMs();
-        log.warn("{}; the arm holds, retrying in {} ms", lastError, delayMs);
+        if (outage.failed(lastError, clock.nowNs() / 1_000_000)) {
+            log.warn("{}; the arm holds, retrying in {} ms, then at most {} ms apart, until it is back", lastError,
+                    delayMs, backoff.maxMs());
+        } else {
+            log.debug("{}; the arm holds, retrying in {} ms", lastError, delayMs);
+        }
         holdFor(delayMs);
         moveTo(ClientState.CONNECT, "retry after " + delayMs + " ms");
     }
@@ -263,6 +271,9 @@ public final class ClientStateMachine {
         tMs = sources.live() ? (readyNs - startNs) / 1_000_000 : Math.round(sourceFrames * 1000.0 / source.fps());
         sourceFrames++;
         backoff.reset();
+        if (outage.isDown()) { // back once it delivers a frame: a camera that opens and fails is still away
+            log.info("{} is back, {} ms after it went away", sources.describe(), outage.recovered(readyNs / 1_000_000));
+        }
         return true;
     }
 
@@ -270,7 +281,11 @@ public final class ClientStateMachine {
         frames.onFrame(gray, pipeline.result(tMs, detection, sent), timing);
     }
 
-    /** Logged at info: the warning is the retry line of {@link #recover}, or the run's end for a recording. */
+    /**
+     * Logged at debug, as each attempt's transitions are: the user's lines are the retry warning of
+     * {@link #recover} (once per outage and reason), the line when the source is back, or the run's end
+     * for a recording.
+     */
     private void fail(String why) {
         errors++;
         lastError = why;
@@ -288,9 +303,12 @@ public final class ClientStateMachine {
         transitions.onTransition(from, to, reason);
     }
 
-    /** The transitions of every frame are logged at debug level, so a run's log stays readable. */
+    /**
+     * The transitions of every frame, and those into and out of ERROR (one pair per attempt while the
+     * source is away), are logged at debug level, so a run's log stays readable.
+     */
     private static boolean isPerFrame(ClientState from, ClientState to) {
-        return from == to || from == ClientState.PROCESS || from == ClientState.FUZZY || from == ClientState.SEND
+        return from == to || from == ClientState.ERROR || to == ClientState.ERROR || from == ClientState.PROCESS || from == ClientState.FUZZY || from == ClientState.SEND
                 || (from == ClientState.CAPTURE && to == ClientState.PROCESS);
     }
 

@@ -28,6 +28,11 @@ public final class Backoff {
         return delayMs;
     }
 
+    /** The longest wait, which the waits grow to. */
+    public long maxMs() {
+        return maxMs;
+    }
+
     public void reset() {
         nextMs = minMs;
     }

@@ -207,25 +207,39 @@ class ClientStateMachineTest {
         assertEquals(STOPPED, m.state());
     }
 
+    /**
+     * A camera away for an hour must not write a warning every back-off period (720 at 5 s): as
+     * the links do ({@code Outage}), one warning when it goes, one more for a new reason, and one
+     * line when it delivers frames again; each attempt's own lines are debug.
+     */
     @Test
-    void aMissingCameraIsOneWarningPerAttempt() throws Exception {
+    void aCameraAwayIsOneWarningPerReasonAndOneLineWhenItIsBack() throws Exception {
         PrintStream oldErr = System.err;
         ByteArrayOutputStream err = new ByteArrayOutputStream();
         System.setErr(new PrintStream(err, true, StandardCharsets.UTF_8));
+        ScriptedSources camera = new ScriptedSources(true).then(new ScriptedSource(2, true, 30)).thenMissing()
+                .thenMissing().thenMissing().thenMissing().then(new ScriptedSource(3, true, 30));
+        detector.then(ScriptedDetector.hand(100, 100)).then(ScriptedDetector.hand(101, 100))
+                .then(ScriptedDetector.hand(108, 100)).then(ScriptedDetector.hand(108, 100));
         try {
-            ClientStateMachine m = machine(new ScriptedSources(true).thenMissing().thenMissing());
-            for (int guard = 0; guard < 50 && (m.errors() < 2 || m.state() == ERROR); guard++) {
+            ClientStateMachine m = machine(camera);
+            for (int guard = 0; guard < 200 && !(camera.opens() == 6 && m.state() == PROCESS); guard++) {
                 m.step();
             }
+            assertEquals(5, m.errors(), "the camera failed five times: unplugged, then four opens");
         } finally {
             System.setErr(oldErr);
         }
-        List<String> warnings = err.toString(StandardCharsets.UTF_8).lines().filter(l -> l.contains(" WARN ")).toList();
-        assertEquals(2, warnings.size(), warnings.toString());
-        for (String w : warnings) {
-            assertTrue(w.endsWith("cannot open camera twin: no such device; the arm holds, retrying in "
-                    + (w == warnings.get(0) ? 100 : 200) + " ms"), w);
-        }
+        List<String> lines = err.toString(StandardCharsets.UTF_8).lines().filter(l -> !l.contains(" DEBUG ")).toList();
+        List<String> warnings = lines.stream().filter(l -> l.contains(" WARN ")).toList();
+        assertEquals(2, warnings.size(), lines.toString());
+        assertTrue(warnings.get(0).endsWith("camera twin failed: device unplugged; the arm holds, retrying in 100 ms, then at"
+                + " most 400 ms apart, until it is back"), warnings.get(0));
+        assertTrue(warnings.get(1).endsWith("cannot open camera twin: no such device; the arm holds, retrying in 200 ms,"
+                + " then at most 400 ms apart, until it is back"), warnings.get(1));
+        assertEquals(1, lines.stream().filter(l -> l.contains(" INFO ") && l.contains("camera twin is back, ")
+                && l.contains(" ms after it went away")).count(), lines.toString());
+        assertTrue(lines.stream().noneMatch(l -> l.contains("ERROR")), "no per-attempt transition lines: " + lines);
     }
 
     @Test
