@@ -150,6 +150,14 @@ public final class SerialArmLink implements ArmLink {
     private final AtomicLong boardResets = new AtomicLong();
     /** A reply came on the current connection; a banner before one is the reset that opening caused. */
     private volatile boolean answeredThisSession;
+    /**
+     * The io thread's record of the board being away, for the log. The board counts as back once it
+     * speaks on a new connection, not when its port opens: a board that opens and never answers
+     * (hung, or other firmware) would otherwise be "back" and "gone" again on every attempt.
+     */
+    private final Outage outage = new Outage();
+    /** The board sent a line on the current connection; io thread only. */
+    private boolean heardThisSession;
     private final AtomicLong droppedWhileStopped = new AtomicLong();
     private final AtomicLong strayReplies = new AtomicLong();
     private final Runnable threadSetup;
@@ -363,7 +371,6 @@ public final class SerialArmLink implements ArmLink {
     private void runIo() {
         threadSetup.run();
         Backoff backoff = new Backoff(timing.minBackoffMs(), timing.maxBackoffMs());
-        Outage outage = new Outage();
         boolean everConnected = false;
         while (!closed) {
             long servedFromNs = 0;
@@ -375,7 +382,7 @@ public final class SerialArmLink implements ArmLink {
                 }
                 everConnected = true;
                 servedFromNs = System.nanoTime();
-                logOpen(outage, servedFromNs);
+                logOpen();
                 serve(s);
             } catch (IOException e) {
                 failure = e.getMessage();
@@ -392,7 +399,7 @@ public final class SerialArmLink implements ArmLink {
             }
             long delayMs = backoff.nextDelayMs();
             if (failure != null && !closed) {
-                logFailure(outage, failure, delayMs);
+                logFailure(failure, delayMs);
             }
             if (!sleepQuietly(delayMs)) {
                 break;
@@ -402,7 +409,7 @@ public final class SerialArmLink implements ArmLink {
     }
 
     /** One line per outage and reason, not per attempt (see {@link Outage}). */
-    private void logFailure(Outage outage, String failure, long delayMs) {
+    private void logFailure(String failure, long delayMs) {
         if (outage.failed(failure, TimeUnit.NANOSECONDS.toMillis(System.nanoTime()))) {
             log.warn("arm link {}: {}; retrying in {} ms, then at most {} ms apart, until it is back",
                     opener.describe(), failure, delayMs, timing.maxBackoffMs());
@@ -411,17 +418,29 @@ public final class SerialArmLink implements ArmLink {
         }
     }
 
-    private void logOpen(Outage outage, long openedNs) {
-        long downMs = outage.recovered(TimeUnit.NANOSECONDS.toMillis(openedNs));
-        if (downMs < 0) {
-            log.info("arm link open on {}", opener.describe());
+    private void logOpen() {
+        if (outage.isDown()) {
+            log.debug("arm link {}: open again, waiting for the board to speak", opener.describe());
         } else {
-            log.info("arm link open on {} again, {} ms after it went away", opener.describe(), downMs);
+            log.info("arm link open on {}", opener.describe());
+        }
+    }
+
+    /** A line came from the board: the first one on a connection during an outage ends it. */
+    private void heard() {
+        if (heardThisSession) {
+            return;
+        }
+        heardThisSession = true;
+        if (outage.isDown()) {
+            log.info("arm link open on {} again, {} ms after it went away", opener.describe(),
+                    outage.recovered(TimeUnit.NANOSECONDS.toMillis(System.nanoTime())));
         }
     }
 
     private Session connect() throws IOException {
         Session s = new Session(opener.open());
+        heardThisSession = false;
         s.startReader();
         synchronized (lock) {
             session = s;
@@ -466,6 +485,7 @@ public final class SerialArmLink implements ArmLink {
         if (line == LOST) {
             throw new IOException("device vanished");
         }
+        heard();
         if (line.equals("ok") || line.startsWith("error:")) {
             answerHead(line);
         } else if (line.startsWith(BANNER_PREFIX)) {
@@ -533,7 +553,11 @@ public final class SerialArmLink implements ArmLink {
             unanswered = inFlight.peek().command();
             resynchronising = true;
         }
-        log.warn("arm link: no reply to {} within {} ms", unanswered, timing.replyTimeoutMs());
+        if (outage.isDown()) { // not back since it went away: the outage's own line says why
+            log.debug("arm link: no reply to {} within {} ms", unanswered, timing.replyTimeoutMs());
+        } else {
+            log.warn("arm link: no reply to {} within {} ms", unanswered, timing.replyTimeoutMs());
+        }
         resynchronise(s);
         synchronized (lock) {
             forgetInFlight();
@@ -577,6 +601,7 @@ public final class SerialArmLink implements ArmLink {
                 if (line == LOST) {
                     throw new IOException("device vanished");
                 }
+                heard();
                 if (line.startsWith("<")) {
                     return line;
                 }
