@@ -45,6 +45,11 @@ final class FollowRun {
         if (!NetCodec.isValidName(source)) {
             throw new IllegalArgumentException("follow.source '" + source + "' is not a valid client name");
         }
+        if (source.equals(config.string("follow.name"))) {
+            // Names are unique on the server: whichever of the two came second would be refused.
+            throw new IllegalArgumentException("the arm's name '" + source + "' is that of the glove it follows:"
+                    + " give the arm a name of its own with --name [follow.name]");
+        }
         ServerEndpoint endpoint = ServerEndpoint.plain(host, config.integer("server.port"),
                 config.string("follow.name"), token);
         int baud = config.integer("serial.baud");

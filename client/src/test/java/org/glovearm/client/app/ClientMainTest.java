@@ -73,6 +73,11 @@ class ClientMainTest {
                 "--token", "abc", "--source", "two words");
         assertEquals(2, badSource.status(), badSource.err());
         assertEquals("glovearm-client: follow.source 'two words' is not a valid client name", badSource.err().strip());
+        Outcome itself = run("follow", "--serial", "/dev/ttyACM-absent", "--server", "127.0.0.1:7077",
+                "--token", "abc", "--source", "glove", "--name", "glove");
+        assertEquals(2, itself.status(), itself.err());
+        assertEquals("glovearm-client: the arm's name 'glove' is that of the glove it follows: give the arm a name of"
+                + " its own with --name [follow.name]", itself.err().strip());
     }
 
     /** The board's end of the pty: answers every line with ok, like the firmware. */
