@@ -60,6 +60,7 @@ final class Reconnector {
     private void run(Body body) {
         Backoff backoff = new Backoff(timing.minBackoffMs(), timing.maxBackoffMs());
         Outage outage = new Outage();
+        long replacedNs = 0;
         while (!closed) {
             long servedFromNs = 0;
             String failure;
@@ -71,11 +72,17 @@ final class Reconnector {
                 body.serve(c);
                 failure = "connection lost";
             } catch (Replaced e) {
-                LOG.error("server {}: {}: another client runs as {} under the name {} and took this one's place; not"
-                        + " reconnecting, or the two would take turns throwing each other off: give each client its"
-                        + " own name (--name; follow.name for follow, server.name for run), then restart this one",
-                        endpoint, e.getMessage(), role.wireName(), endpoint.name());
-                return;
+                long nowNs = System.nanoTime();
+                if (replacedNs != 0 && nowNs - replacedNs < replacedAgainWithinNs()) {
+                    LOG.error("server {}: {} again: another client runs as {} under the name {}; not reconnecting,"
+                            + " or the two would take turns throwing each other off: give each client its own name"
+                            + " (--name; follow.name for follow, server.name for run), then restart this one",
+                            endpoint, e.getMessage(), role.wireName(), endpoint.name());
+                    return;
+                }
+                replacedNs = nowNs;
+                failure = "connection lost: " + e.getMessage() + " (another client took this name, e.g. doctor's"
+                        + " check; should it happen again soon, this one stays off)";
             } catch (SocketTimeoutException e) {
                 timeouts.incrementAndGet();
                 failure = servedFromNs != 0 ? describe(servedFromNs, e, endpoint)
@@ -103,6 +110,15 @@ final class Reconnector {
                 return;
             }
         }
+    }
+
+    /**
+     * How soon a second replacement shows two clients taking turns: within one round of it, each
+     * one's back-off (at most the longest) and connection. Later, it is a new story (a second
+     * doctor check a while after the first).
+     */
+    private long replacedAgainWithinNs() {
+        return TimeUnit.MILLISECONDS.toNanos(2 * timing.maxBackoffMs() + timing.connectTimeoutMs());
     }
 
     /** Why a session ended or an attempt failed, in words for the log. */

@@ -7,8 +7,9 @@ import java.io.IOException;
  * in mid-session). The server replaces a connection of the same name and role so that a client
  * coming back after a half-open connection is not locked out; that old connection is dead, so
  * its client never reads the kick. A client that does read it is alive: another live client runs
- * under the same name (two follow Pis left at the default name, say), and reconnecting would only
- * throw that one off in turn, the two taking turns for ever.
+ * under the same name: a passing one ({@code doctor}'s hello), after which the client comes back,
+ * or a lasting one (two follow Pis left at the default name), which a second replacement at once
+ * shows and against which the client stays off rather than the two taking turns for ever.
  */
 final class Replaced extends IOException {
     Replaced(String serverLine) {

@@ -4,8 +4,13 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.io.BufferedReader;
 import java.io.ByteArrayOutputStream;
+import java.io.InputStreamReader;
 import java.io.PrintStream;
+import java.net.InetAddress;
+import java.net.Socket;
+import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
 import java.security.SecureRandom;
 import java.util.List;
@@ -21,9 +26,10 @@ import org.junit.jupiter.api.io.TempDir;
 
 /**
  * Two live clients under one name (two follow Pis left at the default follow.name): the server
- * gives the name to the newer connection and closes the older one. The older must say so and stay
- * off, not reconnect and throw the newer one off in turn, the two taking turns for ever (each
- * arm then without commands half the time, going to its safe pose), with a line per turn.
+ * gives the name to the newer connection and closes the older one. They must settle, one on and
+ * one saying why it stays off, not take turns throwing each other off for ever (each arm then
+ * without commands half the time, going to its safe pose), with lines per turn. A client replaced
+ * once by a passing hello (doctor's check) comes back.
  */
 @Timeout(60)
 class NameTakenOverTest {
@@ -49,46 +55,83 @@ class NameTakenOverTest {
     }
 
     @Test
-    void aSecondArmUnderTheSameNameTakesItAndTheFirstStaysOff() throws Exception {
+    void twoArmsUnderOneNameSettleWithOneOnAndOneOff() throws Exception {
         try (GloveServer server = start(); LogCapture log = new LogCapture()) {
             ServerEndpoint same = ServerEndpoint.plain("127.0.0.1", server.port(), "arm", tokens.of(Role.ARM));
             try (ServerFeed first = ServerFeed.arm(same, "glove", new ServerLinkTest.CapturingArm(), FAST)) {
                 await(first::isConnected, "the first arm connected");
                 try (ServerFeed second = ServerFeed.arm(same, "glove", new ServerLinkTest.CapturingArm(), FAST)) {
-                    await(() -> !log.linesContaining("took this one's place").isEmpty(), "the first arm says why it is off");
-                    assertTakenOver(log.linesContaining("took this one's place"), "arm");
-                    // Many back-off periods (20..200 ms): the first would have thrown the second off by now.
+                    await(() -> !log.linesContaining("not reconnecting").isEmpty(), "one arm says why it stays off");
+                    assertStaysOff(log.linesContaining("not reconnecting"), "arm");
+                    await(() -> first.isConnected() != second.isConnected(), "one arm on, the other off");
+                    long[] reconnects = {first.reconnects(), second.reconnects()};
+                    // Many back-off periods (20..200 ms): the two would have taken turns by now.
                     Thread.sleep(1_000);
-                    assertFalse(first.isConnected(), "the first arm stayed off");
-                    assertTrue(second.isConnected());
-                    assertEquals(0, second.reconnects(), "the second arm kept its connection");
+                    assertTrue(first.isConnected() != second.isConnected(), "still one on, one off");
+                    assertEquals(reconnects[0], first.reconnects());
+                    assertEquals(reconnects[1], second.reconnects());
                 }
             }
         }
     }
 
     @Test
-    void aSecondGloveUnderTheSameNameTakesItAndTheFirstStaysOff() throws Exception {
+    void twoGlovesUnderOneNameSettleWithOneOnAndOneOff() throws Exception {
         try (GloveServer server = start(); LogCapture log = new LogCapture()) {
             ServerEndpoint same = ServerEndpoint.plain("127.0.0.1", server.port(), "glove", tokens.of(Role.SOURCE));
             try (ServerLink first = new ServerLink(same, FAST)) {
                 await(first::isConnected, "the first glove connected");
                 try (ServerLink second = new ServerLink(same, FAST)) {
-                    await(() -> !log.linesContaining("took this one's place").isEmpty(), "the first glove says why it is off");
-                    assertTakenOver(log.linesContaining("took this one's place"), "source");
+                    await(() -> !log.linesContaining("not reconnecting").isEmpty(), "one glove says why it stays off");
+                    assertStaysOff(log.linesContaining("not reconnecting"), "source");
+                    await(() -> first.isConnected() != second.isConnected(), "one glove on, the other off");
+                    long[] reconnects = {first.stats().reconnects(), second.stats().reconnects()};
                     Thread.sleep(1_000);
-                    assertFalse(first.isConnected(), "the first glove stayed off");
-                    assertTrue(second.isConnected());
-                    assertEquals(0, second.stats().reconnects(), "the second glove kept its connection");
+                    assertTrue(first.isConnected() != second.isConnected(), "still one on, one off");
+                    assertEquals(reconnects[0], first.stats().reconnects());
+                    assertEquals(reconnects[1], second.stats().reconnects());
                 }
             }
         }
     }
 
-    private static void assertTakenOver(List<String> lines, String role) {
+    /**
+     * doctor's check says hello under the service's own name, which replaces the service's
+     * connection for a moment: the service must come back, as it did before it learnt to stay off.
+     */
+    @Test
+    void aGloveThatDoctorsCheckReplacedOnceComesBack() throws Exception {
+        try (GloveServer server = start(); LogCapture log = new LogCapture()) {
+            try (ServerLink glove = new ServerLink(ServerEndpoint.plain("127.0.0.1", server.port(), "glove",
+                    tokens.of(Role.SOURCE)), FAST)) {
+                await(glove::isConnected, "the glove connected");
+                assertTrue(helloAndBye(server.port(), "hello v=1 role=source name=glove token=" + tokens.of(Role.SOURCE))
+                        .startsWith("welcome "));
+                await(() -> log.linesContaining("connected again as source").size() == 1, "the glove came back");
+                assertTrue(glove.isConnected());
+                assertEquals(List.of(), log.linesContaining("not reconnecting"));
+                assertTrue(log.linesContaining("connection lost: error:13 replaced by a new connection named glove"
+                        + " (another client took this name").size() == 1, log.linesContaining("connection lost").toString());
+            }
+        }
+    }
+
+    /** What doctor's server check does: hello, the server's first line, bye. */
+    private static String helloAndBye(int port, String hello) throws Exception {
+        try (Socket s = new Socket(InetAddress.getLoopbackAddress(), port)) {
+            s.setSoTimeout(10_000);
+            s.getOutputStream().write((hello + "\n").getBytes(StandardCharsets.US_ASCII));
+            String reply = new BufferedReader(new InputStreamReader(s.getInputStream(), StandardCharsets.US_ASCII))
+                    .readLine();
+            s.getOutputStream().write("bye\n".getBytes(StandardCharsets.US_ASCII));
+            return reply;
+        }
+    }
+
+    private static void assertStaysOff(List<String> lines, String role) {
         assertEquals(1, lines.size(), lines.toString());
         String line = lines.get(0);
         assertTrue(line.contains("ERROR") && line.contains("error:13") && line.contains("runs as " + role)
-                && line.contains("not reconnecting") && line.contains("--name"), line);
+                && line.contains("--name"), line);
     }
 }
