@@ -23,11 +23,16 @@ final class DoctorCommand implements Callable<Integer> {
             + " server's arm token, follow.name and follow.source).")
     boolean follow;
 
+    @Option(names = "--source", paramLabel = "NAME", description = "With --follow: the glove client it follows, as"
+            + " for follow. [follow.source, default glove]")
+    String followSource;
+
     @Override
     public Integer call() throws Exception {
         ClientConfig config = run.apply(source.resolve());
         if (follow) {
-            config.override("follow.name", run.links.name); // --name is the arm's name, as for follow
+            config.override("follow.name", run.links.name) // --name is the arm's name, as for follow
+                    .override("follow.source", followSource);
         }
         List<Doctor.Finding> report = new Doctor(Doctor.Timeouts.DEFAULT).examine(config, follow);
         report.forEach(f -> System.out.println(f.line()));

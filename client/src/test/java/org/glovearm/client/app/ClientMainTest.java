@@ -201,6 +201,13 @@ class ClientMainTest {
         }
     }
 
+    /** doctor --follow takes follow's own options, --source included, so a user checks what follow will run. */
+    @Test
+    void doctorFollowTakesTheSourceAsFollowDoes() {
+        Outcome o = run("doctor", "--follow", "--source", "glove-2", "--name", "arm-2");
+        assertTrue(o.out().contains("camera: not used, this arm follows glove-2 through the server"), o.out() + o.err());
+    }
+
     @Test
     void doctorOnThisMachineReportsTheMissingCameraAndFails() {
         // A device no machine has, so that the test holds on a Pi with its camera plugged in.
