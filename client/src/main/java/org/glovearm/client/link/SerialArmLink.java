@@ -426,7 +426,10 @@ public final class SerialArmLink implements ArmLink {
         }
     }
 
-    /** A line came from the board: the first one on a connection during an outage ends it. */
+    /**
+     * A reply, report or banner came from the board (a line of the protocol: another device's chatter
+     * does not count); the first one on a connection during an outage ends it.
+     */
     private void heard() {
         if (heardThisSession) {
             return;
@@ -485,10 +488,11 @@ public final class SerialArmLink implements ArmLink {
         if (line == LOST) {
             throw new IOException("device vanished");
         }
-        heard();
         if (line.equals("ok") || line.startsWith("error:")) {
+            heard();
             answerHead(line);
         } else if (line.startsWith(BANNER_PREFIX)) {
+            heard();
             onBoardReset(line);
         } else {
             log.info("arm says: {}", line);
@@ -601,11 +605,12 @@ public final class SerialArmLink implements ArmLink {
                 if (line == LOST) {
                     throw new IOException("device vanished");
                 }
-                heard();
                 if (line.startsWith("<")) {
+                    heard();
                     return line;
                 }
                 if (line.startsWith(BANNER_PREFIX)) {
+                    heard();
                     onBoardReset(line); // its pose goes out as the window opens again, next
                     return line;
                 }
