@@ -23,7 +23,7 @@ final class FollowCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws Exception {
-        // server.name is the glove's name (the same config file may serve both): an arm has its own.
+        // server.name is the glove's name in the installed config: an arm has a name of its own.
         ClientConfig config = links.apply(file.load()).override("follow.source", source)
                 .override("follow.name", links.name);
         return new FollowRun(config, System.out).execute();
