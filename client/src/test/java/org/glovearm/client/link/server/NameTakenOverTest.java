@@ -108,7 +108,8 @@ class NameTakenOverTest {
                 assertTrue(helloAndBye(server.port(), "hello v=1 role=source name=glove token=" + tokens.of(Role.SOURCE))
                         .startsWith("welcome "));
                 await(() -> log.linesContaining("connected again as source").size() == 1, "the glove came back");
-                assertTrue(glove.isConnected());
+                // The line is logged as the connection is greeted, a moment before the link takes it up.
+                await(glove::isConnected, "the glove's link took the new connection up");
                 assertEquals(List.of(), log.linesContaining("not reconnecting"));
                 assertTrue(log.linesContaining("connection lost: error:13 replaced by a new connection named glove"
                         + " (another client took this name").size() == 1, log.linesContaining("connection lost").toString());
