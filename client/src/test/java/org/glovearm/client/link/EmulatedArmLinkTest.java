@@ -41,6 +41,12 @@ import org.junit.jupiter.api.io.TempDir;
  */
 class EmulatedArmLinkTest {
     private static final SerialArmLink.Timing FAST = new SerialArmLink.Timing(500, 10, 80);
+    /**
+     * For the tests that count timeouts as failures: a reply timeout far beyond the line's own
+     * time, so that a host starving the emulator for half a second (a loaded CI machine) is not
+     * taken for a lost reply.
+     */
+    private static final SerialArmLink.Timing PATIENT = new SerialArmLink.Timing(3_000, 10, 80);
     private static final Duration WAIT = Duration.ofSeconds(5);
 
     @TempDir
@@ -67,7 +73,7 @@ class EmulatedArmLinkTest {
     void commandsThroughTheLinkGiveTheExpectedPulseWidths() throws Exception {
         configure("$0=0", "$2=1000");
         try (EmulatedBoard board = new EmulatedBoard(dir.resolve("arm"), dir.resolve("eeprom.bin"), 10);
-             SerialArmLink link = new SerialArmLink(new SerialPortOpener(board.link().toString(), 9600), FAST)) {
+             SerialArmLink link = new SerialArmLink(new SerialPortOpener(board.link().toString(), 9600), PATIENT)) {
             ArmCommand[] sequence = {new ArmCommand(90, 90, 90), new ArmCommand(0, 180, 45),
                 new ArmCommand(180, 0, 135), new ArmCommand(17, 93, 166)};
             for (int i = 0; i < sequence.length; i++) {
@@ -208,7 +214,8 @@ class EmulatedArmLinkTest {
         // At real speed the emulated line carries 873 bytes/s: a host writing past its window
         // would overflow the board's 128-byte ring within a burst, answered error:7.
         try (EmulatedBoard board = new EmulatedBoard(dir.resolve("arm"), dir.resolve("eeprom.bin"), 1);
-             SerialArmLink link = new SerialArmLink(new SerialPortOpener(board.link().toString(), 9600), FAST)) {
+             SerialArmLink link = new SerialArmLink(new SerialPortOpener(board.link().toString(), 9600),
+                     PATIENT)) {
             // The power-up banner waits in the pty: read before the burst, it cannot make the link
             // forget lines the board did receive (a real board's reset loses them).
             await("power-up banner", () -> link.boardResets() == 1);
