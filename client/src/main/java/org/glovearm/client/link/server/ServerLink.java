@@ -288,15 +288,20 @@ public final class ServerLink implements ArmLink {
         int silentMs = (int) Math.min(Integer.MAX_VALUE, 2 * c.keepAliveMs() + reconnectorTimeoutMs);
         try {
             c.setReadTimeoutMs(silentMs);
+            String lastError = null;
             for (ServerMessage m = c.read(); m != null; m = c.read()) {
                 if (m instanceof ServerMessage.Error e) {
                     rejected.incrementAndGet();
                     if (e.error() == NetError.NAME_IN_USE) {
                         throw new Replaced(e.line());
                     }
+                    lastError = e.line();
                 }
             }
-            ended.set(new IOException("the server closed the connection"));
+            // A server that closes says why in its last line (error:19 shutting down, error:21 a
+            // full outbox, ...): the log names it, once per outage, instead of a bare "closed".
+            ended.set(new IOException(lastError == null ? "the server closed the connection"
+                    : "the server closed the connection after " + lastError));
         } catch (SocketTimeoutException e) {
             // half-open: no pong to our pings
             ended.set(new IOException("server silent for " + silentMs + " ms"));

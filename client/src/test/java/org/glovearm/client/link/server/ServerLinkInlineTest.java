@@ -417,6 +417,24 @@ class ServerLinkInlineTest {
         }
     }
 
+    /** A server that closes after an error line (its shutdown, a full outbox) is logged with that line. */
+    @Test
+    void aServerThatClosesAfterAnErrorLineIsLoggedWithIt() throws Exception {
+        try (org.glovearm.client.link.LogCapture log = new org.glovearm.client.link.LogCapture();
+             ServerSocket listener = listener(0);
+             ServerLink link = new ServerLink(endpoint(listener), FAST)) {
+            try (Peer peer = new Peer(listener).greet("hello v=1 role=source name=glove-1", WELCOME)) {
+                await(link::isConnected, "connected");
+                peer.write("error:19 server shutting down\n");
+            }
+            await(() -> !log.linesContaining("connection lost").isEmpty(), "the loss logged");
+            List<String> lost = log.linesContaining("connection lost");
+            assertEquals(1, lost.size(), lost.toString());
+            assertTrue(lost.get(0).contains("connection lost: the server closed the connection after error:19 server"
+                    + " shutting down"), lost.get(0));
+        }
+    }
+
     /** Reads the next command and checks it is newer than {@code previous}; returns its number. */
     private static int readAfter(Peer peer, int previous) throws IOException {
         int n = number(parse(peer.readCommandLine()));
