@@ -1,5 +1,6 @@
 package org.glovearm.client.link.server;
 
+import static org.glovearm.client.link.server.ServerLinkInlineTest.await;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -17,7 +18,6 @@ import java.nio.file.Path;
 import java.security.SecureRandom;
 import java.util.List;
 import java.util.concurrent.CopyOnWriteArrayList;
-import java.util.function.BooleanSupplier;
 import org.glovearm.client.link.ArmLink;
 import org.glovearm.client.link.LinkStats;
 import org.glovearm.protocol.ArmCommand;
@@ -75,22 +75,17 @@ class ServerLinkTest {
     }
 
     private GloveServer start(int port) throws Exception {
+        return quietServer(dir, tokens, port);
+    }
+
+    /** The real server on 127.0.0.1:{@code port} (0: any free port), its announcements dropped. */
+    static GloveServer quietServer(Path dir, Tokens tokens, int port) throws Exception {
         return GloveServer.start(ServerConfig.builder(dir).port(port).tokens(tokens)
                 .announce(new PrintStream(new ByteArrayOutputStream())).closeGraceMs(300).build());
     }
 
     private ServerEndpoint endpoint(int port, String name, Role role) {
         return ServerEndpoint.plain("127.0.0.1", port, name, tokens.of(role));
-    }
-
-    private static void await(BooleanSupplier condition, String what) throws InterruptedException {
-        long deadline = System.nanoTime() + 10_000_000_000L;
-        while (!condition.getAsBoolean()) {
-            if (System.nanoTime() > deadline) {
-                throw new AssertionError("timed out waiting for " + what);
-            }
-            Thread.sleep(5);
-        }
     }
 
     @Test

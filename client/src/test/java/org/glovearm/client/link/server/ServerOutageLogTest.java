@@ -1,13 +1,12 @@
 package org.glovearm.client.link.server;
 
+import static org.glovearm.client.link.server.ServerLinkInlineTest.await;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.BufferedReader;
-import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.io.InputStreamReader;
-import java.io.PrintStream;
 import java.net.InetAddress;
 import java.net.ServerSocket;
 import java.net.Socket;
@@ -16,11 +15,9 @@ import java.nio.file.Path;
 import java.security.SecureRandom;
 import java.util.ArrayList;
 import java.util.List;
-import java.util.function.BooleanSupplier;
 import org.glovearm.client.link.LogCapture;
 import org.glovearm.protocol.net.Role;
 import org.glovearm.server.GloveServer;
-import org.glovearm.server.ServerConfig;
 import org.glovearm.server.Tokens;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
@@ -42,18 +39,7 @@ class ServerOutageLogTest {
     Path dir;
 
     private GloveServer start(int port) throws Exception {
-        return GloveServer.start(ServerConfig.builder(dir).port(port).tokens(tokens)
-                .announce(new PrintStream(new ByteArrayOutputStream())).closeGraceMs(300).build());
-    }
-
-    private static void await(BooleanSupplier condition, String what) throws InterruptedException {
-        long deadline = System.nanoTime() + 10_000_000_000L;
-        while (!condition.getAsBoolean()) {
-            if (System.nanoTime() > deadline) {
-                throw new AssertionError("timed out waiting for " + what);
-            }
-            Thread.sleep(5);
-        }
+        return ServerLinkTest.quietServer(dir, tokens, port);
     }
 
     @Test
