@@ -295,7 +295,7 @@ public final class ClientStateMachine {
     private void moveTo(ClientState to, String reason) {
         ClientState from = state;
         state = to;
-        if (isPerFrame(from, to)) {
+        if (loggedAtDebug(from, to)) {
             log.debug("{} -> {}: {}", from, to, reason);
         } else {
             log.info("{} -> {}: {}", from, to, reason);
@@ -307,8 +307,9 @@ public final class ClientStateMachine {
      * The transitions of every frame, and those into and out of ERROR (one pair per attempt while the
      * source is away), are logged at debug level, so a run's log stays readable.
      */
-    private static boolean isPerFrame(ClientState from, ClientState to) {
-        return from == to || from == ClientState.ERROR || to == ClientState.ERROR || from == ClientState.PROCESS || from == ClientState.FUZZY || from == ClientState.SEND
+    private static boolean loggedAtDebug(ClientState from, ClientState to) {
+        return from == to || from == ClientState.ERROR || to == ClientState.ERROR
+                || from == ClientState.PROCESS || from == ClientState.FUZZY || from == ClientState.SEND
                 || (from == ClientState.CAPTURE && to == ClientState.PROCESS);
     }
 
