@@ -288,8 +288,9 @@ public final class ServerLink implements ArmLink {
         int silentMs = (int) Math.min(Integer.MAX_VALUE, 2 * c.keepAliveMs() + reconnectorTimeoutMs);
         try {
             c.setReadTimeoutMs(silentMs);
-            String lastError = null;
+            String lastError = null; // the last line read, if it was an error
             for (ServerMessage m = c.read(); m != null; m = c.read()) {
+                lastError = null;
                 if (m instanceof ServerMessage.Error e) {
                     rejected.incrementAndGet();
                     if (e.error() == NetError.NAME_IN_USE) {
@@ -299,7 +300,8 @@ public final class ServerLink implements ArmLink {
                 }
             }
             // A server that closes says why in its last line (error:19 shutting down, error:21 a
-            // full outbox, ...): the log names it, once per outage, instead of a bare "closed".
+            // full outbox, ...): the log names it, once per outage, instead of a bare "closed". An
+            // error followed by other lines (a refused command long ago) is not the reason.
             ended.set(new IOException(lastError == null ? "the server closed the connection"
                     : "the server closed the connection after " + lastError));
         } catch (SocketTimeoutException e) {

@@ -425,6 +425,8 @@ class ServerLinkInlineTest {
              ServerLink link = new ServerLink(endpoint(listener), FAST)) {
             try (Peer peer = new Peer(listener).greet("hello v=1 role=source name=glove-1", WELCOME)) {
                 await(link::isConnected, "connected");
+                peer.write("error:2 an old refusal, not the reason\n");
+                peer.write("pong\n");
                 peer.write("error:19 server shutting down\n");
             }
             await(() -> !log.linesContaining("connection lost").isEmpty(), "the loss logged");
@@ -432,6 +434,16 @@ class ServerLinkInlineTest {
             assertEquals(1, lost.size(), lost.toString());
             assertTrue(lost.get(0).contains("connection lost: the server closed the connection after error:19 server"
                     + " shutting down"), lost.get(0));
+
+            // Back, then closed after an error that other lines followed: that error is no reason.
+            try (Peer peer = new Peer(listener).greet("hello v=1 role=source name=glove-1", WELCOME)) {
+                await(() -> !log.linesContaining("connected again").isEmpty(), "connected again");
+                peer.write("error:2 an old refusal\n");
+                peer.write("pong\n");
+            }
+            await(() -> log.linesContaining("connection lost").size() == 2, "the second loss logged");
+            String second = log.linesContaining("connection lost").get(1);
+            assertTrue(second.contains("connection lost: the server closed the connection; retrying"), second);
         }
     }
 
