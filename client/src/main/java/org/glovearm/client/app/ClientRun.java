@@ -39,12 +39,6 @@ import org.glovearm.client.vision.OpenCv;
 final class ClientRun {
     /** Frames a trace row waits for its links to write (a link writes on its own thread). */
     private static final int LATENCY_LAG_FRAMES = 3;
-    private static final long DRAIN_MS = 2_000;
-    /**
-     * How long the shutdown hook lets a stop take: one hold step of the state machine, the drain
-     * and each link's close (a join of 2 s at worst) fit, inside the unit's TimeoutStopSec=10.
-     */
-    private static final long SHUTDOWN_WAIT_MS = 8_000;
 
     private final ClientConfig config;
     private final RunOptions options;
@@ -91,7 +85,7 @@ final class ClientRun {
 
     private int execute(FrameSourceFactory sources, SourceInfo info, ArmController controller, HandDetector detector,
             ServerEndpoint endpoint, int priority) throws IOException, InterruptedException {
-        try (GracefulStop onSigterm = GracefulStop.install(this::requestStop, SHUTDOWN_WAIT_MS)) {
+        try (GracefulStop onSigterm = GracefulStop.install(this::requestStop)) {
             try {
                 openLinks(endpoint, priority);
                 return runAndReport(sources, info, controller, detector, priority);
@@ -271,7 +265,7 @@ final class ClientRun {
      */
     private List<String> drainAndClose() throws InterruptedException {
         List<String> unreached = new ArrayList<>();
-        long deadlineNs = System.nanoTime() + TimeUnit.MILLISECONDS.toNanos(DRAIN_MS);
+        long deadlineNs = System.nanoTime() + TimeUnit.MILLISECONDS.toNanos(GracefulStop.DRAIN_MS);
         for (Map.Entry<String, ArmLink> e : links.entrySet()) {
             ArmLink link = e.getValue();
             link.awaitIdle(deadlineNs);

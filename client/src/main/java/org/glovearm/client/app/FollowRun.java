@@ -23,10 +23,6 @@ import org.glovearm.protocol.net.NetCodec;
  * command to the board and prints its counters.
  */
 final class FollowRun {
-    /** As {@code run}: the drain and the links' closes fit inside the unit's TimeoutStopSec=10. */
-    private static final long DRAIN_MS = 2_000;
-    private static final long SHUTDOWN_WAIT_MS = 8_000;
-
     private final ClientConfig config;
     private final PrintStream out;
     private final CountDownLatch stop = new CountDownLatch(1);
@@ -53,7 +49,7 @@ final class FollowRun {
         ServerEndpoint endpoint = ServerEndpoint.plain(host, config.integer("server.port"),
                 config.string("follow.name"), token);
         int baud = config.integer("serial.baud");
-        try (GracefulStop onSigterm = GracefulStop.install(this::requestStop, SHUTDOWN_WAIT_MS);
+        try (GracefulStop onSigterm = GracefulStop.install(this::requestStop);
              SerialArmLink arm = new SerialArmLink(new SerialPortOpener(port, baud), SerialArmLink.Timing.DEFAULT)) {
             ServerFeed feed = ServerFeed.arm(endpoint, source, arm, ClientTiming.DEFAULT);
             try {
@@ -62,7 +58,7 @@ final class FollowRun {
             } finally {
                 feed.close(); // no new command while the last one drains
             }
-            arm.awaitIdle(System.nanoTime() + TimeUnit.MILLISECONDS.toNanos(DRAIN_MS));
+            arm.awaitIdle(System.nanoTime() + TimeUnit.MILLISECONDS.toNanos(GracefulStop.DRAIN_MS));
             out.println("client: server: received " + feed.received() + ", errors " + feed.errors()
                     + ", reconnects " + feed.reconnects());
             out.println("client: serial: " + arm.stats().summary());

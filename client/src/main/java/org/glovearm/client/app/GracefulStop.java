@@ -6,18 +6,26 @@ import java.util.concurrent.TimeUnit;
 /**
  * Lets SIGTERM (systemd's stop) or Ctrl-C end a command cleanly: a JVM shutdown hook asks the
  * command to stop, then holds the JVM until the command has finished (its last command drained to
- * the arm, its summary printed), for at most {@code waitMs}. Closing it marks the command finished
- * and removes the hook.
+ * the arm, its summary printed), for at most {@link #WAIT_MS}. Closing it marks the command
+ * finished and removes the hook.
  */
 final class GracefulStop implements AutoCloseable {
+    /** How long a command may take to drain its last command to the links, part of {@link #WAIT_MS}. */
+    static final long DRAIN_MS = 2_000;
+    /**
+     * How long the hook lets a stop take: one hold step of the state machine, the drain and each
+     * link's close (a join of 2 s at worst) fit, inside the units' TimeoutStopSec=10.
+     */
+    static final long WAIT_MS = 8_000;
+
     private final CountDownLatch finished = new CountDownLatch(1);
     private final Thread hook;
 
-    private GracefulStop(Runnable requestStop, long waitMs) {
+    private GracefulStop(Runnable requestStop) {
         hook = new Thread(() -> {
             requestStop.run();
             try {
-                finished.await(waitMs, TimeUnit.MILLISECONDS);
+                finished.await(WAIT_MS, TimeUnit.MILLISECONDS);
             } catch (InterruptedException e) {
                 Thread.currentThread().interrupt();
             }
@@ -25,8 +33,8 @@ final class GracefulStop implements AutoCloseable {
     }
 
     /** Installs the hook; {@code requestStop} must return at once (the command then winds down). */
-    static GracefulStop install(Runnable requestStop, long waitMs) {
-        GracefulStop g = new GracefulStop(requestStop, waitMs);
+    static GracefulStop install(Runnable requestStop) {
+        GracefulStop g = new GracefulStop(requestStop);
         Runtime.getRuntime().addShutdownHook(g.hook);
         return g;
     }
