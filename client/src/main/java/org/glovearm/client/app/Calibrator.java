@@ -5,7 +5,7 @@ import java.io.PrintStream;
 import java.util.List;
 import java.util.Locale;
 import java.util.Optional;
-import org.glovearm.client.capture.Clock;
+import org.glovearm.client.base.Clock;
 import org.glovearm.client.capture.FrameSource;
 import org.glovearm.client.capture.FrameSourceFactory;
 import org.glovearm.client.vision.HandDetection;

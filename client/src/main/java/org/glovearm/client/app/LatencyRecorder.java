@@ -11,7 +11,7 @@ import java.util.Deque;
 import java.util.LinkedHashMap;
 import java.util.Map;
 import java.util.OptionalLong;
-import org.glovearm.client.capture.Clock;
+import org.glovearm.client.base.Clock;
 import org.glovearm.client.link.DeviceConnection;
 import org.glovearm.client.link.server.WriteListener;
 import org.glovearm.protocol.ArmCommand;

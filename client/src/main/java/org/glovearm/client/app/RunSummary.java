@@ -2,7 +2,7 @@ package org.glovearm.client.app;
 
 import java.util.EnumMap;
 import java.util.Map;
-import org.glovearm.client.control.TrackingStatus;
+import org.glovearm.client.base.TrackingStatus;
 
 /** Counts over a run, for the summary printed at its end. */
 public final class RunSummary {

@@ -2,9 +2,9 @@ package org.glovearm.client.app;
 
 import java.util.List;
 import java.util.Optional;
-import org.glovearm.client.capture.Clock;
+import org.glovearm.client.base.Clock;
 import org.glovearm.client.control.ArmController;
-import org.glovearm.client.control.TrackingStatus;
+import org.glovearm.client.base.TrackingStatus;
 import org.glovearm.client.vision.HandDetection;
 import org.glovearm.client.vision.HandDetector;
 import org.glovearm.protocol.ArmCommand;

@@ -1,9 +1,11 @@
 package org.glovearm.client.capture;
 
+import org.glovearm.client.base.Clock;
+
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import org.glovearm.client.vision.OpenCv;
+import org.glovearm.client.opencv.OpenCv;
 import org.opencv.core.Mat;
 import org.opencv.imgproc.Imgproc;
 import org.opencv.videoio.VideoCapture;

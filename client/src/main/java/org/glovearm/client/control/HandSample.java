@@ -1,5 +1,7 @@
 package org.glovearm.client.control;
 
+import org.glovearm.client.base.TrackingStatus;
+
 /**
  * One frame's hand measurement as the controller sees it: the hand centre's displacement from the
  * reference, normalised by the frame height so one pixel weighs the same on both axes and the same

@@ -1,5 +1,9 @@
 package org.glovearm.client.link;
 
+import org.glovearm.client.base.Outage;
+
+import org.glovearm.client.base.Backoff;
+
 import java.io.IOException;
 import java.util.ArrayDeque;
 import java.util.List;

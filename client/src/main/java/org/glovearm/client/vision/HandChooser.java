@@ -2,7 +2,7 @@ package org.glovearm.client.vision;
 
 import java.util.ArrayList;
 import java.util.List;
-import org.glovearm.client.control.TrackingStatus;
+import org.glovearm.client.base.TrackingStatus;
 
 /**
  * The default detector's version of the paper's "five circles of most similar diameter": picks

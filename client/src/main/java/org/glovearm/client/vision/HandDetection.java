@@ -1,7 +1,7 @@
 package org.glovearm.client.vision;
 
 import java.util.List;
-import org.glovearm.client.control.TrackingStatus;
+import org.glovearm.client.base.TrackingStatus;
 
 /**
  * What a detector made of one frame: its status, the LED spots it reports and the hand centre and

@@ -1,7 +1,7 @@
 package org.glovearm.client.vision;
 
 import java.util.List;
-import org.glovearm.client.control.TrackingStatus;
+import org.glovearm.client.base.TrackingStatus;
 import org.opencv.core.Mat;
 
 /**

@@ -2,7 +2,7 @@ package org.glovearm.client.vision;
 
 import java.util.ArrayList;
 import java.util.List;
-import org.glovearm.client.control.TrackingStatus;
+import org.glovearm.client.base.TrackingStatus;
 import org.opencv.core.CvType;
 import org.opencv.core.Mat;
 import org.opencv.core.Rect;

@@ -16,7 +16,7 @@ import java.util.List;
 import java.util.OptionalLong;
 import java.util.concurrent.LinkedBlockingQueue;
 import java.util.concurrent.TimeUnit;
-import org.glovearm.client.capture.Clock;
+import org.glovearm.client.base.Clock;
 import org.glovearm.client.link.SerialArmLink;
 import org.glovearm.client.link.SimulatedArmTwin;
 import org.glovearm.client.link.server.ClientTiming;

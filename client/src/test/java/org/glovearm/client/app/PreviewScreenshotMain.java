@@ -10,7 +10,7 @@ import javax.imageio.ImageIO;
 import org.glovearm.client.capture.VideoFileSource;
 import org.glovearm.client.testing.LinearArmController;
 import org.glovearm.client.vision.LedSpot;
-import org.glovearm.client.vision.OpenCv;
+import org.glovearm.client.opencv.OpenCv;
 import org.glovearm.client.vision.PaperDetector;
 import org.opencv.core.Mat;
 

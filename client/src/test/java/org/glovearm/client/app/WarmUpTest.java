@@ -7,7 +7,7 @@ import org.glovearm.client.testing.FakeClock;
 import org.glovearm.client.control.FuzzyArmController;
 import org.glovearm.client.vision.Detectors;
 import org.glovearm.client.vision.HandDetector;
-import org.glovearm.client.vision.OpenCv;
+import org.glovearm.client.opencv.OpenCv;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 

@@ -7,7 +7,7 @@ import java.util.Arrays;
 import java.util.List;
 import java.util.Locale;
 import org.glovearm.client.capture.VideoFileSource;
-import org.glovearm.client.control.TrackingStatus;
+import org.glovearm.client.base.TrackingStatus;
 import org.glovearm.client.vision.Detectors;
 import org.glovearm.client.vision.HandDetection;
 import org.glovearm.client.vision.HandDetector;

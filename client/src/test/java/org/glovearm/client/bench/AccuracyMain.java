@@ -8,7 +8,7 @@ import java.util.ArrayList;
 import java.util.Comparator;
 import java.util.List;
 import org.glovearm.client.vision.Detectors;
-import org.glovearm.client.vision.OpenCv;
+import org.glovearm.client.opencv.OpenCv;
 import org.glovearm.sim.video.GenerateVideos;
 import org.glovearm.sim.video.SceneSpec;
 import org.glovearm.sim.video.VideoSet;

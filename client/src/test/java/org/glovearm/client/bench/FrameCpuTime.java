@@ -9,7 +9,7 @@ import org.glovearm.client.control.HandSample;
 import org.glovearm.client.control.SyntheticHand;
 import org.glovearm.client.control.SyntheticHand.Noise;
 import org.glovearm.client.control.SyntheticHand.Trajectory;
-import org.glovearm.client.control.TrackingStatus;
+import org.glovearm.client.base.TrackingStatus;
 
 /**
  * The controller's per-frame cost in this thread's CPU time, beside JMH's wall-clock figure: on a

@@ -2,7 +2,7 @@ package org.glovearm.client.bench;
 
 import java.util.concurrent.TimeUnit;
 import org.glovearm.client.app.LatencyRecorder;
-import org.glovearm.client.capture.Clock;
+import org.glovearm.client.base.Clock;
 import org.glovearm.client.link.SerialArmLink;
 import org.glovearm.client.link.SimulatedArmTwin;
 import org.glovearm.protocol.ArmCommand;

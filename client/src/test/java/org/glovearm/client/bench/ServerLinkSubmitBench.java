@@ -9,7 +9,7 @@ import java.security.SecureRandom;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.locks.LockSupport;
 import org.glovearm.client.app.LatencyRecorder;
-import org.glovearm.client.capture.Clock;
+import org.glovearm.client.base.Clock;
 import org.glovearm.client.link.server.ClientTiming;
 import org.glovearm.client.link.server.ServerEndpoint;
 import org.glovearm.client.link.server.ServerLink;

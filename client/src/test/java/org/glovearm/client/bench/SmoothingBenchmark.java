@@ -11,7 +11,7 @@ import org.glovearm.client.control.OneEuroFilter;
 import org.glovearm.client.control.SyntheticHand;
 import org.glovearm.client.control.SyntheticHand.Noise;
 import org.glovearm.client.control.SyntheticHand.Trajectory;
-import org.glovearm.client.control.TrackingStatus;
+import org.glovearm.client.base.TrackingStatus;
 import org.glovearm.client.control.fuzzy.Fcl;
 import org.glovearm.client.control.fuzzy.FuzzySystem;
 import org.glovearm.protocol.ArmCommand;

@@ -4,11 +4,11 @@ import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
-import org.glovearm.client.control.TrackingStatus;
+import org.glovearm.client.base.TrackingStatus;
 import org.glovearm.client.vision.Detectors;
 import org.glovearm.client.vision.HandDetection;
 import org.glovearm.client.vision.HandDetector;
-import org.glovearm.client.vision.OpenCv;
+import org.glovearm.client.opencv.OpenCv;
 import org.opencv.core.Mat;
 
 /**

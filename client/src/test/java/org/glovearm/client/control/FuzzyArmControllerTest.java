@@ -1,5 +1,7 @@
 package org.glovearm.client.control;
 
+import org.glovearm.client.base.TrackingStatus;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;

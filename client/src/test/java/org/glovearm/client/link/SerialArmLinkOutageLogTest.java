@@ -1,5 +1,7 @@
 package org.glovearm.client.link;
 
+import org.glovearm.client.base.Outage;
+
 import static org.glovearm.client.link.SerialArmLinkTest.await;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;

@@ -2,7 +2,7 @@ package org.glovearm.client.testing;
 
 import java.util.ArrayList;
 import java.util.List;
-import org.glovearm.client.capture.Clock;
+import org.glovearm.client.base.Clock;
 
 /**
  * A clock that moves only when told, or when someone sleeps on it; remembers every sleep. Its

@@ -4,7 +4,7 @@ import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.Deque;
 import java.util.List;
-import org.glovearm.client.control.TrackingStatus;
+import org.glovearm.client.base.TrackingStatus;
 import org.glovearm.client.vision.HandDetection;
 import org.glovearm.client.vision.HandDetector;
 import org.glovearm.client.vision.LedSpot;

@@ -8,7 +8,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Random;
-import org.glovearm.client.control.TrackingStatus;
+import org.glovearm.client.base.TrackingStatus;
 import org.junit.jupiter.api.Test;
 
 /** The choice of the glove's LEDs and the missing-LED policy, on spot lists (pure logic). */

@@ -1,5 +1,7 @@
 package org.glovearm.client.vision;
 
+import org.glovearm.client.opencv.OpenCv;
+
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.IOException;

@@ -1,4 +1,4 @@
-package org.glovearm.client.vision;
+package org.glovearm.client.opencv;
 
 import org.opencv.core.Core;
 

@@ -1,4 +1,4 @@
-package org.glovearm.client.link;
+package org.glovearm.client.base;
 
 /**
  * Waits between reconnection attempts: {@code minMs}, doubling up to {@code maxMs}, back to

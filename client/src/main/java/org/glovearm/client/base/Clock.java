@@ -1,4 +1,4 @@
-package org.glovearm.client.capture;
+package org.glovearm.client.base;
 
 /**
  * Time as the client's loops see it: a monotonic reading and a way to wait. Injected everywhere a

@@ -1,4 +1,4 @@
-package org.glovearm.client.link;
+package org.glovearm.client.base;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;

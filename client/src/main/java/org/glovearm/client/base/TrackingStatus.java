@@ -1,4 +1,4 @@
-package org.glovearm.client.control;
+package org.glovearm.client.base;
 
 /** How well a frame saw the glove; written to the trace as {@code ok}, {@code partial}, {@code lost}. */
 public enum TrackingStatus {

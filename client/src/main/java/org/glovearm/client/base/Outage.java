@@ -1,4 +1,4 @@
-package org.glovearm.client.link;
+package org.glovearm.client.base;
 
 import java.util.HashSet;
 import java.util.Set;

@@ -1,4 +1,4 @@
-package org.glovearm.client.vision;
+package org.glovearm.client.opencv;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
