@@ -25,6 +25,7 @@ import org.glovearm.client.capture.WebcamSource;
 import org.glovearm.client.link.DeviceConnection;
 import org.glovearm.client.link.SerialPortOpener;
 import org.glovearm.client.opencv.OpenCv;
+import org.glovearm.protocol.BoardReply;
 import org.glovearm.protocol.LineFramer;
 import org.glovearm.protocol.net.ClientMessage;
 import org.glovearm.protocol.net.NetCodec;
@@ -64,7 +65,6 @@ public final class Doctor {
 
     /** The firmware's soft-reset byte (ctrl-x, docs/protocol.md): the board answers with its banner. */
     static final int SOFT_RESET = 0x18;
-    private static final String BANNER_PREFIX = "glovearm ";
 
     private final Timeouts timeouts;
 
@@ -278,7 +278,7 @@ public final class Doctor {
             if (line == null) {
                 return null;
             }
-            if (line.startsWith(BANNER_PREFIX)) {
+            if (BoardReply.parse(line) instanceof BoardReply.Banner) {
                 return line;
             }
         }

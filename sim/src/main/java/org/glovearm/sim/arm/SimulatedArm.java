@@ -12,6 +12,7 @@ import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 import org.glovearm.protocol.ArmCommand;
 import org.glovearm.protocol.ArmCommandCodec;
+import org.glovearm.protocol.BoardReply;
 import org.glovearm.protocol.ErrorCode;
 import org.glovearm.protocol.LineFramer;
 import org.glovearm.protocol.ProtocolException;
@@ -97,7 +98,7 @@ public final class SimulatedArm {
         checkMode = false;
         pose = null;
         framer.reset();
-        write(replies, "glovearm " + FIRMWARE_VERSION + " reset:" + cause);
+        write(replies, new BoardReply.Banner(FIRMWARE_VERSION, cause).line());
     }
 
     /**
@@ -117,7 +118,7 @@ public final class SimulatedArm {
             @Override
             public void onOverflow(long droppedBytes) {
                 errors++;
-                out.add(ErrorCode.LINE_TOO_LONG.replyLine());
+                out.add(BoardReply.Rejected.of(ErrorCode.LINE_TOO_LONG).line());
             }
         };
         for (int i = offset; i < offset + count; i++) {
@@ -209,19 +210,19 @@ public final class SimulatedArm {
     }
 
     private String status() {
-        StringBuilder b = new StringBuilder("<").append(state.name().toLowerCase()).append("|A:");
+        List<Integer> anglesDeg = new ArrayList<>(CHANNELS);
         for (int ch = 0; ch < CHANNELS; ch++) {
-            b.append(ch > 0 ? "," : "").append(Math.round(posDeg[ch]));
+            anglesDeg.add((int) Math.round(posDeg[ch]));
         }
-        return b.append("|C:").append(checkMode ? 1 : 0).append('>').toString();
+        return BoardReply.Status.of(state.name().toLowerCase(), anglesDeg, checkMode).line();
     }
 
     private String reply(ErrorCode error) {
         if (error == null) {
-            return "ok";
+            return BoardReply.Ok.INSTANCE.line();
         }
         errors++;
-        return error.replyLine();
+        return BoardReply.Rejected.of(error).line();
     }
 
     /** Runs one line; null means ok. Listing lines go to {@code out} before the reply. */
