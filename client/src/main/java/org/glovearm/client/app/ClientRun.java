@@ -85,7 +85,7 @@ final class ClientRun {
 
     private int execute(FrameSourceFactory sources, SourceInfo info, ArmController controller, HandDetector detector,
             ServerEndpoint endpoint, int priority) throws IOException, InterruptedException {
-        try (GracefulStop onSigterm = GracefulStop.install(this::requestStop)) {
+        try (GracefulStop onSigterm = GracefulStop.install(this::requestStop, config.isSet("serial.port"))) {
             try {
                 openLinks(endpoint, priority);
                 return runAndReport(sources, info, controller, detector, priority);

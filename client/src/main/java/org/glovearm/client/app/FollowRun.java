@@ -49,7 +49,7 @@ final class FollowRun {
         ServerEndpoint endpoint = ServerEndpoint.plain(host, config.integer("server.port"),
                 config.string("follow.name"), token);
         int baud = config.integer("serial.baud");
-        try (GracefulStop onSigterm = GracefulStop.install(this::requestStop);
+        try (GracefulStop onSigterm = GracefulStop.install(this::requestStop, true);
              SerialArmLink arm = new SerialArmLink(new SerialPortOpener(port, baud), SerialArmLink.Timing.DEFAULT)) {
             ServerFeed feed = ServerFeed.arm(endpoint, source, arm, ClientTiming.DEFAULT);
             try {

@@ -2,6 +2,7 @@ package org.glovearm.client.app;
 
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
+import org.glovearm.client.link.SerialPortOpener;
 
 /**
  * Lets SIGTERM (systemd's stop) or Ctrl-C end a command cleanly: a JVM shutdown hook asks the
@@ -20,8 +21,11 @@ final class GracefulStop implements AutoCloseable {
 
     private final CountDownLatch finished = new CountDownLatch(1);
     private final Thread hook;
+    /** The hook is jSerialComm's to run (and cannot be removed again), not the JVM's. */
+    private final boolean beforeSerialPorts;
 
-    private GracefulStop(Runnable requestStop) {
+    private GracefulStop(Runnable requestStop, boolean beforeSerialPorts) {
+        this.beforeSerialPorts = beforeSerialPorts;
         hook = new Thread(() -> {
             requestStop.run();
             try {
@@ -34,8 +38,23 @@ final class GracefulStop implements AutoCloseable {
 
     /** Installs the hook; {@code requestStop} must return at once (the command then winds down). */
     static GracefulStop install(Runnable requestStop) {
-        GracefulStop g = new GracefulStop(requestStop);
-        Runtime.getRuntime().addShutdownHook(g.hook);
+        return install(requestStop, false);
+    }
+
+    /**
+     * As {@link #install(Runnable)}; with {@code serialPortsOpen} the hook runs before jSerialComm
+     * closes every open port at shutdown (its own hook does that, at the same time as the JVM's
+     * other hooks): the serial link then drains its last command to a board that is still there,
+     * and closes its port itself, instead of seeing the port vanish under it and logging a lost
+     * device on every stop (issue #17, item 5).
+     */
+    static GracefulStop install(Runnable requestStop, boolean serialPortsOpen) {
+        GracefulStop g = new GracefulStop(requestStop, serialPortsOpen);
+        if (serialPortsOpen) {
+            SerialPortOpener.runAtShutdownBeforePortsClose(g.hook);
+        } else {
+            Runtime.getRuntime().addShutdownHook(g.hook);
+        }
         return g;
     }
 
@@ -43,6 +62,9 @@ final class GracefulStop implements AutoCloseable {
     public void close() {
         // Only now may a stopping JVM halt: the hook waits for this, so the output is complete.
         finished.countDown();
+        if (beforeSerialPorts) {
+            return; // jSerialComm keeps it; at exit it finds the command finished and returns at once
+        }
         try {
             Runtime.getRuntime().removeShutdownHook(hook);
         } catch (IllegalStateException shuttingDown) {

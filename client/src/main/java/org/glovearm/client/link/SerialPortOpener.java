@@ -71,6 +71,15 @@ public final class SerialPortOpener implements DeviceConnection.Opener {
         return new Connection(port, path);
     }
 
+    /**
+     * Runs {@code hook} at JVM shutdown before jSerialComm closes the ports still open (its own
+     * shutdown hook runs the hooks registered here first, then closes them), so a stopping command
+     * can drain its last line and close its port itself.
+     */
+    public static void runAtShutdownBeforePortsClose(Thread hook) {
+        SerialPort.addShutdownHook(hook);
+    }
+
     @Override
     public String describe() {
         return path;

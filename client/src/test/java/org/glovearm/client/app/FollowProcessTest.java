@@ -1,6 +1,7 @@
 package org.glovearm.client.app;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.BufferedReader;
@@ -88,6 +89,9 @@ class FollowProcessTest {
             assertTrue(text.contains("client: following glove-1 through arm-1@127.0.0.1:"), text);
             assertTrue(text.matches("(?s).*client: server: received [1-9][0-9]*, errors 0.*"), text);
             assertTrue(text.contains("client: serial: submitted "), "counters printed on the way out\n" + text);
+            // A stop is no outage: the port and the board were fine (issue #17, item 5).
+            assertFalse(text.contains("retrying"), "no reconnect warning on a clean stop\n" + text);
+            assertFalse(text.contains("vanished"), "the port was not lost\n" + text);
         } finally {
             if (follow != null) {
                 follow.destroyForcibly();
