@@ -265,10 +265,10 @@ final class ClientRun {
      */
     private List<String> drainAndClose() throws InterruptedException {
         List<String> unreached = new ArrayList<>();
-        long deadlineNs = System.nanoTime() + TimeUnit.MILLISECONDS.toNanos(GracefulStop.DRAIN_MS);
+        long deadlineNs = clock.nowNs() + TimeUnit.MILLISECONDS.toNanos(GracefulStop.DRAIN_MS);
         for (Map.Entry<String, ArmLink> e : links.entrySet()) {
             ArmLink link = e.getValue();
-            link.awaitIdle(deadlineNs);
+            link.awaitIdle(clock, deadlineNs);
             link.close();
             LinkStats s = link.stats();
             out.println("client: " + e.getKey() + ": " + s.summary());

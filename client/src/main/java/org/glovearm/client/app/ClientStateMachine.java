@@ -8,7 +8,7 @@ import org.glovearm.client.capture.FrameSourceFactory;
 import org.glovearm.client.control.HandSample;
 import org.glovearm.client.base.TrackingStatus;
 import org.glovearm.client.base.Backoff;
-import org.glovearm.client.base.Outage;
+import org.glovearm.client.base.Retry;
 import org.glovearm.client.vision.HandDetection;
 import org.glovearm.protocol.ArmCommand;
 import org.opencv.core.Mat;
@@ -52,9 +52,12 @@ public final class ClientStateMachine {
     private final FrameSourceFactory sources;
     private final ClientPipeline pipeline;
     private final Clock clock;
-    private final Backoff backoff;
-    /** A camera away for an hour is one warning and one line when it is back, not one per attempt. */
-    private final Outage outage = new Outage();
+    /**
+     * The camera's retry policy, the links' one ({@link Retry}): back-off, and a camera away for an
+     * hour is one warning and one line when it is back, not one per attempt. The machine's
+     * ERROR -> CONNECT steps are its reconnect loop, so a stop request ends it between steps.
+     */
+    private final Retry retry;
     private final TransitionListener transitions;
     private final FrameListener frames;
     private final Mat gray = new Mat();
@@ -81,7 +84,7 @@ public final class ClientStateMachine {
         this.sources = sources;
         this.pipeline = pipeline;
         this.clock = clock;
-        this.backoff = backoff;
+        this.retry = new Retry(backoff);
         this.transitions = transitions;
         this.frames = frames;
         this.startNs = clock.nowNs();
@@ -210,10 +213,11 @@ public final class ClientStateMachine {
             moveTo(ClientState.STOPPED, "a recording is not retried");
             return;
         }
-        long delayMs = backoff.nextDelayMs();
-        if (outage.failed(lastError, clock.nowNs() / 1_000_000)) {
+        Retry.Failure f = retry.failed(lastError, clock.nowNs() / 1_000_000);
+        long delayMs = f.delayMs();
+        if (f.news()) {
             log.warn("{}; the arm holds, retrying in {} ms, then at most {} ms apart, until it is back", lastError,
-                    delayMs, backoff.maxMs());
+                    delayMs, retry.maxDelayMs());
         } else {
             log.debug("{}; the arm holds, retrying in {} ms", lastError, delayMs);
         }
@@ -270,9 +274,9 @@ public final class ClientStateMachine {
         readyCpuNs = clock.threadCpuNs();
         tMs = sources.live() ? (readyNs - startNs) / 1_000_000 : Math.round(sourceFrames * 1000.0 / source.fps());
         sourceFrames++;
-        backoff.reset();
-        if (outage.isDown()) { // back once it delivers a frame: a camera that opens and fails is still away
-            log.info("{} is back, {} ms after it went away", sources.describe(), outage.recovered(readyNs / 1_000_000));
+        retry.succeeded();
+        if (retry.isDown()) { // back once it delivers a frame: a camera that opens and fails is still away
+            log.info("{} is back, {} ms after it went away", sources.describe(), retry.recovered(readyNs / 1_000_000));
         }
         return true;
     }

@@ -67,9 +67,16 @@ public final class Doctor {
     static final int SOFT_RESET = 0x18;
 
     private final Timeouts timeouts;
+    private final Clock clock;
 
     public Doctor(Timeouts timeouts) {
+        this(timeouts, Clock.SYSTEM);
+    }
+
+    /** As above; the banner's wait is measured on {@code clock}. */
+    public Doctor(Timeouts timeouts, Clock clock) {
         this.timeouts = timeouts;
+        this.clock = clock;
     }
 
     /** Every check {@code run} calls for, in the order a user would fix them. */
@@ -129,7 +136,7 @@ public final class Doctor {
         List<Finding> found = new ArrayList<>();
         OpenCv.load();
         Mat frame = new Mat();
-        try (WebcamSource cam = new WebcamSource(settings, Clock.SYSTEM)) {
+        try (WebcamSource cam = new WebcamSource(settings, clock)) {
             cam.read(frame);
             found.add(new Finding(Verdict.OK, String.format(Locale.ROOT, "camera %s opens and delivers %dx%d frames",
                     settings.device(), frame.cols(), frame.rows())));
@@ -272,9 +279,9 @@ public final class Doctor {
     }
 
     private String awaitBanner(BlockingQueue<String> lines) throws InterruptedException {
-        long deadlineNs = System.nanoTime() + TimeUnit.MILLISECONDS.toNanos(timeouts.bannerMs());
+        long deadlineNs = clock.nowNs() + TimeUnit.MILLISECONDS.toNanos(timeouts.bannerMs());
         while (true) {
-            String line = lines.poll(Math.max(0, deadlineNs - System.nanoTime()), TimeUnit.NANOSECONDS);
+            String line = lines.poll(Math.max(0, deadlineNs - clock.nowNs()), TimeUnit.NANOSECONDS);
             if (line == null) {
                 return null;
             }

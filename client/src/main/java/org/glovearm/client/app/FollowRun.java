@@ -3,6 +3,7 @@ package org.glovearm.client.app;
 import java.io.PrintStream;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
+import org.glovearm.client.base.Clock;
 import org.glovearm.client.link.SerialArmLink;
 import org.glovearm.client.link.SerialPortOpener;
 import org.glovearm.client.link.server.ClientTiming;
@@ -58,7 +59,7 @@ final class FollowRun {
             } finally {
                 feed.close(); // no new command while the last one drains
             }
-            arm.awaitIdle(System.nanoTime() + TimeUnit.MILLISECONDS.toNanos(GracefulStop.DRAIN_MS));
+            arm.awaitIdle(Clock.SYSTEM, Clock.SYSTEM.nowNs() + TimeUnit.MILLISECONDS.toNanos(GracefulStop.DRAIN_MS));
             out.println("client: server: received " + feed.received() + ", errors " + feed.errors()
                     + ", reconnects " + feed.reconnects());
             out.println("client: serial: " + arm.stats().summary());

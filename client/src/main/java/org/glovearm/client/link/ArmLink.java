@@ -1,5 +1,6 @@
 package org.glovearm.client.link;
 
+import org.glovearm.client.base.Clock;
 import org.glovearm.protocol.ArmCommand;
 
 /**
@@ -18,15 +19,15 @@ public interface ArmLink extends AutoCloseable {
     boolean isIdle();
 
     /**
-     * Waits, checking every 10 ms, until {@link #isIdle} or until {@code deadlineNs} (on
-     * {@link System#nanoTime}) has passed; true when idle. For a caller about to stop.
+     * Waits, checking every 10 ms of {@code clock}, until {@link #isIdle} or until
+     * {@code deadlineNs} on that clock has passed; true when idle. For a caller about to stop.
      */
-    default boolean awaitIdle(long deadlineNs) throws InterruptedException {
+    default boolean awaitIdle(Clock clock, long deadlineNs) throws InterruptedException {
         while (!isIdle()) {
-            if (System.nanoTime() >= deadlineNs) {
+            if (clock.nowNs() - deadlineNs >= 0) {
                 return false;
             }
-            Thread.sleep(10);
+            clock.sleepNs(10_000_000L);
         }
         return true;
     }

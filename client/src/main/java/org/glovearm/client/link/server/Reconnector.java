@@ -4,10 +4,10 @@ import java.io.IOException;
 import java.net.ConnectException;
 import java.net.SocketTimeoutException;
 import java.net.UnknownHostException;
-import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicLong;
 import org.glovearm.client.base.Backoff;
-import org.glovearm.client.base.Outage;
+import org.glovearm.client.base.Clock;
+import org.glovearm.client.base.ReconnectLoop;
 import org.glovearm.protocol.net.NetError;
 import org.glovearm.protocol.net.NetProtocolException;
 import org.glovearm.protocol.net.Role;
@@ -15,10 +15,11 @@ import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 
 /**
- * The connect-serve-back-off loop shared by {@link ServerLink} and {@link ServerFeed}: opens a
- * greeted connection, hands it to the session body until it ends, then waits a back-off that
- * doubles from {@code minBackoffMs} to {@code maxBackoffMs} and resets after a good session, one
- * that lasted {@code maxBackoffMs} ({@link Backoff}).
+ * A server client's session in the shared {@link ReconnectLoop}, for {@link ServerLink} and
+ * {@link ServerFeed}: opens a greeted connection, hands it to the session body until it ends, and
+ * words why it ended; the loop then waits a back-off that doubles from {@code minBackoffMs} to
+ * {@code maxBackoffMs} and resets after a good session, one that lasted {@code maxBackoffMs}
+ * ({@link Backoff}). Time is the injected {@link Clock}'s.
  */
 final class Reconnector {
     /** Serves one greeted connection until it ends; returns normally or by an I/O error. */
@@ -36,13 +37,28 @@ final class Reconnector {
     private volatile ServerConnection current;
     private volatile boolean closed;
     private volatile String follow;
+    private final ReconnectLoop loop;
     private Thread thread;
 
-    Reconnector(ServerEndpoint endpoint, Role role, String follow, ClientTiming timing) {
+    Reconnector(ServerEndpoint endpoint, Role role, String follow, ClientTiming timing, Clock clock) {
         this.endpoint = endpoint;
         this.role = role;
         this.follow = follow;
         this.timing = timing;
+        // One line when the server goes away and one per new reason, never one per attempt.
+        this.loop = new ReconnectLoop(clock, new Backoff(timing.minBackoffMs(), timing.maxBackoffMs()),
+                new ReconnectLoop.Log() {
+                    @Override
+                    public void down(String why, long delayMs, long maxDelayMs) {
+                        LOG.warn("server {}: {}; retrying in {} ms, then at most {} ms apart, until it is back",
+                                endpoint, why, delayMs, maxDelayMs);
+                    }
+
+                    @Override
+                    public void retrying(String why, long delayMs) {
+                        LOG.debug("server {}: {}; retrying in {} ms", endpoint, why, delayMs);
+                    }
+                });
     }
 
     /** Starts the client's own named daemon thread, which runs {@code body} until {@link #close}. */
@@ -58,58 +74,45 @@ final class Reconnector {
     }
 
     private void run(Body body) {
-        Backoff backoff = new Backoff(timing.minBackoffMs(), timing.maxBackoffMs());
-        Outage outage = new Outage();
-        long replacedNs = 0;
-        while (!closed) {
-            long servedFromNs = 0;
-            String failure;
+        long[] replacedMs = {-1};
+        loop.run(connected -> {
+            long servedFromMs = -1;
             try (ServerConnection c = ServerConnection.open(endpoint, role, follow, timing.connectTimeoutMs())) {
                 current = c;
                 sessions.incrementAndGet();
-                servedFromNs = System.nanoTime();
-                logConnected(outage, servedFromNs);
+                connected.run();
+                servedFromMs = loop.nowMs();
+                logConnected(loop.retry().recovered(servedFromMs));
                 body.serve(c);
-                failure = "connection lost";
+                return "connection lost";
             } catch (Replaced e) {
-                long nowNs = System.nanoTime();
-                if (replacedNs != 0 && nowNs - replacedNs < replacedAgainWithinNs()) {
+                long nowMs = loop.nowMs();
+                if (replacedMs[0] >= 0 && nowMs - replacedMs[0] < replacedAgainWithinMs()) {
                     LOG.error("server {}: {} again: another client runs as {} under the name {}; not reconnecting,"
                             + " or the two would take turns throwing each other off: give each client its own name"
                             + " (--name; follow.name for follow, server.name for run), then restart this one",
                             endpoint, e.getMessage(), role.wireName(), endpoint.name());
-                    return;
+                    return null;
                 }
-                replacedNs = nowNs;
-                failure = "connection lost: " + e.getMessage() + " (another client took this name, e.g. doctor's"
+                replacedMs[0] = nowMs;
+                return "connection lost: " + e.getMessage() + " (another client took this name, e.g. doctor's"
                         + " check; should it happen again soon, this one stays off)";
             } catch (SocketTimeoutException e) {
                 timeouts.incrementAndGet();
-                failure = servedFromNs != 0 ? describe(servedFromNs, e, endpoint)
+                return servedFromMs >= 0 ? describe(true, e, endpoint)
                         : "cannot connect: no answer within " + timing.connectTimeoutMs() + " ms";
             } catch (IOException e) {
-                failure = describe(servedFromNs, e, endpoint);
+                return describe(servedFromMs >= 0, e, endpoint);
             } catch (NetProtocolException e) {
-                failure = e.getMessage() + advice(e.error(), role);
+                return e.getMessage() + advice(e.error(), role);
             } catch (RuntimeException e) {
                 // A bug in the session body (or a listener it calls) must not end the link for good.
                 LOG.error("{}: the session failed; reconnecting", endpoint, e);
-                failure = "the session failed: " + e;
+                return "the session failed: " + e;
             } finally {
                 current = null;
             }
-            if (servedFromNs != 0) {
-                backoff.sessionEnded(TimeUnit.NANOSECONDS.toMillis(System.nanoTime() - servedFromNs));
-            }
-            if (closed) {
-                return;
-            }
-            long delayMs = backoff.nextDelayMs();
-            logFailure(outage, failure, delayMs);
-            if (!sleep(delayMs)) {
-                return;
-            }
-        }
+        }, () -> closed);
     }
 
     /**
@@ -117,27 +120,16 @@ final class Reconnector {
      * one's back-off (at most the longest) and connection. Later, it is a new story (a second
      * doctor check a while after the first).
      */
-    private long replacedAgainWithinNs() {
-        return TimeUnit.MILLISECONDS.toNanos(2 * timing.maxBackoffMs() + timing.connectTimeoutMs());
+    private long replacedAgainWithinMs() {
+        return 2 * timing.maxBackoffMs() + timing.connectTimeoutMs();
     }
 
     /** Why a session ended or an attempt failed, in words for the log. */
-    private static String describe(long servedFromNs, IOException e, ServerEndpoint endpoint) {
-        return (servedFromNs != 0 ? "connection lost: " : "cannot connect: ") + failure(e, endpoint);
+    private static String describe(boolean wasConnected, IOException e, ServerEndpoint endpoint) {
+        return (wasConnected ? "connection lost: " : "cannot connect: ") + failure(e, endpoint);
     }
 
-    /** One line when the server goes away and one per new reason, never one per attempt ({@link Outage}). */
-    private void logFailure(Outage outage, String failure, long delayMs) {
-        if (outage.failed(failure, TimeUnit.NANOSECONDS.toMillis(System.nanoTime()))) {
-            LOG.warn("server {}: {}; retrying in {} ms, then at most {} ms apart, until it is back", endpoint,
-                    failure, delayMs, timing.maxBackoffMs());
-        } else {
-            LOG.debug("server {}: {}; retrying in {} ms", endpoint, failure, delayMs);
-        }
-    }
-
-    private void logConnected(Outage outage, long connectedNs) {
-        long downMs = outage.recovered(TimeUnit.NANOSECONDS.toMillis(connectedNs));
+    private void logConnected(long downMs) {
         if (downMs < 0) {
             LOG.info("server {}: connected as {}", endpoint, role.wireName());
         } else {
@@ -206,16 +198,6 @@ final class Reconnector {
             thread.join(2_000);
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
-        }
-    }
-
-    private static boolean sleep(long ms) {
-        try {
-            Thread.sleep(ms);
-            return true;
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
-            return false;
         }
     }
 }

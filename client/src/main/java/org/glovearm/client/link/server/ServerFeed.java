@@ -3,6 +3,7 @@ package org.glovearm.client.link.server;
 import java.io.IOException;
 import java.net.SocketTimeoutException;
 import java.util.concurrent.atomic.AtomicLong;
+import org.glovearm.client.base.Clock;
 import org.glovearm.client.link.ArmLink;
 import org.glovearm.protocol.ArmCommand;
 import org.glovearm.protocol.net.ClientMessage;
@@ -37,18 +38,27 @@ public final class ServerFeed implements AutoCloseable {
     private static final Logger LOG = LoggerFactory.getLogger(ServerFeed.class);
 
     private final Reconnector reconnector;
+    private final Clock clock;
     private final Listener listener;
     private final AtomicLong received = new AtomicLong();
     private final AtomicLong errors = new AtomicLong();
 
-    private ServerFeed(ServerEndpoint endpoint, Role role, String follow, Listener listener, ClientTiming timing) {
-        this.reconnector = new Reconnector(endpoint, role, follow, timing);
+    private ServerFeed(ServerEndpoint endpoint, Role role, String follow, Listener listener, ClientTiming timing,
+            Clock clock) {
+        this.clock = clock;
+        this.reconnector = new Reconnector(endpoint, role, follow, timing, clock);
         this.listener = listener;
         reconnector.start("server-feed-" + endpoint.name(), this::serve);
     }
 
     /** Connects as arm {@code endpoint.name()} following {@code source}; commands go to {@code arm}. */
     public static ServerFeed arm(ServerEndpoint endpoint, String source, ArmLink arm, ClientTiming timing) {
+        return arm(endpoint, source, arm, timing, Clock.SYSTEM);
+    }
+
+    /** As above, on {@code clock}: the back-off's waits and the ping period are its time. */
+    public static ServerFeed arm(ServerEndpoint endpoint, String source, ArmLink arm, ClientTiming timing,
+            Clock clock) {
         return new ServerFeed(endpoint, Role.ARM, source, new Listener() {
             @Override
             public void onCommand(String from, ArmCommand command) {
@@ -63,12 +73,12 @@ public final class ServerFeed implements AutoCloseable {
                     arm.resume();
                 }
             }
-        }, timing);
+        }, timing, clock);
     }
 
     /** Connects as an observer; every source's commands go to {@code listener}. */
     public static ServerFeed observer(ServerEndpoint endpoint, Listener listener, ClientTiming timing) {
-        return new ServerFeed(endpoint, Role.OBSERVER, null, listener, timing);
+        return new ServerFeed(endpoint, Role.OBSERVER, null, listener, timing, Clock.SYSTEM);
     }
 
     /** An arm switches to another source now (if connected) and after every reconnect. */
@@ -106,7 +116,7 @@ public final class ServerFeed implements AutoCloseable {
     private void serve(ServerConnection c) throws IOException {
         int periodMs = (int) Math.min(Integer.MAX_VALUE, c.keepAliveMs());
         c.setReadTimeoutMs(periodMs);
-        long lastPingNanos = System.nanoTime();
+        long lastPingNanos = clock.nowNs();
         int silentPeriods = 0;
         while (!reconnector.closed()) {
             ServerMessage m = null;
@@ -122,9 +132,9 @@ public final class ServerFeed implements AutoCloseable {
                 }
             }
             // The server counts only our lines as signs of life, so ping even while commands flow.
-            if (System.nanoTime() - lastPingNanos > periodMs * 1_000_000L) {
+            if (clock.nowNs() - lastPingNanos > periodMs * 1_000_000L) {
                 c.send("ping");
-                lastPingNanos = System.nanoTime();
+                lastPingNanos = clock.nowNs();
             }
             if (m != null) {
                 dispatch(m);

@@ -4,6 +4,7 @@ import java.io.IOException;
 import java.net.SocketTimeoutException;
 import java.util.concurrent.atomic.AtomicLong;
 import java.util.concurrent.atomic.AtomicReference;
+import org.glovearm.client.base.Clock;
 import org.glovearm.client.link.ArmLink;
 import org.glovearm.client.link.LatestValue;
 import org.glovearm.client.link.LinkStats;
@@ -48,6 +49,7 @@ public final class ServerLink implements ArmLink {
     }
 
     private final Reconnector reconnector;
+    private final Clock clock;
     private final int reconnectorTimeoutMs;
     private final LatestValue<Pending> pending = new LatestValue<>();
     /** Orders numbering, writing and parking of commands; held only around non-blocking steps. */
@@ -63,7 +65,13 @@ public final class ServerLink implements ArmLink {
     private final AtomicLong superseded = new AtomicLong();
 
     public ServerLink(ServerEndpoint endpoint, ClientTiming timing) {
-        this.reconnector = new Reconnector(endpoint, Role.SOURCE, null, timing);
+        this(endpoint, timing, Clock.SYSTEM);
+    }
+
+    /** As above, on {@code clock}: the back-off's waits and the ping period are its time. */
+    public ServerLink(ServerEndpoint endpoint, ClientTiming timing, Clock clock) {
+        this.clock = clock;
+        this.reconnector = new Reconnector(endpoint, Role.SOURCE, null, timing, clock);
         this.reconnectorTimeoutMs = timing.connectTimeoutMs();
         reconnector.start("server-link-" + endpoint.name(), this::serve);
     }
@@ -205,7 +213,7 @@ public final class ServerLink implements ArmLink {
     }
 
     private void sendUntilEnd(ServerConnection c, Thread reader) throws IOException {
-        long lastPingNanos = System.nanoTime();
+        long lastPingNanos = clock.nowNs();
         long keepAliveNanos = c.keepAliveMs() * 1_000_000;
         while (reader.isAlive() && !reconnector.closed()) {
             if (!c.flushBacklog()) {
@@ -222,8 +230,8 @@ public final class ServerLink implements ArmLink {
                 c.awaitWritable(POLL_MS);
             }
             // Pinged even while streaming: the pongs are what tells the reader the server lives.
-            if (System.nanoTime() - lastPingNanos > keepAliveNanos && ping(c)) {
-                lastPingNanos = System.nanoTime();
+            if (clock.nowNs() - lastPingNanos > keepAliveNanos && ping(c)) {
+                lastPingNanos = clock.nowNs();
             }
         }
     }
