@@ -12,7 +12,7 @@
   <name>glovearm server</name>
   <description>The PC server: many clients, roles, routing, recording, the web app.</description>
   <properties>
-    <glovearm.main.class>org.glovearm.server.ServerMain</glovearm.main.class>
+    <glovearm.main.class>org.glovearm.server.cli.ServerMain</glovearm.main.class>
     <deb.name>glovearm-server</deb.name>
   </properties>
   <dependencies>

@@ -9,6 +9,16 @@ import java.util.concurrent.Executors;
 import java.util.concurrent.ScheduledExecutorService;
 import javax.net.ssl.SSLContext;
 import org.glovearm.protocol.net.ClientStatus;
+import org.glovearm.server.auth.TokenStore;
+import org.glovearm.server.auth.Tokens;
+import org.glovearm.server.bridge.MqttBridge;
+import org.glovearm.server.hub.Hub;
+import org.glovearm.server.recording.RecordingStore;
+import org.glovearm.server.recording.Replayer;
+import org.glovearm.server.transport.NioTransport;
+import org.glovearm.server.transport.ThreadedTransport;
+import org.glovearm.server.transport.Transport;
+import org.glovearm.server.transport.TransportGate;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 
@@ -49,13 +59,13 @@ public final class GloveServer implements AutoCloseable {
     public static GloveServer start(ServerConfig config) throws IOException {
         Tokens tokens = config.tokens != null ? config.tokens : TokenStore.loadOrCreate(config.dataDir, config.announce);
         RecordingStore recordings = new RecordingStore(config.dataDir);
-        GloveServer server = new GloveServer(config, tokens, new Hub(config, tokens, recordings));
+        GloveServer server = new GloveServer(config, tokens, new Hub(config.hubConfig(), tokens, recordings));
         try {
             if (config.tls != null) {
                 SSLContext context = config.tls.serverContext(); // fails on a bad key store before binding
-                server.transport = new ThreadedTransport(bindPlain(config), context, server.hub, config, server.timer);
+                server.transport = new ThreadedTransport(bindPlain(config), context, server.hub, config.transportConfig(), server.timer);
             } else {
-                server.transport = new NioTransport(config, server.hub);
+                server.transport = new NioTransport(config.transportConfig(), server.hub);
             }
         } catch (IOException | RuntimeException e) {
             server.stopThreads();
@@ -116,12 +126,15 @@ public final class GloveServer implements AutoCloseable {
         return bridge;
     }
 
-    /** For {@link TransportGate}: transports other than TCP apply the same limits and clocks. */
-    ServerConfig config() {
-        return config;
+    /**
+     * The doorway for transports other than TCP (the web app's WebSocket endpoint): they route
+     * through this server's hub with its limits and clocks.
+     */
+    public TransportGate gate() {
+        return new TransportGate(hub, config.transportConfig());
     }
 
-    /** For {@link TransportGate}: transports other than TCP route through the same hub. */
+    /** For tests in this package that look inside a session. */
     Hub hub() {
         return hub;
     }

@@ -6,6 +6,11 @@ import java.nio.file.Path;
 import java.time.Clock;
 import java.util.Objects;
 import java.util.function.LongSupplier;
+import org.glovearm.server.auth.Tokens;
+import org.glovearm.server.bridge.MqttConfig;
+import org.glovearm.server.hub.HubConfig;
+import org.glovearm.server.transport.TlsConfig;
+import org.glovearm.server.transport.TransportConfig;
 
 /**
  * Everything {@link GloveServer#start} needs. Built with {@link #builder}; every value has a
@@ -63,6 +68,18 @@ public final class ServerConfig {
 
     public Path dataDir() {
         return dataDir;
+    }
+
+    /** The hub's share of this configuration. */
+    HubConfig hubConfig() {
+        return new HubConfig(allowAnonymousObservers, idleTimeoutMs, handshakeTimeoutMs, observerStreamDepth,
+                strikeBurst, strikesLeakPerSecond, nanoClock, wallClock);
+    }
+
+    /** The transports' share of this configuration. */
+    TransportConfig transportConfig() {
+        return new TransportConfig(bindAddress, port, maxConnections, replyQueueCapacity, closeGraceMs, tls,
+                hubConfig());
     }
 
     /** Builds a {@link ServerConfig}; setters return the builder. */

@@ -11,13 +11,13 @@ import java.nio.charset.StandardCharsets;
 import org.glovearm.protocol.net.Role;
 
 /** A raw line client for tests: writes what it is told, reads lines with a bounded wait. */
-final class LineClient implements AutoCloseable {
+public final class LineClient implements AutoCloseable {
     static final int READ_TIMEOUT_MS = 5_000;
     final Socket socket;
     private final BufferedReader in;
     private final OutputStream out;
 
-    LineClient(int port) throws IOException {
+    public LineClient(int port) throws IOException {
         socket = new Socket(InetAddress.getLoopbackAddress(), port);
         socket.setTcpNoDelay(true);
         socket.setSoTimeout(READ_TIMEOUT_MS);
@@ -38,7 +38,7 @@ final class LineClient implements AutoCloseable {
         return c;
     }
 
-    void send(String line) throws IOException {
+    public void send(String line) throws IOException {
         sendRaw((line + "\n").getBytes(StandardCharsets.ISO_8859_1));
     }
 
@@ -48,7 +48,7 @@ final class LineClient implements AutoCloseable {
     }
 
     /** The next line, or null at end of stream; throws when nothing comes within the timeout. */
-    String read() throws IOException {
+    public String read() throws IOException {
         return in.readLine();
     }
 

@@ -32,6 +32,8 @@ import org.glovearm.protocol.ProtocolException;
 import org.glovearm.protocol.net.NetCodec;
 import org.glovearm.protocol.net.NetProtocolException;
 import org.glovearm.protocol.net.ServerMessage;
+import org.glovearm.server.auth.TokenStore;
+import org.glovearm.server.cli.ServerMain;
 
 /**
  * The side-by-side benchmark (docs/benchmarks.md, "Server"): one Java load generator drives this

@@ -5,6 +5,7 @@ import java.io.IOException;
 import java.io.PrintStream;
 import java.nio.file.Path;
 import java.security.SecureRandom;
+import org.glovearm.server.auth.Tokens;
 
 /** Starts servers on 127.0.0.1 with an ephemeral port and fixed test tokens. */
 final class ServerTestSupport {

@@ -19,6 +19,8 @@ import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.CompletionStage;
 import java.util.concurrent.TimeUnit;
 import org.glovearm.protocol.net.Role;
+import org.glovearm.server.auth.Tokens;
+import org.glovearm.server.transport.TlsConfig;
 import org.glovearm.server.web.WebConfig;
 import org.glovearm.server.web.WebServer;
 import org.junit.jupiter.api.Test;

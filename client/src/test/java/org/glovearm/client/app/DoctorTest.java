@@ -27,7 +27,7 @@ import org.glovearm.client.link.PtyPair;
 import org.glovearm.protocol.net.Role;
 import org.glovearm.server.GloveServer;
 import org.glovearm.server.ServerConfig;
-import org.glovearm.server.Tokens;
+import org.glovearm.server.auth.Tokens;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 

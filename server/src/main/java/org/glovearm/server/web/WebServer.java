@@ -26,7 +26,7 @@ import org.eclipse.jetty.websocket.server.ServerUpgradeResponse;
 import org.eclipse.jetty.websocket.server.ServerWebSocketContainer;
 import org.eclipse.jetty.websocket.server.WebSocketUpgradeHandler;
 import org.glovearm.server.GloveServer;
-import org.glovearm.server.TransportGate;
+import org.glovearm.server.transport.TransportGate;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 
@@ -72,7 +72,7 @@ public final class WebServer implements AutoCloseable {
      * the web app uses the same key store (https and wss), so tokens never cross the LAN in clear.
      */
     public static WebServer start(GloveServer glove, WebConfig config) throws IOException {
-        TransportGate gate = TransportGate.of(glove);
+        TransportGate gate = glove.gate();
         WebServer web = new WebServer(config, gate, gate.tlsContext());
         try {
             web.jetty.start();

@@ -13,7 +13,7 @@ import org.eclipse.jetty.websocket.api.Callback;
 import org.eclipse.jetty.websocket.api.Session;
 import org.eclipse.jetty.websocket.api.StatusCode;
 import org.glovearm.protocol.net.NetError;
-import org.glovearm.server.TransportGate;
+import org.glovearm.server.transport.TransportGate;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 

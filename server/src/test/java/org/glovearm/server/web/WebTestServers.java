@@ -10,7 +10,7 @@ import java.security.SecureRandom;
 import java.util.function.UnaryOperator;
 import org.glovearm.server.GloveServer;
 import org.glovearm.server.ServerConfig;
-import org.glovearm.server.Tokens;
+import org.glovearm.server.auth.Tokens;
 
 /** The real GloveServer and its web app on 127.0.0.1, ephemeral ports, fresh tokens; closes both. */
 final class WebTestServers implements AutoCloseable {

@@ -16,7 +16,7 @@ import java.util.List;
 import org.glovearm.client.link.LogCapture;
 import org.glovearm.protocol.net.Role;
 import org.glovearm.server.GloveServer;
-import org.glovearm.server.Tokens;
+import org.glovearm.server.auth.Tokens;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;

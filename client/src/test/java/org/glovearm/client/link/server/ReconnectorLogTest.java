@@ -16,7 +16,7 @@ import org.glovearm.protocol.net.NetError;
 import org.glovearm.protocol.net.Role;
 import org.glovearm.server.GloveServer;
 import org.glovearm.server.ServerConfig;
-import org.glovearm.server.Tokens;
+import org.glovearm.server.auth.Tokens;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;

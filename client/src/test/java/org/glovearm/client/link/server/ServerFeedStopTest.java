@@ -16,7 +16,7 @@ import org.glovearm.protocol.net.Role;
 import org.glovearm.protocol.net.ServerMessage;
 import org.glovearm.server.GloveServer;
 import org.glovearm.server.ServerConfig;
-import org.glovearm.server.Tokens;
+import org.glovearm.server.auth.Tokens;
 import org.glovearm.sim.arm.SimulatedArm;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;

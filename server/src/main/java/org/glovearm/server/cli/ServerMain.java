@@ -1,4 +1,4 @@
-package org.glovearm.server;
+package org.glovearm.server.cli;
 
 import java.io.IOException;
 import java.net.BindException;
@@ -9,6 +9,10 @@ import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
 import java.util.concurrent.CountDownLatch;
+import org.glovearm.server.GloveServer;
+import org.glovearm.server.ServerConfig;
+import org.glovearm.server.bridge.MqttConfig;
+import org.glovearm.server.transport.TlsConfig;
 import org.glovearm.server.web.WebConfig;
 import org.glovearm.server.web.WebServer;
 import picocli.CommandLine;

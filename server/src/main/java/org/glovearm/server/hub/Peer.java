@@ -1,7 +1,7 @@
-package org.glovearm.server;
+package org.glovearm.server.hub;
 
 /** The transport under a session (a TCP connection today, a WebSocket later), as the hub sees it. */
-interface Peer {
+public interface Peer {
     /** Sends {@code lastLine} after what is queued, then closes; cuts the link if it does not drain in time. */
     void closeAfter(String lastLine);
 

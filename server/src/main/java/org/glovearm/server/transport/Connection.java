@@ -1,4 +1,4 @@
-package org.glovearm.server;
+package org.glovearm.server.transport;
 
 import java.io.BufferedOutputStream;
 import java.io.IOException;
@@ -15,6 +15,11 @@ import java.util.function.LongSupplier;
 import javax.net.ssl.SSLSocket;
 import org.glovearm.protocol.LineFramer;
 import org.glovearm.protocol.net.NetCodec;
+import org.glovearm.server.hub.ClientProtocol;
+import org.glovearm.server.hub.Hub;
+import org.glovearm.server.hub.Outbox;
+import org.glovearm.server.hub.Peer;
+import org.glovearm.server.hub.Session;
 
 /**
  * One blocking (TLS) connection of the {@link ThreadedTransport}: a reader thread that frames
@@ -27,7 +32,7 @@ final class Connection implements Peer {
     private static final int THREAD_STACK_BYTES = 256 * 1024;
 
     private final Socket socket;
-    private final ServerConfig config;
+    private final TransportConfig config;
     private final ScheduledExecutorService timer;
     private final Runnable onClosed;
     private final String label;
@@ -39,16 +44,16 @@ final class Connection implements Peer {
     /** True once the TLS handshake completed (always for a plain socket): a line can then be written. */
     private volatile boolean handshaken;
 
-    Connection(Socket socket, long id, Hub hub, ServerConfig config, ScheduledExecutorService timer,
+    Connection(Socket socket, long id, Hub hub, TransportConfig config, ScheduledExecutorService timer,
             Runnable onClosed) {
         this.socket = socket;
         this.config = config;
         this.timer = timer;
         this.onClosed = onClosed;
         this.label = "glovearm-conn-" + id;
-        this.nanoClock = config.nanoClock;
-        this.outbox = new Outbox(config.replyQueueCapacity, 1);
-        this.protocol = new ClientProtocol(hub, outbox, this, this::isClosing, config);
+        this.nanoClock = config.nanoClock();
+        this.outbox = new Outbox(config.replyQueueCapacity(), 1);
+        this.protocol = new ClientProtocol(hub, outbox, this, this::isClosing, config.hub());
     }
 
     void start() {
@@ -61,7 +66,7 @@ final class Connection implements Peer {
         finishing = true;
         outbox.finish(lastLine);
         try {
-            timer.schedule(this::closeNow, config.closeGraceMs, TimeUnit.MILLISECONDS);
+            timer.schedule(this::closeNow, config.closeGraceMs(), TimeUnit.MILLISECONDS);
         } catch (RejectedExecutionException timerStopped) {
             closeNow();
         }
@@ -112,11 +117,11 @@ final class Connection implements Peer {
             if (socket instanceof SSLSocket tlsSocket) {
                 // A peer silent for the whole deadline is gone (a timed-out handshake cannot go on);
                 // one that trickles bytes is cut by the sweep.
-                socket.setSoTimeout((int) config.handshakeTimeoutMs);
+                socket.setSoTimeout((int) config.handshakeTimeoutMs());
                 tlsSocket.startHandshake();
             }
             handshaken = true;
-            socket.setSoTimeout((int) Math.min(config.handshakeTimeoutMs, config.idleTimeoutMs));
+            socket.setSoTimeout((int) Math.min(config.handshakeTimeoutMs(), config.idleTimeoutMs()));
             InputStream in = socket.getInputStream();
             while (!finishing) {
                 int n;

@@ -1,4 +1,4 @@
-package org.glovearm.server;
+package org.glovearm.server.hub;
 
 import java.nio.charset.StandardCharsets;
 import java.util.ArrayDeque;
@@ -20,15 +20,15 @@ import java.util.List;
  * {@link #offerReply} says so. Producers never block. A writer thread waits in {@link #take}; a selector loop instead
  * gets {@code onReady} when the box turns non-empty and takes with {@link #poll}.
  */
-final class Outbox {
+public final class Outbox {
     /**
      * A line (or block of lines) with its LF, as bytes, and when it was queued for latency. A
      * routed line is encoded once and the same array shared by every client's outbox. {@code seq}
      * numbers stream lines in their order of arrival in this box (0 for replies); {@code list} is
      * the kind of a list reply ({@code status}, {@code recordings}), null for any other line.
      */
-    record Item(byte[] bytes, long queuedNanos, boolean stream, long seq, String list) {
-        String text() {
+    public record Item(byte[] bytes, long queuedNanos, boolean stream, long seq, String list) {
+        public String text() {
             return new String(bytes, StandardCharsets.ISO_8859_1);
         }
     }
@@ -57,13 +57,13 @@ final class Outbox {
     private final Runnable onReady;
 
     /** @param onReady called (under this box's lock, so it must only enqueue) when the box turns non-empty or finishes */
-    Outbox(int replyCapacity, int streamDepth, Runnable onReady) {
+    public Outbox(int replyCapacity, int streamDepth, Runnable onReady) {
         this.replyCapacity = replyCapacity;
         this.onReady = onReady;
         streamDepth(streamDepth);
     }
 
-    Outbox(int replyCapacity, int streamDepth) {
+    public Outbox(int replyCapacity, int streamDepth) {
         this(replyCapacity, streamDepth, null);
     }
 
@@ -165,7 +165,7 @@ final class Outbox {
     }
 
     /** Queues a last line beyond the cap; nothing more is accepted and the writer ends after it. */
-    synchronized void finish(String lastText) {
+    public synchronized void finish(String lastText) {
         if (finishing) {
             return;
         }
@@ -195,7 +195,7 @@ final class Outbox {
      * Waits until something is queued and takes all of it, replies first. Returns an empty list
      * once {@link #finish} was called and everything before it was taken.
      */
-    synchronized List<Item> take() throws InterruptedException {
+    public synchronized List<Item> take() throws InterruptedException {
         while (replies.isEmpty() && streamCount == 0 && !finishing) {
             wait();
         }
@@ -206,7 +206,7 @@ final class Outbox {
      * Takes everything queued without waiting: replies first, then the stream lines of every
      * sender merged in their order of arrival; empty when nothing is queued.
      */
-    synchronized List<Item> poll() {
+    public synchronized List<Item> poll() {
         signalled = false;
         if (replies.isEmpty() && streamCount == 0) {
             return List.of();
@@ -230,12 +230,12 @@ final class Outbox {
     }
 
     /** True once {@link #finish} was called and everything was taken. */
-    synchronized boolean drained() {
+    public synchronized boolean drained() {
         return finishing && replies.isEmpty() && streamCount == 0;
     }
 
     /** Replies queued and not yet taken by the writer; for tests. */
-    synchronized int queuedReplies() {
+    public synchronized int queuedReplies() {
         return replies.size();
     }
 

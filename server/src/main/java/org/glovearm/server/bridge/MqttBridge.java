@@ -1,4 +1,4 @@
-package org.glovearm.server;
+package org.glovearm.server.bridge;
 
 import com.hivemq.client.mqtt.MqttClient;
 import com.hivemq.client.mqtt.datatypes.MqttQos;
@@ -15,6 +15,8 @@ import org.glovearm.protocol.ArmCommand;
 import org.glovearm.protocol.ArmCommandCodec;
 import org.glovearm.protocol.ProtocolException;
 import org.glovearm.protocol.net.NetCodec;
+import org.glovearm.server.hub.Hub;
+import org.glovearm.server.recording.Replayer;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 
@@ -25,7 +27,7 @@ import org.slf4j.LoggerFactory;
  * source's reader. In: commands for arms, delivered like a controller's. The client reconnects by
  * itself with back-off and re-subscribes.
  */
-final class MqttBridge implements Hub.StreamTap, AutoCloseable {
+public final class MqttBridge implements Hub.StreamTap, AutoCloseable {
     /** The sender name arms see for commands that came from the broker. */
     static final String FROM = "mqtt";
     private static final Logger LOG = LoggerFactory.getLogger(MqttBridge.class);
@@ -57,7 +59,7 @@ final class MqttBridge implements Hub.StreamTap, AutoCloseable {
     private final AtomicLong rejected = new AtomicLong();
     private volatile boolean subscribed;
 
-    MqttBridge(MqttConfig config, Replayer.Target arms) {
+    public MqttBridge(MqttConfig config, Replayer.Target arms) {
         this.config = config;
         this.arms = arms;
         this.client = MqttClient.builder().useMqttVersion3()
@@ -74,7 +76,7 @@ final class MqttBridge implements Hub.StreamTap, AutoCloseable {
     }
 
     /** Connects in the background, retrying until the broker answers; subscribes on every connect. */
-    void start() {
+    public void start() {
         client.connectWith().cleanSession(true).keepAlive(30).send().whenComplete((ack, e) -> {
             if (e != null) {
                 LOG.warn("MQTT bridge: first connect to {}:{} failed ({}); retrying", config.host(), config.port(), e.toString());
@@ -96,7 +98,7 @@ final class MqttBridge implements Hub.StreamTap, AutoCloseable {
                 });
     }
 
-    boolean isConnected() {
+    public boolean isConnected() {
         return client.getState().isConnected();
     }
 
@@ -104,21 +106,21 @@ final class MqttBridge implements Hub.StreamTap, AutoCloseable {
      * True once the broker acknowledged the arm-command subscription of the current connection:
      * a QoS 0 command published before that is lost, so a test waits for this, not for the connect.
      */
-    boolean isSubscribed() {
+    public boolean isSubscribed() {
         return subscribed && isConnected();
     }
 
-    long published() {
+    public long published() {
         return published.get();
     }
 
     /** Source commands not published: replaced by a newer one while a publish was in flight, or broker away. */
-    long dropped() {
+    public long dropped() {
         return dropped.get();
     }
 
     /** Sources with an outbound slot, for tests: only connected ones, or ones with a publish still in flight. */
-    int slotCount() {
+    public int slotCount() {
         return slots.size();
     }
 
@@ -127,7 +129,7 @@ final class MqttBridge implements Hub.StreamTap, AutoCloseable {
     }
 
     /** Broker messages refused: malformed payload, bad arm name, or no such arm connected. */
-    long rejected() {
+    public long rejected() {
         return rejected.get();
     }
 

@@ -1,4 +1,4 @@
-package org.glovearm.server;
+package org.glovearm.server.recording;
 
 import java.io.BufferedReader;
 import java.io.IOException;
@@ -24,7 +24,7 @@ import org.glovearm.protocol.net.NetCodec;
  * command, offsets counted from the first command. Each line is written with one unbuffered
  * write, so a crash loses at most the line being written.
  */
-final class RecordingStore {
+public final class RecordingStore {
     static final String SUFFIX = ".rec";
     private static final String HEADER = "# glovearm recording v=1 source=";
     private static final DateTimeFormatter STAMP = DateTimeFormatter.ofPattern("yyyyMMdd-HHmmss-SSS")
@@ -35,20 +35,20 @@ final class RecordingStore {
     }
 
     /** A recording read back. */
-    record Recording(String name, String source, List<Step> steps) {
-        long durationMs() {
+    public record Recording(String name, String source, List<Step> steps) {
+        public long durationMs() {
             return steps.isEmpty() ? 0 : steps.get(steps.size() - 1).offsetMs();
         }
     }
 
     private final Path dir;
 
-    RecordingStore(Path dataDir) throws IOException {
+    public RecordingStore(Path dataDir) throws IOException {
         this.dir = Files.createDirectories(dataDir.resolve("recordings"));
     }
 
     /** A name for a recording started now: {@code SOURCE-yyyyMMdd-HHmmss-SSS}, cut to a valid length. */
-    static String defaultName(String source, Instant now) {
+    public static String defaultName(String source, Instant now) {
         String stamp = "-" + STAMP.format(now);
         String head = source.length() + stamp.length() > NetCodec.MAX_NAME_CHARS
                 ? source.substring(0, NetCodec.MAX_NAME_CHARS - stamp.length()) : source;
@@ -56,7 +56,7 @@ final class RecordingStore {
     }
 
     /** Creates a new recording file; fails when the name is taken. */
-    Recorder create(String name, String source) throws IOException {
+    public Recorder create(String name, String source) throws IOException {
         Path file = dir.resolve(name + SUFFIX);
         OutputStream out = Files.newOutputStream(file, StandardOpenOption.CREATE_NEW, StandardOpenOption.WRITE);
         Recorder recorder = new Recorder(name, out);
@@ -65,7 +65,7 @@ final class RecordingStore {
     }
 
     /** Reads a recording; a malformed line fails with its line number. */
-    Recording read(String name) throws IOException {
+    public Recording read(String name) throws IOException {
         Path file = dir.resolve(name + SUFFIX);
         if (!Files.isRegularFile(file)) {
             throw new IOException("no recording named " + name);
@@ -92,7 +92,7 @@ final class RecordingStore {
     }
 
     /** Names of all recordings, sorted. */
-    List<String> names() throws IOException {
+    public List<String> names() throws IOException {
         List<String> names = new ArrayList<>();
         try (DirectoryStream<Path> files = Files.newDirectoryStream(dir, "*" + SUFFIX)) {
             for (Path f : files) {
@@ -121,8 +121,8 @@ final class RecordingStore {
     }
 
     /** Appends one source's commands to its file; a source's reader thread calls it. */
-    static final class Recorder implements AutoCloseable {
-        final String name;
+    public static final class Recorder implements AutoCloseable {
+        public final String name;
         private final OutputStream out;
         private long firstNanos;
         private long lines;
@@ -133,7 +133,7 @@ final class RecordingStore {
             this.out = out;
         }
 
-        synchronized void append(long nowNanos, ArmCommand command) throws IOException {
+        public synchronized void append(long nowNanos, ArmCommand command) throws IOException {
             if (closed) {
                 return;
             }
@@ -144,7 +144,7 @@ final class RecordingStore {
             lines++;
         }
 
-        synchronized long lines() {
+        public synchronized long lines() {
             return lines;
         }
 

@@ -1,4 +1,4 @@
-package org.glovearm.server;
+package org.glovearm.server.hub;
 
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.LongAdder;
@@ -10,12 +10,12 @@ import org.glovearm.protocol.net.Role;
 import org.glovearm.protocol.net.ServerMessage;
 
 /** One admitted client: its name and role, what it follows, its outbox and counters. */
-final class Session {
+public final class Session {
     private static final long MAX_LATENCY_US = TimeUnit.MINUTES.toMicros(10);
 
     final String name;
     final Role role;
-    final Outbox outbox;
+    public final Outbox outbox;
     final Peer peer;
     final StrikeBucket strikes;
     /** This arm's slot in an observer's outbox for {@code arm NAME FROM (x,y,z)}; a space never occurs in a name. */
@@ -53,7 +53,7 @@ final class Session {
     }
 
     /** Called by the writer for every stream line written, with the time it waited in the server. */
-    void countOut(long latencyNanos) {
+    public void countOut(long latencyNanos) {
         out.increment();
         latencyUs.recordValue(Math.min(MAX_LATENCY_US, Math.max(0, latencyNanos / 1000)));
     }
@@ -81,7 +81,7 @@ final class Session {
         peer.closeAfter(new ServerMessage.Error(error, detail).line() + "\n");
     }
 
-    ClientStatus status() {
+    public ClientStatus status() {
         String f = follow;
         return new ClientStatus(name, role, f == null ? "-" : f, in.sum(), out.sum(), outbox.drops(),
                 latencyUs.getValueAtPercentile(50), latencyUs.getValueAtPercentile(99), latencyUs.getMaxValue(),

@@ -1,4 +1,4 @@
-package org.glovearm.server;
+package org.glovearm.server.transport;
 
 import java.io.IOException;
 import java.util.ArrayList;
@@ -6,6 +6,11 @@ import java.util.List;
 import javax.net.ssl.SSLContext;
 import org.glovearm.protocol.net.NetError;
 import org.glovearm.protocol.net.ServerMessage;
+import org.glovearm.server.hub.ClientProtocol;
+import org.glovearm.server.hub.Hub;
+import org.glovearm.server.hub.Outbox;
+import org.glovearm.server.hub.Peer;
+import org.glovearm.server.hub.Session;
 
 /**
  * The doorway for transports that live outside this package (the WebSocket endpoint in
@@ -28,15 +33,12 @@ public final class TransportGate {
     }
 
     private final Hub hub;
-    private final ServerConfig config;
+    private final TransportConfig config;
 
-    private TransportGate(Hub hub, ServerConfig config) {
+    /** The server's wiring makes one, given its hub and its transports' limits and clocks. */
+    public TransportGate(Hub hub, TransportConfig config) {
         this.hub = hub;
         this.config = config;
-    }
-
-    public static TransportGate of(GloveServer server) {
-        return new TransportGate(server.hub(), server.config());
     }
 
     public Channel open(Link link) {
@@ -44,16 +46,16 @@ public final class TransportGate {
     }
 
     public long closeGraceMs() {
-        return config.closeGraceMs;
+        return config.closeGraceMs();
     }
 
     public long idleTimeoutMs() {
-        return config.idleTimeoutMs;
+        return config.idleTimeoutMs();
     }
 
     /** The TCP listener's TLS context, so that the web app is served over TLS too; null when plain. */
     public SSLContext tlsContext() throws IOException {
-        return config.tls == null ? null : config.tls.serverContext();
+        return config.tls() == null ? null : config.tls().serverContext();
     }
 
     /**
@@ -62,13 +64,13 @@ public final class TransportGate {
      */
     public final class Channel implements Peer {
         private final Link link;
-        private final Outbox outbox = new Outbox(config.replyQueueCapacity, 1);
+        private final Outbox outbox = new Outbox(config.replyQueueCapacity(), 1);
         private final ClientProtocol protocol;
         private volatile boolean finishing;
 
         private Channel(Link link) {
             this.link = link;
-            this.protocol = new ClientProtocol(hub, outbox, this, () -> finishing, config);
+            this.protocol = new ClientProtocol(hub, outbox, this, () -> finishing, config.hub());
         }
 
         /**
@@ -109,7 +111,7 @@ public final class TransportGate {
         public List<String> take() throws InterruptedException {
             List<Outbox.Item> items = outbox.take();
             List<String> texts = new ArrayList<>(items.size());
-            long now = config.nanoClock.getAsLong();
+            long now = config.nanoClock().getAsLong();
             Session s = protocol.session();
             for (Outbox.Item item : items) {
                 String text = item.text();

@@ -1,4 +1,4 @@
-package org.glovearm.server;
+package org.glovearm.server.transport;
 
 /**
  * How clients reach the {@link Hub}. Plain TCP runs on {@link NioTransport} (one selector thread
@@ -6,7 +6,7 @@ package org.glovearm.server;
  * {@link ThreadedTransport} (the JDK's {@code SSLSocket}, two threads per connection), which
  * keeps TLS the JDK's own code instead of a hand-driven {@code SSLEngine}.
  */
-interface Transport extends AutoCloseable {
+public interface Transport extends AutoCloseable {
     int port();
 
     /** Connections open right now, greeted or not. */

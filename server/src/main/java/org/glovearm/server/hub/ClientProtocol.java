@@ -1,4 +1,4 @@
-package org.glovearm.server;
+package org.glovearm.server.hub;
 
 import java.util.concurrent.TimeUnit;
 import java.util.function.BooleanSupplier;
@@ -17,30 +17,30 @@ import org.glovearm.protocol.net.ServerMessage;
  * silent one. Fed by one thread per connection (a reader thread, or the selector loop); only
  * {@link #checkDeadline} may also run on another thread (the TLS transport's sweep).
  */
-final class ClientProtocol implements LineFramer.Sink {
+public final class ClientProtocol implements LineFramer.Sink {
     private final Hub hub;
     private final Outbox outbox;
     private final Peer peer;
     private final BooleanSupplier closing;
-    private final ServerConfig config;
+    private final HubConfig config;
     private final LongSupplier nanoClock;
     private volatile Session session;
     /** Volatile: the reader writes it, a transport's sweep on another thread may read it. */
     private volatile long lastLineNanos;
 
     /** @param closing true once the transport is closing this client: further input is ignored */
-    ClientProtocol(Hub hub, Outbox outbox, Peer peer, BooleanSupplier closing, ServerConfig config) {
+    public ClientProtocol(Hub hub, Outbox outbox, Peer peer, BooleanSupplier closing, HubConfig config) {
         this.hub = hub;
         this.outbox = outbox;
         this.peer = peer;
         this.closing = closing;
         this.config = config;
-        this.nanoClock = config.nanoClock;
+        this.nanoClock = config.nanoClock();
         this.lastLineNanos = nanoClock.getAsLong();
     }
 
     /** The admitted session, or null before the welcome. */
-    Session session() {
+    public Session session() {
         return session;
     }
 
@@ -75,8 +75,8 @@ final class ClientProtocol implements LineFramer.Sink {
     }
 
     /** True when no complete line came within the deadline that applies now (handshake or idle). */
-    boolean isLate() {
-        long limitMs = session == null ? config.handshakeTimeoutMs : config.idleTimeoutMs;
+    public boolean isLate() {
+        long limitMs = session == null ? config.handshakeTimeoutMs() : config.idleTimeoutMs();
         return nanoClock.getAsLong() - lastLineNanos > TimeUnit.MILLISECONDS.toNanos(limitMs);
     }
 
@@ -85,11 +85,11 @@ final class ClientProtocol implements LineFramer.Sink {
      * call from the reader and from a transport's sweep thread: at worst both kick, and a second
      * kick of a closing peer adds nothing.
      */
-    boolean checkDeadline() {
+    public boolean checkDeadline() {
         if (closing.getAsBoolean()) {
             return false;
         }
-        long limitMs = session == null ? config.handshakeTimeoutMs : config.idleTimeoutMs;
+        long limitMs = session == null ? config.handshakeTimeoutMs() : config.idleTimeoutMs();
         if (nanoClock.getAsLong() - lastLineNanos <= TimeUnit.MILLISECONDS.toNanos(limitMs)) {
             return false;
         }
@@ -98,7 +98,7 @@ final class ClientProtocol implements LineFramer.Sink {
     }
 
     /** Tells the hub the connection is gone; the transport calls it once, when the link ends. */
-    void ended() {
+    public void ended() {
         if (session != null) {
             hub.leave(session);
         }

@@ -1,4 +1,4 @@
-package org.glovearm.server;
+package org.glovearm.server.hub;
 
 /**
  * Decides when a client has sent too many bad lines: a leaky bucket that gains one strike per bad

@@ -1,4 +1,4 @@
-package org.glovearm.server;
+package org.glovearm.server.hub;
 
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
@@ -18,6 +18,9 @@ import org.glovearm.protocol.net.NetError;
 import org.glovearm.protocol.net.NetProtocolException;
 import org.glovearm.protocol.net.Role;
 import org.glovearm.protocol.net.ServerMessage;
+import org.glovearm.server.auth.Tokens;
+import org.glovearm.server.recording.RecordingStore;
+import org.glovearm.server.recording.Replayer;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 
@@ -28,9 +31,9 @@ import org.slf4j.LoggerFactory;
  * {@link #handle} and {@link #leave} from their reader threads; the hub never blocks on a client,
  * it only queues into outboxes.
  */
-final class Hub {
+public final class Hub {
     /** Something that wants every source's stream too (the MQTT bridge). */
-    interface StreamTap {
+    public interface StreamTap {
         void onCommand(String source, ArmCommand command);
 
         /** The source disconnected (and no newer connection of that name replaced it). */
@@ -42,7 +45,7 @@ final class Hub {
     private static final String HALT_LINE = new ServerMessage.Halt(true).line() + "\n";
     private static final String RESUME_LINE = new ServerMessage.Halt(false).line() + "\n";
 
-    private final ServerConfig config;
+    private final HubConfig config;
     private final Tokens tokens;
     private final LongSupplier nanoClock;
     private final RecordingStore recordings;
@@ -65,18 +68,18 @@ final class Hub {
     private final Set<String> stoppedArms = ConcurrentHashMap.newKeySet();
     private final List<StreamTap> taps = new CopyOnWriteArrayList<>();
 
-    Hub(ServerConfig config, Tokens tokens, RecordingStore recordings) {
+    public Hub(HubConfig config, Tokens tokens, RecordingStore recordings) {
         this.config = config;
         this.tokens = tokens;
-        this.nanoClock = config.nanoClock;
+        this.nanoClock = config.nanoClock();
         this.recordings = recordings;
     }
 
-    void replayer(Replayer replayer) {
+    public void replayer(Replayer replayer) {
         this.replayer = replayer;
     }
 
-    void addTap(StreamTap tap) {
+    public void addTap(StreamTap tap) {
         taps.add(tap);
     }
 
@@ -92,7 +95,7 @@ final class Hub {
         }
         Role granted = grant(hello.role(), hello.token());
         Session session = new Session(hello.name(), granted, granted == Role.ARM ? hello.follow() : null,
-                outbox, peer, new StrikeBucket(config.strikeBurst, config.strikesLeakPerSecond));
+                outbox, peer, new StrikeBucket(config.strikeBurst(), config.strikesLeakPerSecond()));
         Session replaced;
         synchronized (byName) {
             Session existing = byName.get(hello.name());
@@ -100,8 +103,8 @@ final class Hub {
                 throw new NetProtocolException(NetError.NAME_IN_USE,
                         "'" + hello.name() + "' is connected as " + existing.role.wireName());
             }
-            outbox.streamDepth(granted == Role.OBSERVER ? config.observerStreamDepth : 1);
-            session.reply(new ServerMessage.Welcome(NetCodec.VERSION, session.name, granted, config.idleTimeoutMs));
+            outbox.streamDepth(granted == Role.OBSERVER ? config.observerStreamDepth() : 1);
+            session.reply(new ServerMessage.Welcome(NetCodec.VERSION, session.name, granted, config.idleTimeoutMs()));
             if (granted == Role.ARM && stoppedArms.contains(session.name)) {
                 session.outbox.hold(HALT_LINE);
             }
@@ -153,7 +156,7 @@ final class Hub {
     }
 
     /** Answers a bad line with its error; a client that keeps sending them is disconnected. */
-    void badLine(Session s, NetError error, String detail) {
+    public void badLine(Session s, NetError error, String detail) {
         if (s.strikes.strike(nanoClock.getAsLong())) {
             s.kick(NetError.TOO_MANY_ERRORS, "too many bad lines; last: " + detail);
         } else {
@@ -183,23 +186,23 @@ final class Hub {
      * Routes a command to one arm as if from {@code from} (a controller, a recording, the MQTT
      * bridge); false when no such arm is connected or it is stopped.
      */
-    boolean deliverToArm(String arm, String from, ArmCommand command) {
+    public boolean deliverToArm(String arm, String from, ArmCommand command) {
         Session target = named(arm);
         return target != null && target.role == Role.ARM && offerToArm(target, from, command, deliverLine(from, command),
                 nanoClock.getAsLong());
     }
 
     /** The session of that name, or null; for tests. */
-    Session session(String name) {
+    public Session session(String name) {
         return named(name);
     }
 
     /** Sources with at least one follower, for tests of the index's pruning. */
-    int followedSourceCount() {
+    public int followedSourceCount() {
         return followers.size();
     }
 
-    List<ClientStatus> status() {
+    public List<ClientStatus> status() {
         List<ClientStatus> rows = new ArrayList<>();
         for (Session s : byName.values()) {
             rows.add(s.status());
@@ -209,7 +212,7 @@ final class Hub {
     }
 
     /** Tells every client the server is going away and closes them after their last line. */
-    void shutdown() {
+    public void shutdown() {
         String last = new ServerMessage.Error(NetError.SHUTTING_DOWN, "server shutting down").line() + "\n";
         List<Session> everyone;
         synchronized (byName) { // includes a client welcomed a moment ago (see admit)
@@ -227,7 +230,7 @@ final class Hub {
         if (tokens.accepts(wanted, token)) {
             return wanted;
         }
-        if (config.allowAnonymousObservers) {
+        if (config.allowAnonymousObservers()) {
             return Role.OBSERVER;
         }
         throw new NetProtocolException(NetError.AUTH_FAILED,
@@ -465,7 +468,7 @@ final class Hub {
             return;
         }
         String name = m.recording() != null ? m.recording()
-                : RecordingStore.defaultName(m.source(), config.wallClock.instant());
+                : RecordingStore.defaultName(m.source(), config.wallClock().instant());
         synchronized (recorders) {
             if (recorders.containsKey(m.source())) {
                 refuse(s, NetError.RECORDING_FAILED, m.source() + " is already being recorded");

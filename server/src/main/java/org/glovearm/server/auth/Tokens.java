@@ -1,4 +1,4 @@
-package org.glovearm.server;
+package org.glovearm.server.auth;
 
 import java.nio.charset.StandardCharsets;
 import java.security.MessageDigest;

@@ -1,4 +1,4 @@
-package org.glovearm.server;
+package org.glovearm.server.recording;
 
 import java.util.Map;
 import java.util.concurrent.ConcurrentHashMap;
@@ -14,9 +14,9 @@ import org.glovearm.protocol.ArmCommand;
  * start time, not the previous step, so scheduling delays do not add up over a long recording.
  * One replay per arm: a new one cancels the running one.
  */
-final class Replayer {
+public final class Replayer {
     /** Where a replayed command goes; false when the arm is not connected (the step is skipped). */
-    interface Target {
+    public interface Target {
         boolean deliver(String arm, String from, ArmCommand command);
     }
 
@@ -70,14 +70,14 @@ final class Replayer {
     private final Target target;
     private final Map<String, Run> running = new ConcurrentHashMap<>();
 
-    Replayer(ScheduledExecutorService scheduler, LongSupplier nanoClock, Target target) {
+    public Replayer(ScheduledExecutorService scheduler, LongSupplier nanoClock, Target target) {
         this.scheduler = scheduler;
         this.nanoClock = nanoClock;
         this.target = target;
     }
 
     /** Starts playing {@code recording} to {@code arm}; an empty recording plays nothing. */
-    void start(RecordingStore.Recording recording, String arm) {
+    public void start(RecordingStore.Recording recording, String arm) {
         if (recording.steps().isEmpty()) {
             return;
         }
@@ -90,7 +90,7 @@ final class Replayer {
     }
 
     /** Cancels the replay to {@code arm}, if one runs; no step of it is delivered afterwards. */
-    boolean cancel(String arm) {
+    public boolean cancel(String arm) {
         Run run = running.remove(arm);
         if (run == null) {
             return false;
@@ -103,7 +103,7 @@ final class Replayer {
         return running.containsKey(arm);
     }
 
-    void cancelAll() {
+    public void cancelAll() {
         running.values().forEach(Run::cancel);
         running.clear();
     }

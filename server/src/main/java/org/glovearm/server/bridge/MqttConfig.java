@@ -1,4 +1,4 @@
-package org.glovearm.server;
+package org.glovearm.server.bridge;
 
 import java.util.Objects;
 

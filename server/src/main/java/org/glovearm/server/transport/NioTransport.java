@@ -1,4 +1,4 @@
-package org.glovearm.server;
+package org.glovearm.server.transport;
 
 import java.io.IOException;
 import java.net.InetSocketAddress;
@@ -24,6 +24,11 @@ import org.glovearm.protocol.LineFramer;
 import org.glovearm.protocol.net.NetCodec;
 import org.glovearm.protocol.net.NetError;
 import org.glovearm.protocol.net.ServerMessage;
+import org.glovearm.server.hub.ClientProtocol;
+import org.glovearm.server.hub.Hub;
+import org.glovearm.server.hub.Outbox;
+import org.glovearm.server.hub.Peer;
+import org.glovearm.server.hub.Session;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 
@@ -34,11 +39,11 @@ import org.slf4j.LoggerFactory;
  * selector once; routing done on the loop itself needs no wake-up. A client whose socket is full
  * keeps its bytes in a pending buffer (bounded by its outbox) and is written when it drains.
  */
-final class NioTransport implements Transport {
+public final class NioTransport implements Transport {
     private static final Logger LOG = LoggerFactory.getLogger(NioTransport.class);
     private static final long SWEEP_NANOS = TimeUnit.MILLISECONDS.toNanos(50);
 
-    private final ServerConfig config;
+    private final TransportConfig config;
     private final Hub hub;
     private final LongSupplier nanoClock;
     private final ServerSocketChannel listener;
@@ -52,20 +57,20 @@ final class NioTransport implements Transport {
     private final ByteBuffer readBuffer = ByteBuffer.allocate(16 * 1024);
     private volatile boolean closing;
 
-    NioTransport(ServerConfig config, Hub hub) throws IOException {
+    public NioTransport(TransportConfig config, Hub hub) throws IOException {
         this.config = config;
         this.hub = hub;
-        this.nanoClock = config.nanoClock;
+        this.nanoClock = config.nanoClock();
         this.listener = ServerSocketChannel.open();
         try {
             listener.setOption(StandardSocketOptions.SO_REUSEADDR, true);
-            listener.bind(new InetSocketAddress(config.bindAddress, config.port), 512);
+            listener.bind(new InetSocketAddress(config.bindAddress(), config.port()), 512);
             listener.configureBlocking(false);
             this.selector = Selector.open();
             listener.register(selector, SelectionKey.OP_ACCEPT);
         } catch (IOException e) {
             listener.close();
-            throw new IOException("cannot listen on " + config.bindAddress.getHostAddress() + ":" + config.port
+            throw new IOException("cannot listen on " + config.bindAddress().getHostAddress() + ":" + config.port()
                     + ": " + e.getMessage(), e);
         }
         this.loop = new Thread(this::run, "glovearm-nio");
@@ -92,7 +97,7 @@ final class NioTransport implements Transport {
         closing = true;
         selector.wakeup();
         try {
-            loop.join(config.closeGraceMs + 5_000);
+            loop.join(config.closeGraceMs() + 5_000);
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
         }
@@ -114,7 +119,7 @@ final class NioTransport implements Transport {
                 drainReady();
                 long now = nanoClock.getAsLong();
                 if (closing && closeDeadline == Long.MAX_VALUE) {
-                    closeDeadline = now + TimeUnit.MILLISECONDS.toNanos(config.closeGraceMs);
+                    closeDeadline = now + TimeUnit.MILLISECONDS.toNanos(config.closeGraceMs());
                     startClosing();
                 }
                 if (closing && (clients.isEmpty() || now > closeDeadline)) {
@@ -180,10 +185,10 @@ final class NioTransport implements Transport {
         try {
             ch.configureBlocking(false);
             ch.setOption(StandardSocketOptions.TCP_NODELAY, true);
-            if (open.get() >= config.maxConnections) {
+            if (open.get() >= config.maxConnections()) {
                 refused.incrementAndGet();
                 // A fresh socket's send buffer is empty: this one line cannot block.
-                ch.write(ByteBuffer.wrap((new ServerMessage.Error(NetError.SERVER_FULL, config.maxConnections
+                ch.write(ByteBuffer.wrap((new ServerMessage.Error(NetError.SERVER_FULL, config.maxConnections()
                         + " connections open").line() + "\n").getBytes(StandardCharsets.US_ASCII)));
                 ch.close();
                 return;
@@ -237,8 +242,8 @@ final class NioTransport implements Transport {
         Client(SocketChannel ch) {
             this.ch = ch;
             this.remote = String.valueOf(ch.socket().getRemoteSocketAddress());
-            this.outbox = new Outbox(config.replyQueueCapacity, 1, this::markReady);
-            this.protocol = new ClientProtocol(hub, outbox, this, this::isClosing, config);
+            this.outbox = new Outbox(config.replyQueueCapacity(), 1, this::markReady);
+            this.protocol = new ClientProtocol(hub, outbox, this, this::isClosing, config.hub());
         }
 
         /** Called under the outbox's lock: only enqueue, and wake the selector if another thread queued. */
@@ -251,7 +256,7 @@ final class NioTransport implements Transport {
 
         @Override
         public void closeAfter(String lastLine) {
-            finishDeadlineNanos = nanoClock.getAsLong() + TimeUnit.MILLISECONDS.toNanos(config.closeGraceMs);
+            finishDeadlineNanos = nanoClock.getAsLong() + TimeUnit.MILLISECONDS.toNanos(config.closeGraceMs());
             finishing = true;
             outbox.finish(lastLine);
         }

@@ -1,18 +1,19 @@
-package org.glovearm.server;
+package org.glovearm.server.transport;
 
 import java.io.IOException;
 import java.net.ServerSocket;
 import java.net.Socket;
 import java.util.Set;
 import java.util.concurrent.ConcurrentHashMap;
-import java.util.concurrent.ScheduledFuture;
 import java.util.concurrent.ScheduledExecutorService;
+import java.util.concurrent.ScheduledFuture;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicInteger;
 import java.util.concurrent.atomic.AtomicLong;
 import javax.net.ssl.SSLContext;
 import javax.net.ssl.SSLSocket;
 import javax.net.ssl.SSLSocketFactory;
+import org.glovearm.server.hub.Hub;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 
@@ -22,14 +23,14 @@ import org.slf4j.LoggerFactory;
  * thread, bounded by the handshake deadline), each served by a {@link Connection}. Over the cap
  * the plain socket is closed at once, with no TLS work on the accept thread.
  */
-final class ThreadedTransport implements Transport {
+public final class ThreadedTransport implements Transport {
     private static final Logger LOG = LoggerFactory.getLogger(ThreadedTransport.class);
     static final long SWEEP_MS = 100;
 
     private final ServerSocket listener;
     private final SSLSocketFactory tls;
     private final Hub hub;
-    private final ServerConfig config;
+    private final TransportConfig config;
     private final ScheduledExecutorService timer;
     private final Set<Connection> connections = ConcurrentHashMap.newKeySet();
     private final AtomicInteger open = new AtomicInteger();
@@ -39,7 +40,7 @@ final class ThreadedTransport implements Transport {
     private final ScheduledFuture<?> sweeper;
     private volatile boolean closing;
 
-    ThreadedTransport(ServerSocket listener, SSLContext tls, Hub hub, ServerConfig config,
+    public ThreadedTransport(ServerSocket listener, SSLContext tls, Hub hub, TransportConfig config,
             ScheduledExecutorService timer) {
         this.listener = listener;
         this.tls = tls.getSocketFactory();
@@ -91,7 +92,7 @@ final class ThreadedTransport implements Transport {
     }
 
     private void admit(Socket plain) {
-        if (open.incrementAndGet() > config.maxConnections) {
+        if (open.incrementAndGet() > config.maxConnections()) {
             open.decrementAndGet();
             refused.incrementAndGet();
             closeQuietly(plain);
@@ -124,7 +125,7 @@ final class ThreadedTransport implements Transport {
         for (Connection c : connections) {
             c.closeAfter(null);
         }
-        long deadline = System.nanoTime() + TimeUnit.MILLISECONDS.toNanos(config.closeGraceMs);
+        long deadline = System.nanoTime() + TimeUnit.MILLISECONDS.toNanos(config.closeGraceMs());
         while (open.get() > 0 && System.nanoTime() < deadline) {
             try {
                 Thread.sleep(10);
