@@ -16,9 +16,9 @@
 #define BAUD_RATE 9600UL
 #endif
 
-/* Longest accepted line without its terminator: the longest command, (180,180,180). One CR
- * before the LF is tolerated on top of this. */
-#define LINE_MAX_CHARS 13
+/* Longest accepted line without its terminator: the longest command, the five-servo
+ * (180,180,180,180,180). One CR before the LF is tolerated on top of this. */
+#define LINE_MAX_CHARS 21
 
 /* Receive ring: enough for a host that streams several lines ahead of the replies. */
 #define RX_BUFFER_BYTES 128

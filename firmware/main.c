@@ -1,7 +1,7 @@
 /*
- * main.c - glovearm firmware for the ATmega328p: receives (x,y,z) lines over the UART and drives
- * five hobby servos. Start-up order matters: the banner goes out before any pulse, and no pulse
- * at all until the first motion command (docs/protocol.md, "Power-up").
+ * main.c - glovearm firmware for the ATmega328p: receives (x,y,z) and (x,y,z,w,g) lines over the
+ * UART and drives five hobby servos. Start-up order matters: the banner goes out before any
+ * pulse, and no pulse at all until the first motion command (docs/protocol.md, "Power-up").
  */
 #include <avr/interrupt.h>
 #include <avr/wdt.h>

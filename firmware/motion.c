@@ -26,12 +26,12 @@ static uint8_t stopped(const motion_t *m)
     return m->state == MOTION_STOPPED || m->state == MOTION_OFF_STOPPED;
 }
 
-uint8_t motion_check_move(const motion_t *m, const settings_t *s, const uint16_t deg[3])
+uint8_t motion_check_move(const motion_t *m, const settings_t *s, const uint16_t *deg, uint8_t count)
 {
     if (stopped(m)) {
         return ERROR_STOPPED;
     }
-    for (uint8_t ch = 0; ch < 3; ch++) {
+    for (uint8_t ch = 0; ch < count; ch++) {
         if (!angle_allowed(s, ch, deg[ch])) {
             return ERROR_ANGLE_OUT_OF_RANGE;
         }
@@ -68,16 +68,16 @@ static void accept_command(motion_t *m)
     }
 }
 
-uint8_t motion_command_move(motion_t *m, const settings_t *s, const uint16_t deg[3])
+uint8_t motion_command_move(motion_t *m, const settings_t *s, const uint16_t *deg, uint8_t count)
 {
-    uint8_t status = motion_check_move(m, s, deg);
+    uint8_t status = motion_check_move(m, s, deg, count);
     if (status != STATUS_OK) {
         return status;
     }
     if (m->state == MOTION_OFF) {
         switch_on(m, s);
     }
-    for (uint8_t ch = 0; ch < 3; ch++) {
+    for (uint8_t ch = 0; ch < count; ch++) {
         m->target_cdeg[ch] = deg[ch] * CDEG_PER_DEG;
     }
     accept_command(m);

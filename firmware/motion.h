@@ -31,13 +31,15 @@ typedef struct {
 typedef enum { MOTION_EVENT_NONE, MOTION_EVENT_TIMEOUT } motion_event_t;
 
 void motion_init(motion_t *m);
-/* A (x,y,z) command: base, shoulder, elbow. Checks the channel limits first; on an error nothing
- * changes. The first command switches the pulses on (wrist and claw at their safe angles). */
-uint8_t motion_command_move(motion_t *m, const settings_t *s, const uint16_t deg[3]);
+/* A move: `count` angles for channels 0.. (3: the paper's (x,y,z), base, shoulder, elbow; 5:
+ * (x,y,z,w,g), and wrist and claw). Channels not given keep their targets. Checks the channel
+ * limits first; on an error nothing changes. The first command switches the pulses on (a channel
+ * not given at its safe angle). */
+uint8_t motion_command_move(motion_t *m, const settings_t *s, const uint16_t *deg, uint8_t count);
 /* One channel (e.g. the claw), same rules. */
 uint8_t motion_command_channel(motion_t *m, const settings_t *s, uint8_t ch, uint16_t deg);
 /* Checks a move against the limits without changing anything: check mode. */
-uint8_t motion_check_move(const motion_t *m, const settings_t *s, const uint16_t deg[3]);
+uint8_t motion_check_move(const motion_t *m, const settings_t *s, const uint16_t *deg, uint8_t count);
 uint8_t motion_check_channel(const motion_t *m, const settings_t *s, uint8_t ch, uint16_t deg);
 /* Freezes every channel where it is now; before the first command it only refuses motion. */
 void motion_stop(motion_t *m);

@@ -67,14 +67,26 @@ static uint8_t cursor_at_end(const cursor_t *cur)
     return cur->pos == cur->end ? STATUS_OK : ERROR_BAD_SYNTAX;
 }
 
-/* (x,y,z); the first failing element decides the code, left to right, like the host codec. */
+/* (x,y,z) or (x,y,z,w,g); the first failing element decides the code, left to right, like the
+ * host codec: a ',' after z asks for w and g, anything else there must be the ')'. */
 static uint8_t parse_move(cursor_t *cur, command_t *out)
 {
     uint8_t s;
-    if ((s = cursor_expect(cur, '(')) || (s = cursor_angle(cur, &out->a))
-        || (s = cursor_expect(cur, ',')) || (s = cursor_angle(cur, &out->b))
-        || (s = cursor_expect(cur, ',')) || (s = cursor_angle(cur, &out->c))
-        || (s = cursor_expect(cur, ')')) || (s = cursor_at_end(cur))) {
+    if ((s = cursor_expect(cur, '(')) || (s = cursor_angle(cur, &out->arg[0]))
+        || (s = cursor_expect(cur, ',')) || (s = cursor_angle(cur, &out->arg[1]))
+        || (s = cursor_expect(cur, ',')) || (s = cursor_angle(cur, &out->arg[2]))) {
+        return s;
+    }
+    out->count = MOVE_ANGLES_PAPER;
+    if (cur->pos < cur->end && cur->text[cur->pos] == ',') {
+        cur->pos++;
+        if ((s = cursor_angle(cur, &out->arg[3])) || (s = cursor_expect(cur, ','))
+            || (s = cursor_angle(cur, &out->arg[4]))) {
+            return s;
+        }
+        out->count = MOVE_ANGLES_ALL;
+    }
+    if ((s = cursor_expect(cur, ')')) || (s = cursor_at_end(cur))) {
         return s;
     }
     out->type = CMD_MOVE;
@@ -95,8 +107,8 @@ static uint8_t parse_setting(cursor_t *cur, command_t *out)
         return ERROR_BAD_SETTING_VALUE;
     }
     out->type = CMD_SET_SETTING;
-    out->a = (uint16_t)id;
-    out->b = (uint16_t)value;
+    out->arg[0] = (uint16_t)id;
+    out->arg[1] = (uint16_t)value;
     return STATUS_OK;
 }
 
@@ -118,8 +130,8 @@ static uint8_t parse_channel(cursor_t *cur, command_t *out)
         return ERROR_UNKNOWN_COMMAND;
     }
     out->type = CMD_SET_CHANNEL;
-    out->a = (uint16_t)channel;
-    out->b = (uint16_t)deg;
+    out->arg[0] = (uint16_t)channel;
+    out->arg[1] = (uint16_t)deg;
     return STATUS_OK;
 }
 

@@ -9,7 +9,7 @@
 #include <stdint.h>
 
 typedef enum {
-    CMD_MOVE,          /* (x,y,z): base, shoulder, elbow angles */
+    CMD_MOVE,          /* (x,y,z): base, shoulder, elbow; (x,y,z,w,g): and wrist, claw */
     CMD_HELP,          /* $ */
     CMD_LIST_SETTINGS, /* $$ */
     CMD_SET_SETTING,   /* $N=V */
@@ -18,11 +18,16 @@ typedef enum {
     CMD_RESTORE,       /* $RST: factory settings */
 } command_type_t;
 
+/* Angles on a move line: the paper's three, or five with the wrist and the claw. */
+#define MOVE_ANGLES_PAPER 3
+#define MOVE_ANGLES_ALL 5
+
 typedef struct {
     command_type_t type;
-    uint16_t a; /* CMD_MOVE: x; CMD_SET_SETTING: setting id; CMD_SET_CHANNEL: channel */
-    uint16_t b; /* CMD_MOVE: y; CMD_SET_SETTING: value; CMD_SET_CHANNEL: angle */
-    uint16_t c; /* CMD_MOVE: z */
+    uint8_t count; /* CMD_MOVE: angles on the line, MOVE_ANGLES_PAPER or MOVE_ANGLES_ALL */
+    /* CMD_MOVE: the angles, channel 0 (base) first; CMD_SET_SETTING: setting id, value;
+     * CMD_SET_CHANNEL: channel, angle */
+    uint16_t arg[MOVE_ANGLES_ALL];
 } command_t;
 
 /* Parses `len` bytes of `line` (terminator removed, one trailing CR tolerated). Returns

@@ -43,11 +43,10 @@ static void servos_update(void)
 
 static uint8_t execute_move(const command_t *cmd)
 {
-    const uint16_t deg[3] = { cmd->a, cmd->b, cmd->c };
     if (check_mode) {
-        return motion_check_move(&motion, &settings, deg);
+        return motion_check_move(&motion, &settings, cmd->arg, cmd->count);
     }
-    uint8_t status = motion_command_move(&motion, &settings, deg);
+    uint8_t status = motion_command_move(&motion, &settings, cmd->arg, cmd->count);
     servos_update();
     return status;
 }
@@ -55,16 +54,16 @@ static uint8_t execute_move(const command_t *cmd)
 static uint8_t execute_channel(const command_t *cmd)
 {
     if (check_mode) {
-        return motion_check_channel(&motion, &settings, (uint8_t)cmd->a, cmd->b);
+        return motion_check_channel(&motion, &settings, (uint8_t)cmd->arg[0], cmd->arg[1]);
     }
-    uint8_t status = motion_command_channel(&motion, &settings, (uint8_t)cmd->a, cmd->b);
+    uint8_t status = motion_command_channel(&motion, &settings, (uint8_t)cmd->arg[0], cmd->arg[1]);
     servos_update();
     return status;
 }
 
 static uint8_t execute_setting(const command_t *cmd)
 {
-    uint8_t status = settings_set(&settings, (uint8_t)cmd->a, cmd->b);
+    uint8_t status = settings_set(&settings, (uint8_t)cmd->arg[0], cmd->arg[1]);
     if (status == STATUS_OK) {
         motion_apply_limits(&motion, &settings);
     }

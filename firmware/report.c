@@ -75,5 +75,5 @@ void report_settings(const settings_t *s)
 
 void report_help(void)
 {
-    serial_write_text_P(PSTR("[HLP:(x,y,z) $$ $N=V $C $Pc=deg $RST ? ! ~ ^X]\n"));
+    serial_write_text_P(PSTR("[HLP:(x,y,z) (x,y,z,w,g) $$ $N=V $C $Pc=deg $RST ? ! ~ ^X]\n"));
 }

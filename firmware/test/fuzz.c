@@ -16,9 +16,11 @@
 #include "settings.h"
 
 #define MAX_ITERATIONS 20000000UL
-#define LINE_BYTES 24
+#define LINE_BYTES 32
 
 static uint64_t rng_state;
+/* Accepted move lines by their number of angles: the run must have covered both forms. */
+static unsigned long moves_by_count[6];
 
 static uint32_t rng_next(void)
 {
@@ -44,24 +46,34 @@ static void fail(const char *what, const char *line, uint8_t len)
     exit(1);
 }
 
-/* The grammar again, written differently (a table of expected character classes), as an oracle
- * for the hand-written parser: 0 ok, else the code the host codec gives. */
-static uint8_t oracle_move(const char *line, uint8_t len, uint16_t out[3])
+/* The grammar again, written differently (a table of expected separators), as an oracle for
+ * the hand-written parser: 0 ok (and the angles, and their count in *count), else the code the
+ * host codec gives. */
+static uint8_t oracle_move(const char *line, uint8_t len, uint16_t out[5], uint8_t *count)
 {
     if (len > 0 && line[len - 1] == '\r') {
         len--;
     }
-    if (len > 13) {
+    if (len > 21) {
         return ERROR_LINE_TOO_LONG;
     }
-    static const char separators[] = "(,,)";
+    /* The separator before each of the five fields, then the closing one. The three-angle line
+     * closes where the five-angle one has its fourth ','. */
+    static const char separators[] = "(,,,,)";
     uint8_t pos = 0;
-    for (uint8_t field = 0; field < 4; field++) {
-        if (pos >= len || line[pos] != separators[field]) {
+    uint8_t field = 0;
+    for (;;) {
+        char wanted = separators[field];
+        if (field == 3 && pos < len && line[pos] == ')') {
+            *count = 3;
+            wanted = ')';
+            field = 5;
+        }
+        if (pos >= len || line[pos] != wanted) {
             return ERROR_BAD_SYNTAX;
         }
         pos++;
-        if (field == 3) {
+        if (field == 5) {
             break;
         }
         uint8_t digits = 0;
@@ -78,6 +90,10 @@ static uint8_t oracle_move(const char *line, uint8_t len, uint16_t out[3])
             return ERROR_ANGLE_OUT_OF_RANGE;
         }
         out[field] = (uint16_t)value;
+        field++;
+        if (field == 5) {
+            *count = 5;
+        }
     }
     return pos == len ? STATUS_OK : ERROR_BAD_SYNTAX;
 }
@@ -94,9 +110,15 @@ static uint8_t random_line(char *line)
         return len;
     }
     /* structured: a valid-looking command, then a few mutations */
-    int n = rng_below(3) == 0
-        ? snprintf(line, LINE_BYTES, "$%u=%u", rng_below(60), rng_below(70000))
-        : snprintf(line, LINE_BYTES, "(%u,%u,%u)", rng_below(200), rng_below(200), rng_below(1100));
+    int n;
+    switch (rng_below(3)) {
+    case 0: n = snprintf(line, LINE_BYTES, "$%u=%u", rng_below(60), rng_below(70000)); break;
+    case 1: n = snprintf(line, LINE_BYTES, "(%u,%u,%u)", rng_below(200), rng_below(200), rng_below(1100)); break;
+    default:
+        n = snprintf(line, LINE_BYTES, "(%u,%u,%u,%u,%u)", rng_below(200), rng_below(200), rng_below(200),
+                     rng_below(200), rng_below(1100));
+        break;
+    }
     len = (uint8_t)n;
     for (uint32_t m = rng_below(3); m > 0; m--) {
         uint8_t at = (uint8_t)rng_below(len + 1u);
@@ -121,19 +143,23 @@ static void fuzz_parser_once(void)
         fail("unknown status", line, len);
     }
     if (len > 0 && line[0] == '$') {
-        if (status == STATUS_OK && cmd.type == CMD_SET_CHANNEL && (cmd.a >= SERVO_COUNT || cmd.b > 180)) {
+        if (status == STATUS_OK && cmd.type == CMD_SET_CHANNEL && (cmd.arg[0] >= SERVO_COUNT || cmd.arg[1] > 180)) {
             fail("channel command out of range", line, len);
         }
         return;
     }
-    uint16_t expected[3];
-    uint8_t oracle = oracle_move(line, len, expected);
+    uint16_t expected[5];
+    uint8_t count = 0;
+    uint8_t oracle = oracle_move(line, len, expected, &count);
     if (oracle != status) {
         fail("parser and oracle disagree", line, len);
     }
     if (status == STATUS_OK
-        && (cmd.type != CMD_MOVE || cmd.a != expected[0] || cmd.b != expected[1] || cmd.c != expected[2])) {
+        && (cmd.type != CMD_MOVE || cmd.count != count || memcmp(cmd.arg, expected, count * sizeof(expected[0])) != 0)) {
         fail("parsed values differ from the oracle", line, len);
+    }
+    if (status == STATUS_OK) {
+        moves_by_count[count]++;
     }
 }
 
@@ -189,8 +215,9 @@ static void fuzz_session_once(settings_t *s, motion_t *m)
         break;
     }
     case 1: {
-        const uint16_t deg[3] = { (uint16_t)rng_below(181), (uint16_t)rng_below(181), (uint16_t)rng_below(181) };
-        motion_command_move(m, s, deg);
+        const uint16_t deg[5] = { (uint16_t)rng_below(181), (uint16_t)rng_below(181), (uint16_t)rng_below(181),
+                                  (uint16_t)rng_below(181), (uint16_t)rng_below(181) };
+        motion_command_move(m, s, deg, rng_below(2) ? 3 : 5);
         break;
     }
     case 2:
@@ -250,7 +277,12 @@ int main(int argc, char **argv)
             break;
         }
     }
-    printf("fuzz: seed %s, %lu iterations in %.1f s, no failure\n", argv[1], i,
-           (double)(clock() - start) / CLOCKS_PER_SEC);
+    if (moves_by_count[3] == 0 || moves_by_count[5] == 0) {
+        fprintf(stderr, "fuzz: too short to accept both move forms (%lu three-angle, %lu five-angle)\n",
+                moves_by_count[3], moves_by_count[5]);
+        return 1;
+    }
+    printf("fuzz: seed %s, %lu iterations in %.1f s, no failure (%lu three-angle and %lu five-angle moves)\n",
+           argv[1], i, (double)(clock() - start) / CLOCKS_PER_SEC, moves_by_count[3], moves_by_count[5]);
     return 0;
 }

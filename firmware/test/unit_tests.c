@@ -37,14 +37,47 @@ static void test_parser_accepts_moves(void)
     command_t cmd;
     CHECK_EQ(parse("(90,45,180)", &cmd), STATUS_OK);
     CHECK_EQ(cmd.type, CMD_MOVE);
-    CHECK_EQ(cmd.a, 90);
-    CHECK_EQ(cmd.b, 45);
-    CHECK_EQ(cmd.c, 180);
+    CHECK_EQ(cmd.arg[0], 90);
+    CHECK_EQ(cmd.arg[1], 45);
+    CHECK_EQ(cmd.arg[2], 180);
     CHECK_EQ(parse("(0,0,0)\r", &cmd), STATUS_OK);
     CHECK_EQ(parse("(180,180,180)", &cmd), STATUS_OK);
     CHECK_EQ(parse("(180,180,180)\r", &cmd), STATUS_OK);
     CHECK_EQ(parse("(007,010,000)", &cmd), STATUS_OK);
-    CHECK_EQ(cmd.a, 7);
+    CHECK_EQ(cmd.arg[0], 7);
+    CHECK_EQ(cmd.count, 3);
+}
+
+static void test_parser_accepts_five_angle_moves(void)
+{
+    command_t cmd;
+    CHECK_EQ(parse("(90,45,180,10,170)", &cmd), STATUS_OK);
+    CHECK_EQ(cmd.type, CMD_MOVE);
+    CHECK_EQ(cmd.count, 5);
+    CHECK_EQ(cmd.arg[0], 90);
+    CHECK_EQ(cmd.arg[1], 45);
+    CHECK_EQ(cmd.arg[2], 180);
+    CHECK_EQ(cmd.arg[3], 10);
+    CHECK_EQ(cmd.arg[4], 170);
+    CHECK_EQ(parse("(180,180,180,180,180)", &cmd), STATUS_OK);
+    CHECK_EQ(parse("(180,180,180,180,180)\r", &cmd), STATUS_OK);
+    CHECK_EQ(parse("(0,0,0,000,007)", &cmd), STATUS_OK);
+    CHECK_EQ(cmd.arg[4], 7);
+    CHECK_EQ(parse("(1,2,3,4)", &cmd), ERROR_BAD_SYNTAX);
+    CHECK_EQ(parse("(1,2,3,4,)", &cmd), ERROR_BAD_SYNTAX);
+    CHECK_EQ(parse("(1,2,3,,5)", &cmd), ERROR_BAD_SYNTAX);
+    CHECK_EQ(parse("(1,2,3,4,5", &cmd), ERROR_BAD_SYNTAX);
+    CHECK_EQ(parse("(1,2,3,4,5,6)", &cmd), ERROR_BAD_SYNTAX);
+    CHECK_EQ(parse("(1,2,3,4,5))", &cmd), ERROR_BAD_SYNTAX);
+    CHECK_EQ(parse("(1,2,3,4;5)", &cmd), ERROR_BAD_SYNTAX);
+    CHECK_EQ(parse("(1,2,3,)", &cmd), ERROR_BAD_SYNTAX);
+    CHECK_EQ(parse("(1,2,3,1000,5)", &cmd), ERROR_BAD_SYNTAX);
+    CHECK_EQ(parse("(1,2,3,181,5)", &cmd), ERROR_ANGLE_OUT_OF_RANGE);
+    CHECK_EQ(parse("(1,2,3,4,999)", &cmd), ERROR_ANGLE_OUT_OF_RANGE);
+    CHECK_EQ(parse("(1,2,3,181,x)", &cmd), ERROR_ANGLE_OUT_OF_RANGE); /* left to right */
+    CHECK_EQ(parse("(1,2,3,x,181)", &cmd), ERROR_BAD_SYNTAX);
+    CHECK_EQ(parse("(180,180,180,180,180)x", &cmd), ERROR_LINE_TOO_LONG);
+    CHECK_EQ(parse("(180,180,180,180,1800)", &cmd), ERROR_LINE_TOO_LONG);
 }
 
 static void test_parser_rejects_like_the_host_codec(void)
@@ -65,9 +98,9 @@ static void test_parser_rejects_like_the_host_codec(void)
     CHECK_EQ(parse("(1,999,3)", &cmd), ERROR_ANGLE_OUT_OF_RANGE);
     CHECK_EQ(parse("(1,999,x)", &cmd), ERROR_ANGLE_OUT_OF_RANGE); /* left to right */
     CHECK_EQ(parse("(1,x,999)", &cmd), ERROR_BAD_SYNTAX);
-    CHECK_EQ(parse("(180,180,180)x", &cmd), ERROR_LINE_TOO_LONG);
-    CHECK_EQ(parse("(1,2,3)       ", &cmd), ERROR_LINE_TOO_LONG);
-    CHECK_EQ(parse("(1,2,3)      ", &cmd), ERROR_BAD_SYNTAX);
+    CHECK_EQ(parse("(180,180,180)x", &cmd), ERROR_BAD_SYNTAX);
+    CHECK_EQ(parse("(1,2,3)               ", &cmd), ERROR_LINE_TOO_LONG); /* 22 characters */
+    CHECK_EQ(parse("(1,2,3)              ", &cmd), ERROR_BAD_SYNTAX);     /* 21 */
     const char nul_line[] = { '(', '1', ',', 0, ',', '3', ')' };
     CHECK_EQ(parser_parse_line(nul_line, sizeof(nul_line), &cmd), ERROR_BAD_SYNTAX);
 }
@@ -85,8 +118,8 @@ static void test_parser_system_commands(void)
     CHECK_EQ(cmd.type, CMD_RESTORE);
     CHECK_EQ(parse("$21=2400", &cmd), STATUS_OK);
     CHECK_EQ(cmd.type, CMD_SET_SETTING);
-    CHECK_EQ(cmd.a, 21);
-    CHECK_EQ(cmd.b, 2400);
+    CHECK_EQ(cmd.arg[0], 21);
+    CHECK_EQ(cmd.arg[1], 2400);
     CHECK_EQ(parse("$0=65535", &cmd), STATUS_OK);
     CHECK_EQ(parse("$0=65536", &cmd), ERROR_BAD_SETTING_VALUE);
     CHECK_EQ(parse("$0=123456", &cmd), ERROR_BAD_SYNTAX);
@@ -95,8 +128,8 @@ static void test_parser_system_commands(void)
     CHECK_EQ(parse("$1", &cmd), ERROR_BAD_SYNTAX);
     CHECK_EQ(parse("$P4=30", &cmd), STATUS_OK);
     CHECK_EQ(cmd.type, CMD_SET_CHANNEL);
-    CHECK_EQ(cmd.a, 4);
-    CHECK_EQ(cmd.b, 30);
+    CHECK_EQ(cmd.arg[0], 4);
+    CHECK_EQ(cmd.arg[1], 30);
     CHECK_EQ(parse("$P5=30", &cmd), ERROR_UNKNOWN_COMMAND);
     CHECK_EQ(parse("$P4=181", &cmd), ERROR_ANGLE_OUT_OF_RANGE);
     CHECK_EQ(parse("$P9=181", &cmd), ERROR_ANGLE_OUT_OF_RANGE); /* the angle before the channel */
@@ -181,7 +214,7 @@ static void test_motion_power_up_and_slew(void)
     CHECK_EQ(motion_step(&m, &s, 20), MOTION_EVENT_NONE);
     CHECK_EQ(motion_pulses_on(&m), 0);
     const uint16_t first[3] = { 0, 180, 45 };
-    CHECK_EQ(motion_command_move(&m, &s, first), STATUS_OK);
+    CHECK_EQ(motion_command_move(&m, &s, first, 3), STATUS_OK);
     CHECK_EQ(motion_pulses_on(&m), 1);
     CHECK_EQ(m.pos_cdeg[0], 0); /* no slew from an unknown position: straight to the first pose */
     CHECK_EQ(m.pos_cdeg[4], 9000);
@@ -189,7 +222,7 @@ static void test_motion_power_up_and_slew(void)
     CHECK_EQ(motion_pulse_ticks(&m, &s, 1, 2), 4800);
     CHECK_EQ(motion_pulse_ticks(&m, &s, 2, 2), 2016); /* 544 + 1856/4 = 1008 us */
     const uint16_t next[3] = { 180, 180, 45 };
-    CHECK_EQ(motion_command_move(&m, &s, next), STATUS_OK);
+    CHECK_EQ(motion_command_move(&m, &s, next, 3), STATUS_OK);
     motion_step(&m, &s, 20);
     CHECK_EQ(m.pos_cdeg[0], 360); /* 180 deg/s for 20 ms */
     for (int i = 0; i < 49; i++) {
@@ -197,6 +230,39 @@ static void test_motion_power_up_and_slew(void)
     }
     CHECK_EQ(m.pos_cdeg[0], 18000);
     CHECK_EQ(motion_pulse_ticks(&m, &s, 0, 2), 4800);
+}
+
+/* The five-angle line sets the wrist and the claw too, under the same slew limit; a three-angle
+ * line after it leaves them where they are. */
+static void test_motion_five_angle_move(void)
+{
+    settings_t s;
+    motion_t m;
+    fresh_settings(&s);
+    motion_init(&m);
+    const uint16_t first[5] = { 10, 20, 30, 0, 180 };
+    CHECK_EQ(motion_command_move(&m, &s, first, 5), STATUS_OK);
+    CHECK_EQ(m.pos_cdeg[3], 0); /* the first command: straight there, wrist and claw too */
+    CHECK_EQ(m.pos_cdeg[4], 18000);
+    CHECK_EQ(motion_pulse_ticks(&m, &s, 3, 2), 1088);
+    CHECK_EQ(motion_pulse_ticks(&m, &s, 4, 2), 4800);
+    const uint16_t next[5] = { 10, 20, 30, 180, 0 };
+    CHECK_EQ(motion_command_move(&m, &s, next, 5), STATUS_OK);
+    motion_step(&m, &s, 20);
+    CHECK_EQ(m.pos_cdeg[3], 360); /* 180 deg/s for 20 ms, as every channel */
+    CHECK_EQ(m.pos_cdeg[4], 18000 - 360);
+    const uint16_t paper[3] = { 90, 90, 90 };
+    CHECK_EQ(motion_command_move(&m, &s, paper, 3), STATUS_OK);
+    CHECK_EQ(m.target_cdeg[3], 18000); /* untouched by (x,y,z) */
+    CHECK_EQ(m.target_cdeg[4], 0);
+    CHECK_EQ(m.target_cdeg[0], 9000);
+    /* A wrist or claw angle outside its limits refuses the whole line. */
+    CHECK_EQ(settings_set(&s, 44, 100), STATUS_OK);
+    const uint16_t wide[5] = { 1, 2, 3, 4, 101 };
+    CHECK_EQ(motion_command_move(&m, &s, wide, 5), ERROR_ANGLE_OUT_OF_RANGE);
+    CHECK_EQ(motion_check_move(&m, &s, wide, 5), ERROR_ANGLE_OUT_OF_RANGE);
+    CHECK_EQ(m.target_cdeg[0], 9000);
+    CHECK_EQ(motion_check_move(&m, &s, wide, 3), STATUS_OK); /* the same x,y,z alone is fine */
 }
 
 static void test_motion_limits_and_stop(void)
@@ -207,20 +273,20 @@ static void test_motion_limits_and_stop(void)
     motion_init(&m);
     CHECK_EQ(settings_set(&s, 30, 20), STATUS_OK);
     const uint16_t low[3] = { 10, 90, 90 };
-    CHECK_EQ(motion_command_move(&m, &s, low), ERROR_ANGLE_OUT_OF_RANGE);
+    CHECK_EQ(motion_command_move(&m, &s, low, 3), ERROR_ANGLE_OUT_OF_RANGE);
     CHECK_EQ(motion_pulses_on(&m), 0);
     const uint16_t ok[3] = { 30, 90, 90 };
-    CHECK_EQ(motion_command_move(&m, &s, ok), STATUS_OK);
+    CHECK_EQ(motion_command_move(&m, &s, ok, 3), STATUS_OK);
     CHECK_EQ(motion_command_channel(&m, &s, 4, 10), STATUS_OK);
     motion_step(&m, &s, 20);
     motion_stop(&m);
     CHECK_EQ(m.state, MOTION_STOPPED);
-    CHECK_EQ(motion_command_move(&m, &s, ok), ERROR_STOPPED);
+    CHECK_EQ(motion_command_move(&m, &s, ok, 3), ERROR_STOPPED);
     uint16_t frozen = m.pos_cdeg[4];
     motion_step(&m, &s, 20);
     CHECK_EQ(m.pos_cdeg[4], frozen);
     motion_resume(&m);
-    CHECK_EQ(motion_command_move(&m, &s, ok), STATUS_OK);
+    CHECK_EQ(motion_command_move(&m, &s, ok, 3), STATUS_OK);
     CHECK_EQ(settings_set(&s, 30, 40), STATUS_OK);
     motion_apply_limits(&m, &s);
     CHECK_EQ(m.target_cdeg[0], 4000);
@@ -237,8 +303,8 @@ static void test_motion_stop_before_the_first_command(void)
     CHECK_EQ(m.state, MOTION_OFF_STOPPED); /* reported as "stop" */
     CHECK_EQ(motion_pulses_on(&m), 0);
     const uint16_t pose[3] = { 10, 20, 30 };
-    CHECK_EQ(motion_command_move(&m, &s, pose), ERROR_STOPPED);
-    CHECK_EQ(motion_check_move(&m, &s, pose), ERROR_STOPPED);
+    CHECK_EQ(motion_command_move(&m, &s, pose, 3), ERROR_STOPPED);
+    CHECK_EQ(motion_check_move(&m, &s, pose, 3), ERROR_STOPPED);
     CHECK_EQ(motion_command_channel(&m, &s, 4, 30), ERROR_STOPPED);
     CHECK_EQ(motion_step(&m, &s, 20), MOTION_EVENT_NONE);
     motion_stop(&m);
@@ -247,7 +313,7 @@ static void test_motion_stop_before_the_first_command(void)
     motion_resume(&m);
     CHECK_EQ(m.state, MOTION_OFF);
     CHECK_EQ(motion_pulses_on(&m), 0);
-    CHECK_EQ(motion_command_move(&m, &s, pose), STATUS_OK);
+    CHECK_EQ(motion_command_move(&m, &s, pose, 3), STATUS_OK);
     CHECK_EQ(m.pos_cdeg[0], 1000); /* still the first command: applied directly, no slew */
     CHECK_EQ(m.pos_cdeg[4], 9000);
 }
@@ -261,9 +327,9 @@ static void test_motion_stall_moves_at_most_two_frames(void)
     fresh_settings(&s);
     motion_init(&m);
     const uint16_t start[3] = { 0, 90, 90 };
-    CHECK_EQ(motion_command_move(&m, &s, start), STATUS_OK);
+    CHECK_EQ(motion_command_move(&m, &s, start, 3), STATUS_OK);
     const uint16_t far[3] = { 180, 90, 90 };
-    CHECK_EQ(motion_command_move(&m, &s, far), STATUS_OK);
+    CHECK_EQ(motion_command_move(&m, &s, far, 3), STATUS_OK);
     CHECK_EQ(motion_frames(&m, &s, 8, 20), MOTION_EVENT_NONE);
     CHECK_EQ(m.pos_cdeg[0], 2 * 360); /* 7.2 degrees, not 28.8 */
     CHECK_EQ(motion_frames(&m, &s, 255, 20), MOTION_EVENT_TIMEOUT); /* a 5 s stall */
@@ -273,7 +339,7 @@ static void test_motion_stall_moves_at_most_two_frames(void)
     CHECK_EQ(motion_frames(&m, &s, 0, 20), MOTION_EVENT_NONE);
     CHECK_EQ(m.pos_cdeg[0], 5 * 360);
     /* The command timeout still counts every frame: 1000 ms in one call fires it. */
-    CHECK_EQ(motion_command_move(&m, &s, far), STATUS_OK);
+    CHECK_EQ(motion_command_move(&m, &s, far, 3), STATUS_OK);
     CHECK_EQ(motion_frames(&m, &s, 49, 20), MOTION_EVENT_NONE);
     CHECK_EQ(motion_frames(&m, &s, 1, 20), MOTION_EVENT_TIMEOUT);
     CHECK_EQ(m.state, MOTION_TIMEOUT);
@@ -289,7 +355,7 @@ static void test_motion_timeout(void)
     fresh_settings(&s);
     motion_init(&m);
     const uint16_t pose[3] = { 10, 20, 30 };
-    CHECK_EQ(motion_command_move(&m, &s, pose), STATUS_OK);
+    CHECK_EQ(motion_command_move(&m, &s, pose, 3), STATUS_OK);
     int frames = 0;
     while (motion_step(&m, &s, 20) == MOTION_EVENT_NONE && frames < 1000) {
         frames++;
@@ -298,7 +364,7 @@ static void test_motion_timeout(void)
     CHECK_EQ(m.state, MOTION_TIMEOUT);
     CHECK_EQ(m.target_cdeg[0], 9000);
     CHECK_EQ(motion_step(&m, &s, 20), MOTION_EVENT_NONE); /* reported once */
-    CHECK_EQ(motion_command_move(&m, &s, pose), STATUS_OK);
+    CHECK_EQ(motion_command_move(&m, &s, pose, 3), STATUS_OK);
     CHECK_EQ(m.state, MOTION_RUN);
     CHECK_EQ(settings_set(&s, 1, TIMEOUT_ACTION_HOLD), STATUS_OK);
     for (int i = 0; i < 50; i++) {
@@ -334,7 +400,7 @@ static void test_realtime_bytes_keep_their_order(void)
     fresh_settings(&s);
     motion_init(&m);
     const uint16_t pose[3] = { 10, 20, 30 };
-    CHECK_EQ(motion_command_move(&m, &s, pose), STATUS_OK);
+    CHECK_EQ(motion_command_move(&m, &s, pose, 3), STATUS_OK);
     CHECK_EQ(realtime_pass(&m, "~!"), MOTION_STOPPED); /* the stop came last: stays stopped */
     CHECK_EQ(realtime_pass(&m, "!~"), MOTION_RUN);     /* stop, then resume */
     CHECK_EQ(realtime_pass(&m, "!~!"), MOTION_STOPPED);
@@ -437,12 +503,14 @@ static void test_rx_random_overruns_keep_lines_in_step(void)
 int main(void)
 {
     test_parser_accepts_moves();
+    test_parser_accepts_five_angle_moves();
     test_parser_rejects_like_the_host_codec();
     test_parser_system_commands();
     test_settings_defaults_and_persistence();
     test_settings_reject_and_keep();
     test_settings_corrupt_eeprom_restores_defaults();
     test_motion_power_up_and_slew();
+    test_motion_five_angle_move();
     test_motion_limits_and_stop();
     test_motion_stop_before_the_first_command();
     test_motion_stall_moves_at_most_two_frames();

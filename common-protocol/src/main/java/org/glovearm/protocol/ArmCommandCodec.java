@@ -3,27 +3,30 @@ package org.glovearm.protocol;
 import java.nio.charset.StandardCharsets;
 
 /**
- * Encodes and decodes the {@code (x,y,z)} line. The grammar (docs/protocol.md):
+ * Encodes and decodes the {@code (x,y,z)} line and its five-servo extension {@code (x,y,z,w,g)}.
+ * The grammar (docs/protocol.md):
  *
  * <pre>
- * command = "(" angle "," angle "," angle ")"      ; then LF, or CR LF
- * angle   = 1*3DIGIT                               ; value 0..180
+ * command = "(" angle "," angle "," angle [ "," angle "," angle ] ")"   ; then LF, or CR LF
+ * angle   = 1*3DIGIT                                                  ; value 0..180
  * </pre>
  *
- * No spaces, no signs, nothing after {@code ")"}. The longest command is 13 characters,
- * {@code (180,180,180)}. The decoder works on one line with its terminator already removed, as a
- * {@link LineFramer} delivers it; it never throws anything but {@link ProtocolException}.
+ * No spaces, no signs, nothing after {@code ")"}. The longest command is 21 characters,
+ * {@code (180,180,180,180,180)}. The decoder works on one line with its terminator already
+ * removed, as a {@link LineFramer} delivers it; it never throws anything but
+ * {@link ProtocolException}.
  */
 public final class ArmCommandCodec {
     /** Characters in the longest valid command, without its terminator. */
-    public static final int MAX_COMMAND_CHARS = 13;
+    public static final int MAX_COMMAND_CHARS = 21;
 
     private ArmCommandCodec() {
     }
 
     /** The text of a command without terminator. */
     public static String format(ArmCommand command) {
-        return "(" + command.xDeg() + "," + command.yDeg() + "," + command.zDeg() + ")";
+        String xyz = "(" + command.xDeg() + "," + command.yDeg() + "," + command.zDeg();
+        return command.setsWristAndClaw() ? xyz + "," + command.wDeg() + "," + command.gDeg() + ")" : xyz + ")";
     }
 
     /** The bytes sent on a link: the text and a single LF. */
@@ -34,7 +37,7 @@ public final class ArmCommandCodec {
     /**
      * Decodes one line (without its LF; a trailing CR is tolerated).
      *
-     * @throws ProtocolException {@link ErrorCode#LINE_TOO_LONG} for more than 13 characters,
+     * @throws ProtocolException {@link ErrorCode#LINE_TOO_LONG} for more than 21 characters,
      *     {@link ErrorCode#ANGLE_OUT_OF_RANGE} for an angle above 180, otherwise
      *     {@link ErrorCode#BAD_SYNTAX}
      */
@@ -54,12 +57,21 @@ public final class ArmCommandCodec {
         int y = cursor.angle("y");
         cursor.expect(',');
         int z = cursor.angle("z");
+        int w = ArmCommand.UNSET;
+        int g = ArmCommand.UNSET;
+        // The first failing element decides the code, left to right, as in firmware/parser.c.
+        if (cursor.pos < end && line.charAt(cursor.pos) == ',') {
+            cursor.pos++;
+            w = cursor.angle("w");
+            cursor.expect(',');
+            g = cursor.angle("g");
+        }
         cursor.expect(')');
         if (cursor.pos != end) {
             throw new ProtocolException(ErrorCode.BAD_SYNTAX,
                     "unexpected " + describe(line.charAt(cursor.pos)) + " at column " + (cursor.pos + 1));
         }
-        return new ArmCommand(x, y, z);
+        return new ArmCommand(x, y, z, w, g);
     }
 
     private static String describe(char c) {

@@ -19,6 +19,24 @@ class ArmCommandCodecTest {
     }
 
     @Test
+    void encodesTheFiveAngleLineOnlyWhenWristAndClawAreSet() {
+        assertArrayEquals("(90,0,180,45,7)\n".getBytes(StandardCharsets.US_ASCII),
+                ArmCommandCodec.encodeLine(new ArmCommand(90, 0, 180, 45, 7)));
+        assertEquals("(1,2,3)", new ArmCommand(1, 2, 3).toString());
+        assertEquals(ArmCommandCodec.MAX_COMMAND_CHARS, new ArmCommand(180, 180, 180, 180, 180).toString().length());
+    }
+
+    @Test
+    void fiveAngleCommandsRoundTrip() throws ProtocolException {
+        for (int w = 0; w <= 180; w += 13) {
+            for (int g : new int[] {0, 1, 9, 10, 99, 100, 179, 180}) {
+                ArmCommand c = new ArmCommand(180 - w, 90, g, w, g);
+                assertEquals(c, ArmCommandCodec.parse(ArmCommandCodec.format(c)));
+            }
+        }
+    }
+
+    @Test
     void everyCommandRoundTrips() throws ProtocolException {
         for (int x = 0; x <= 180; x += 7) {
             for (int y = 0; y <= 180; y += 11) {
@@ -34,13 +52,26 @@ class ArmCommandCodecTest {
     @CsvSource({"'(0,0,0)',0,0,0", "'(180,180,180)',180,180,180", "'(007,90,1)',7,90,1",
         "'(1,2,3)\r',1,2,3"})
     void parsesValidLines(String line, int x, int y, int z) throws ProtocolException {
-        assertEquals(new ArmCommand(x, y, z), ArmCommandCodec.parse(line));
+        ArmCommand c = ArmCommandCodec.parse(line);
+        assertEquals(new ArmCommand(x, y, z), c);
+        assertEquals(3, c.servoCount());
+    }
+
+    @ParameterizedTest
+    @CsvSource({"'(0,0,0,0,0)',0,0,0,0,0", "'(180,180,180,180,180)',180,180,180,180,180",
+        "'(007,90,1,000,09)',7,90,1,0,9", "'(1,2,3,4,5)\r',1,2,3,4,5"})
+    void parsesValidFiveAngleLines(String line, int x, int y, int z, int w, int g) throws ProtocolException {
+        ArmCommand c = ArmCommandCodec.parse(line);
+        assertEquals(new ArmCommand(x, y, z, w, g), c);
+        assertEquals(5, c.servoCount());
     }
 
     @ParameterizedTest
     @ValueSource(strings = {"", "(", "()", "(1,2)", "(1,2,3", "1,2,3)", "(1,,3)", "( 1,2,3)",
         "(1,2,3) ", "(-1,2,3)", "(+1,2,3)", "(1.5,2,3)", "(a,2,3)", "[1,2,3]", "(1;2;3)",
-        "(1,2,3,4)", "(1234,2,3)", "(1,2,3)x", "\u0000\u0000", "(1,2,\u00ff)", "(0x1,2,3)"})
+        "(1,2,3,4)", "(1234,2,3)", "(1,2,3)x", "\u0000\u0000", "(1,2,\u00ff)", "(0x1,2,3)",
+        "(1,2,3,4,)", "(1,2,3,,5)", "(1,2,3,4,5", "(1,2,3,4,5,6)", "(1,2,3,4,5))", "(1,2,3,4;5)",
+        "(1,2,3,4,5) ", "(1,2,3,-4,5)", "(1,2,3,4,1800)", "(180,180,180,180,180,1)", "(1,2,3,)"})
     void rejectsMalformedLinesAsBadSyntaxOrTooLong(String line) {
         ProtocolException e = assertThrows(ProtocolException.class, () -> ArmCommandCodec.parse(line));
         // Each malformed line is typed: syntax, or length when it cannot be a command at all.
@@ -52,7 +83,8 @@ class ArmCommandCodecTest {
     }
 
     @ParameterizedTest
-    @ValueSource(strings = {"(181,0,0)", "(0,999,0)", "(0,0,200)"})
+    @ValueSource(strings = {"(181,0,0)", "(0,999,0)", "(0,0,200)", "(0,0,0,181,0)", "(0,0,0,0,999)",
+        "(181,0,0,0,x)"})
     void rejectsAnglesAbove180(String line) {
         ProtocolException e = assertThrows(ProtocolException.class, () -> ArmCommandCodec.parse(line));
         assertEquals(ErrorCode.ANGLE_OUT_OF_RANGE, e.code());
@@ -61,7 +93,7 @@ class ArmCommandCodecTest {
     @Test
     void rejectsOverlongLinesBeforeLookingInside() {
         ProtocolException e = assertThrows(ProtocolException.class,
-                () -> ArmCommandCodec.parse("(180,180,1800)"));
+                () -> ArmCommandCodec.parse("(180,180,180,180,1800)"));
         assertEquals(ErrorCode.LINE_TOO_LONG, e.code());
         String huge = "(" + "9".repeat(100_000) + ",1,1)";
         assertEquals(ErrorCode.LINE_TOO_LONG,
@@ -72,6 +104,10 @@ class ArmCommandCodecTest {
     void errorMessagesNameTheColumn() {
         ProtocolException e = assertThrows(ProtocolException.class, () -> ArmCommandCodec.parse("(1,2;3)"));
         assertEquals("line does not match the grammar: expected ',' at column 5, found ';'", e.getMessage());
+        e = assertThrows(ProtocolException.class, () -> ArmCommandCodec.parse("(1,2,3,4)"));
+        assertEquals("line does not match the grammar: expected ',' at column 9, found ')'", e.getMessage());
+        e = assertThrows(ProtocolException.class, () -> ArmCommandCodec.parse("(1,2,3,4,5,6)"));
+        assertEquals("line does not match the grammar: expected ')' at column 11, found ','", e.getMessage());
     }
 
     @Test
@@ -80,6 +116,24 @@ class ArmCommandCodecTest {
         assertThrows(IllegalArgumentException.class, () -> new ArmCommand(0, 181, 0));
         assertEquals(new ArmCommand(0, 180, 91), ArmCommand.clamped(-20.2, 500, 90.5));
         assertThrows(IllegalArgumentException.class, () -> ArmCommand.clamped(Double.NaN, 0, 0));
+        assertThrows(IllegalArgumentException.class, () -> new ArmCommand(0, 0, 0, 181, 0));
+        assertThrows(IllegalArgumentException.class, () -> new ArmCommand(0, 0, 0, 0, -2));
+        // Wrist and claw come together: one unset and the other set is no line of the grammar.
+        assertThrows(IllegalArgumentException.class, () -> new ArmCommand(0, 0, 0, ArmCommand.UNSET, 5));
+        assertThrows(IllegalArgumentException.class, () -> new ArmCommand(0, 0, 0, 5, ArmCommand.UNSET));
+        assertEquals(new ArmCommand(0, 180, 91, 0, 180), ArmCommand.clamped(-20.2, 500, 90.5, -1, 181));
+    }
+
+    @Test
+    void aCommandIsCutOrKeptForTheServosASenderDrives() {
+        ArmCommand five = new ArmCommand(10, 20, 30, 40, 50);
+        ArmCommand three = new ArmCommand(10, 20, 30);
+        assertEquals(three, five.forServos(3));
+        assertEquals(five, five.forServos(5));
+        assertEquals(three, three.forServos(5));
+        assertEquals(five, three.withWristAndClaw(40, 50));
+        assertEquals(three, five.threeAngles());
+        assertThrows(IllegalArgumentException.class, () -> five.forServos(4));
     }
 
     @Test

@@ -139,9 +139,11 @@ class NetCodecTest {
     @Test
     void commandsFollowTheDocumentedGrammarAndCodesOnTcp() {
         String stream = "(1,2,3)\r\n(1,2,3)\r\r\nsend arm-1 (1,2,3)\r\r\n(0001,2,3)\n(1,2,3,4,5,6,7,8)\n"
-                + "send arm-1 (100,100,100,100)\n(" + "1".repeat(300) + ")\nping\n";
+                + "send arm-1 (100,100,100,100)\n(" + "1".repeat(300) + ")\n(1,2,3,4,5)\nsend arm-1 (180,180,180,180,180)\n"
+                + "(1,2,3,4,181)\nsend arm-1 (1,2,3,4,5,6)\nping\n";
         List<String> got = decodeClientStream(stream.getBytes(StandardCharsets.ISO_8859_1), new Random(3));
-        assertEquals(List.of("(1,2,3)", "!1", "!1", "!1", "!1", "!1", "!3", "ping"), got);
+        assertEquals(List.of("(1,2,3)", "!1", "!1", "!1", "!1", "!1", "!3", "(1,2,3,4,5)",
+                "send arm-1 (180,180,180,180,180)", "!2", "!1", "ping"), got);
     }
 
     @Test

@@ -137,7 +137,10 @@ public final class SimulatedArm {
         update(replies);
     }
 
-    /** The last accepted (x,y,z) command, or null while no pulses are sent (power-up, reset). */
+    /**
+     * The last accepted {@code (x,y,z)} or {@code (x,y,z,w,g)} command, or null while no pulses
+     * are sent (power-up, reset).
+     */
     public synchronized ArmCommand pose() {
         return pose;
     }
@@ -233,7 +236,9 @@ public final class SimulatedArm {
             // The framer already dropped the one CR the board ignores; a CR left is part of the
             // line, which parse must not drop too (the board answers "(1,2,3)\r\r" error:1).
             ArmCommand command = ArmCommandCodec.parse(line + "\r");
-            int[] deg = {command.xDeg(), command.yDeg(), command.zDeg()};
+            int[] deg = command.setsWristAndClaw()
+                    ? new int[] {command.xDeg(), command.yDeg(), command.zDeg(), command.wDeg(), command.gDeg()}
+                    : new int[] {command.xDeg(), command.yDeg(), command.zDeg()};
             ErrorCode refused = checkMotion(deg);
             if (refused != null || checkMode) {
                 return refused;
@@ -250,7 +255,7 @@ public final class SimulatedArm {
     private ErrorCode system(String line, List<String> out) {
         switch (line) {
             case "$" -> {
-                out.add("[HLP:(x,y,z) $$ $N=V $C $Pc=deg $RST ? ! ~ ^X]");
+                out.add("[HLP:(x,y,z) (x,y,z,w,g) $$ $N=V $C $Pc=deg $RST ? ! ~ ^X]");
                 return null;
             }
             case "$$" -> {

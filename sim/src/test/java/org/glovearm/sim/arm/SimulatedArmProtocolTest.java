@@ -135,8 +135,34 @@ class SimulatedArmProtocolTest {
     @Test
     void linesLongerThanTheFirmwaresLimitAreRefused() throws IOException {
         assertEquals("ok\n", feed("(180,180,180)\r\n"));
-        assertEquals("error:3\n", feed("(180,180,180)0\n"));
-        assertEquals("error:3\n", feed("$" + "1".repeat(13) + "\n"));
+        assertEquals("ok\n", feed("(180,180,180,180,180)\r\n"));
+        assertEquals("error:1\n", feed("(180,180,180)0\n"));
+        assertEquals("error:3\n", feed("(180,180,180,180,180)0\n"));
+        assertEquals("error:3\n", feed("$" + "1".repeat(21) + "\n"));
+    }
+
+    /** firmware/test/unit_tests.c, test_motion_five_angle_move: the same line on the twin. */
+    @Test
+    void theFiveAngleLineDrivesWristAndClawUnderTheSameSlewLimit() throws IOException {
+        assertEquals("ok\n", feed("(10,20,30,0,180)\n"));
+        assertEquals(new ArmCommand(10, 20, 30, 0, 180), arm.pose());
+        assertEquals("<run|A:10,20,30,0,180|C:0>\n", feed("?")); // the first command: no slew
+        assertEquals(544, arm.pulseWidthUs(3), 1e-9);
+        assertEquals(2400, arm.pulseWidthUs(4), 1e-9);
+        assertEquals("ok\n", feed("(10,20,30,180,0)\n"));
+        advance(500); // 180 deg/s, as every channel
+        assertEquals(544 + 1856 / 2.0, arm.pulseWidthUs(3), 1e-6);
+        assertEquals(544 + 1856 / 2.0, arm.pulseWidthUs(4), 1e-6);
+        assertEquals("ok\n", feed("(90,90,90)\n")); // leaves the wrist and the claw where they go
+        advance(600);
+        assertEquals("<run|A:90,90,90,180,0|C:0>\n", feed("?"));
+        assertEquals("ok\n", feed("$44=100\n"));
+        assertEquals("error:2\n", feed("(1,2,3,4,101)\n")); // the claw's limit refuses the whole line
+        assertEquals("error:1\nerror:1\nerror:2\n", feed("(1,2,3,4)\n(1,2,3,4,5,6)\n(1,2,3,181,x)\n"));
+        assertEquals(new ArmCommand(90, 90, 90), arm.pose());
+        assertEquals("ok\n", feed("$C\n"));
+        assertEquals("ok\n", feed("(1,2,3,4,5)\n")); // check mode: answered, not moved
+        assertEquals("<run|A:90,90,90,180,0|C:1>\n", feed("?"));
     }
 
     /** firmware/test/unit_tests.c: one CR before the LF is dropped, a second one is part of the line. */
