@@ -7,6 +7,7 @@
 #include <avr/wdt.h>
 
 #include "config.h"
+#define GLOVEARM_EXECUTOR /* protocol.h is ours */
 #include "protocol.h"
 #include "report.h"
 #include "serial.h"

@@ -1,7 +1,7 @@
 /* motion.c - see motion.h. Angles are kept in centidegrees so slow slew rates still move. */
 #include "motion.h"
 
-#include "protocol.h"
+#include "codes.h"
 
 #define CDEG_PER_DEG 100
 #define CDEG_FULL_SCALE (180L * CDEG_PER_DEG)

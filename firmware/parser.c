@@ -6,7 +6,7 @@
 
 #include "config.h"
 #include "defaults.h"
-#include "protocol.h"
+#include "codes.h"
 
 #define ANGLE_MAX_DIGITS 3
 #define VALUE_MAX_DIGITS 5

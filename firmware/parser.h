@@ -31,7 +31,7 @@ typedef struct {
 } command_t;
 
 /* Parses `len` bytes of `line` (terminator removed, one trailing CR tolerated). Returns
- * STATUS_OK and fills `out`, or an ERROR_ code from protocol.h. */
+ * STATUS_OK and fills `out`, or an ERROR_ code from codes.h. */
 uint8_t parser_parse_line(const char *line, uint8_t len, command_t *out);
 
 #endif

@@ -2,6 +2,7 @@
  * protocol.c - assembles received bytes into lines, answers each one, and runs the real-time
  * requests and the 20 ms motion frames. Called from main's loop only.
  */
+#define GLOVEARM_EXECUTOR /* protocol.h is ours */
 #include "protocol.h"
 
 #include <avr/pgmspace.h>

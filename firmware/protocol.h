@@ -1,33 +1,18 @@
 /*
- * protocol.h - the serial protocol of the glovearm firmware: reply codes, real-time bytes and the
- * line executor. docs/protocol.md ("Serial line (firmware)") describes every line.
- *
- * The ERROR_ table below is mirrored by the Java enum org.glovearm.protocol.ErrorCode; the test
- * ErrorCodeTableTest reads this file and fails when the two differ (numbers, names, and the text
- * in each comment). Keep one define per line in the form
- *   #define ERROR_<NAME> <number> // <description>
- * Numbers are never reused: a retired code keeps its slot.
+ * protocol.h - the line executor of the glovearm firmware: it assembles lines, answers each one
+ * and runs the real-time requests and the servo frames. Its codes are in codes.h. Only main.c and
+ * protocol.c include this header, each defining GLOVEARM_EXECUTOR first (as GLib guards its
+ * private headers): any other module that includes it, pure or not, fails to compile, so none
+ * comes to depend on the executor.
  */
 #ifndef PROTOCOL_H
 #define PROTOCOL_H
 
-#include <stdint.h>
+#ifndef GLOVEARM_EXECUTOR
+#error "protocol.h is the executor's (AVR only): a pure module takes its codes from codes.h"
+#endif
 
-#define STATUS_OK 0
-#define ERROR_BAD_SYNTAX 1 // line does not match the grammar
-#define ERROR_ANGLE_OUT_OF_RANGE 2 // angle out of range
-#define ERROR_LINE_TOO_LONG 3 // line too long
-#define ERROR_UNKNOWN_COMMAND 4 // unknown command or setting
-#define ERROR_BAD_SETTING_VALUE 5 // setting value rejected
-#define ERROR_STOPPED 6 // motion refused while stopped
-#define ERROR_RX_OVERFLOW 7 // receive buffer overflowed
-
-/* Real-time bytes: acted on the moment the receive interrupt sees them, wherever they appear in
- * the stream, and never part of a line (GRBL's model). */
-#define RT_STATUS_QUERY '?'
-#define RT_STOP '!'
-#define RT_RESUME '~'
-#define RT_SOFT_RESET 0x18 /* ctrl-x */
+#include "codes.h"
 
 /* Loads the settings (reporting when the defaults had to be restored); before the first poll. */
 void protocol_init(void);

@@ -4,7 +4,7 @@
 #include <avr/pgmspace.h>
 
 #include "config.h"
-#include "protocol.h"
+#include "codes.h"
 #include "serial.h"
 
 void report_status(uint8_t status)

@@ -11,7 +11,7 @@
 
 #include "config.h"
 #include "cpu_map.h"
-#include "protocol.h"
+#include "codes.h"
 #include "serial_rx.h"
 
 static serial_rx_ring_t rx;

@@ -1,6 +1,6 @@
 /*
  * serial.h - UART0, 8N1, interrupt driven both ways. The receive interrupt picks the real-time
- * bytes of protocol.h off the stream into flags; everything else goes to a ring buffer.
+ * bytes of codes.h off the stream into flags; everything else goes to a ring buffer.
  */
 #ifndef SERIAL_H
 #define SERIAL_H

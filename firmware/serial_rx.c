@@ -1,7 +1,7 @@
 /* serial_rx.c - see serial_rx.h. */
 #include "serial_rx.h"
 
-#include "protocol.h"
+#include "codes.h"
 #include "serial.h"
 
 uint8_t serial_rx_realtime(uint8_t pending, uint8_t byte)

@@ -8,7 +8,7 @@
 #include <string.h>
 
 #include "nvm.h"
-#include "protocol.h"
+#include "codes.h"
 
 #define SETTINGS_LAYOUT_VERSION 1
 #define NVM_ADDR_VERSION 0

@@ -12,7 +12,7 @@
 #include "motion.h"
 #include "nvm_fake.h"
 #include "parser.h"
-#include "protocol.h"
+#include "codes.h"
 #include "settings.h"
 
 #define MAX_ITERATIONS 20000000UL

@@ -9,7 +9,7 @@
 #include "motion.h"
 #include "nvm_fake.h"
 #include "parser.h"
-#include "protocol.h"
+#include "codes.h"
 #include "serial.h"
 #include "serial_rx.h"
 #include "settings.h"

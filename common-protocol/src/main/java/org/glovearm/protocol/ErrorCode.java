@@ -3,7 +3,7 @@ package org.glovearm.protocol;
 /**
  * The one table of reply codes, {@code error:N} on the serial line.
  *
- * <p>The firmware's {@code firmware/protocol.h} holds the same numbers; a test in
+ * <p>The firmware's {@code firmware/codes.h} holds the same numbers; a test in
  * {@code common-protocol} reads that header and fails when the two drift apart. Numbers are
  * never reused: a retired code keeps its slot.
  */

@@ -16,11 +16,11 @@ import java.util.regex.Pattern;
 import org.junit.jupiter.api.Test;
 
 /**
- * The promise of {@link ErrorCode}'s javadoc: the enum and the firmware's {@code protocol.h} hold
+ * The promise of {@link ErrorCode}'s javadoc: the enum and the firmware's {@code codes.h} hold
  * the same table (name, number and description), so host and board read a code alike.
  */
 class ErrorCodeTableTest {
-    /** {@code #define ERROR_<NAME> <number> // <description>}, the form protocol.h prescribes. */
+    /** {@code #define ERROR_<NAME> <number> // <description>}, the form codes.h prescribes. */
     private static final Pattern DEFINE =
             Pattern.compile("^#define\\s+ERROR_([A-Z0-9_]+)\\s+(\\d+)\\s*//\\s*(.+?)\\s*$");
 
@@ -31,7 +31,7 @@ class ErrorCodeTableTest {
         for (ErrorCode code : ErrorCode.values()) {
             java.put(code.name(), code.code() + " " + code.description());
         }
-        assertEquals(java, header, "firmware/protocol.h and ErrorCode differ");
+        assertEquals(java, header, "firmware/codes.h and ErrorCode differ");
     }
 
     @Test
@@ -68,7 +68,7 @@ class ErrorCodeTableTest {
     private static Path protocolHeader() {
         String root = System.getProperty("glovearm.repo.root");
         assertNotNull(root, "system property glovearm.repo.root is not set (the root pom sets it)");
-        Path header = Path.of(root, "firmware", "protocol.h");
+        Path header = Path.of(root, "firmware", "codes.h");
         assertTrue(Files.isRegularFile(header), "missing " + header);
         return header;
     }
