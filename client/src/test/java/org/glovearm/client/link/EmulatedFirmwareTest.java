@@ -8,6 +8,7 @@ import java.time.Duration;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Random;
+import org.glovearm.protocol.ArmCommand;
 import org.glovearm.protocol.ArmCommandCodec;
 import org.glovearm.protocol.ProtocolException;
 import org.junit.jupiter.api.AfterEach;
@@ -56,6 +57,11 @@ class EmulatedFirmwareTest {
         }
     }
 
+    private static String randomCommandLine(Random random) {
+        ArmCommand c = new ArmCommand(random.nextInt(181), random.nextInt(181), random.nextInt(181));
+        return (random.nextBoolean() ? c.withWristAndClaw(random.nextInt(181), random.nextInt(181)) : c).toString();
+    }
+
     @Test
     void noPulsesUntilTheFirstCommandThenMeasuredWidthsMatch() throws Exception {
         assertEquals("ok", console.command("$2=1000")); // fast slew: each step settles in 0.2 s
@@ -69,6 +75,36 @@ class EmulatedFirmwareTest {
         assertEquals("ok", console.command("$P4=10")); // the claw alone
         board.awaitWidth(4, expectedUs(10), TOLERANCE_US, WAIT);
         board.awaitWidth(0, expectedUs(1), TOLERANCE_US, WAIT);
+    }
+
+    /** The five-angle line on the board: every pin measured, and (x,y,z) after it leaves w and g. */
+    @Test
+    void theFiveAngleLineDrivesAllFivePinsAndTheThreeAngleLineLeavesWristAndClaw() throws Exception {
+        assertEquals("ok", console.command("$2=1000"));
+        int[][] poses = {{90, 45, 180, 0, 180}, {0, 180, 0, 180, 0}, {33, 127, 61, 17, 151}, {1, 179, 2, 178, 3}};
+        for (int[] pose : poses) {
+            ArmCommand command = new ArmCommand(pose[0], pose[1], pose[2], pose[3], pose[4]);
+            assertEquals("ok", console.command(command.toString()));
+            awaitPose(pose);
+        }
+        assertEquals("ok", console.command("(180,180,180,180,180)")); // the longest line, 21 characters
+        awaitPose(180, 180, 180, 180, 180);
+        assertEquals("ok", console.command("(10,20,30)"));
+        awaitPose(10, 20, 30, 180, 180);
+        console.send("?");
+        assertEquals("<run|A:10,20,30,180,180|C:0>", console.awaitLineStartingWith("<", 2_000));
+        // Same slew limit on the wrist as on the base: 180 degrees at 1000 deg/s in about 0.18 s.
+        long mark = board.mark();
+        assertEquals("ok", console.command("(10,20,30,0,180)"));
+        awaitPose(10, 20, 30, 0, 180);
+        List<EmulatedBoard.Pulse> ramp = board.pulsesSince(mark).stream().filter(p -> p.channel() == 3).toList();
+        long tookUs = ramp.get(ramp.size() - 1).tUs() - ramp.get(0).tUs();
+        assertTrue(ramp.size() >= 8 && tookUs > 140_000 && tookUs < 220_000,
+                ramp.size() + " wrist widths over " + tookUs + " us of board time");
+        assertEquals("ok", console.command("$43=150")); // the wrist's upper limit
+        assertEquals("error:2", console.command("(10,20,30,151,180)"));
+        assertEquals("error:1", console.command("(10,20,30,40)"));
+        awaitPose(10, 20, 30, 0, 180);
     }
 
     @Test
@@ -91,12 +127,14 @@ class EmulatedFirmwareTest {
         long mark = board.mark();
         String[] bad = {"", "(1,2)", "(1,2,3", "(181,0,0)", "(0,999,0)", "( 1,2,3)", "(1,2,3)x",
             "(1234,1,1)", "(-1,2,3)", "(1,2,3)\r\r", "(180,180,180)0", "x".repeat(200), "\u0000\u00ff",
-            "(1,2,3);(4,5,6)"};
+            "(1,2,3);(4,5,6)", "(1,2,3,4)", "(1,2,3,4,5,6)", "(1,2,3,181,5)", "(1,2,3,4,999)", "(1,2,3,,5)",
+            "(180,180,180,180,180)0", "(1,2,3,4,5)\r\r"};
         for (String line : bad) {
             assertEquals(codecVerdict(line), console.command(line), "reply to " + printable(line));
         }
         assertEquals("ok", console.command("$C")); // check mode: answered, never moved
         assertEquals("ok", console.command("(170,170,170)"));
+        assertEquals("ok", console.command("(170,170,170,170,170)"));
         assertEquals("error:2", console.command("(170,170,171)x".substring(0, 13).replace("(170", "(190")));
         console.send("?");
         assertEquals("<run|A:10,20,30,90,90|C:1>", console.awaitLineStartingWith("<", 2_000));
@@ -114,10 +152,11 @@ class EmulatedFirmwareTest {
         Random random = new Random(5);
         String alphabet = "0123456789(),(),,0189\r x-";
         for (int i = 0; i < 300; i++) {
-            String line = random.nextInt(3) == 0
-                    ? ArmCommandCodec.format(new org.glovearm.protocol.ArmCommand(random.nextInt(181),
-                            random.nextInt(181), random.nextInt(181)))
-                    : mutate("(" + random.nextInt(200) + "," + random.nextInt(200) + "," + random.nextInt(1000) + ")",
+            String line = random.nextInt(3) == 0 ? randomCommandLine(random)
+                    : mutate(random.nextBoolean()
+                            ? "(" + random.nextInt(200) + "," + random.nextInt(200) + "," + random.nextInt(1000) + ")"
+                            : "(" + random.nextInt(200) + "," + random.nextInt(200) + "," + random.nextInt(200) + ","
+                                    + random.nextInt(200) + "," + random.nextInt(1000) + ")",
                             alphabet, random);
             assertEquals(codecVerdict(line), console.command(line), "reply to " + printable(line));
         }
