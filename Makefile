@@ -2,7 +2,8 @@
 MVN ?= mvn -B --no-transfer-progress
 JAVA_LIB_PATH := /usr/lib/jni
 
-.PHONY: all deps build test demo videos benchmark vision-accuracy clean firmware firmware-check benchmark-serial
+.PHONY: all deps build test demo videos benchmark vision-accuracy clean firmware firmware-check benchmark-serial \
+  mutation mutation-protocol mutation-control mutation-vision mutation-hub
 
 all: build
 
@@ -27,6 +28,23 @@ firmware-check: firmware
 # Commands/s and reply latency over the emulated 9600-bps link (docs/benchmarks.md).
 benchmark-serial: firmware
 	scripts/bench-serial.sh
+
+# Mutation testing (docs/testing.md), not part of `make test`: PIT on the pure Java modules, each
+# target's report in its module's target/pit-reports/<target>/index.html.
+PIT := org.pitest:pitest-maven:mutationCoverage
+mutation: mutation-protocol mutation-control mutation-vision mutation-hub
+
+mutation-protocol: build
+	$(MVN) -pl common-protocol test-compile $(PIT)@protocol
+
+mutation-control: build
+	$(MVN) -pl client test-compile $(PIT)@control
+
+mutation-vision: build
+	$(MVN) -pl client test-compile $(PIT)@vision
+
+mutation-hub: build
+	$(MVN) -pl server test-compile $(PIT)@hub
 
 demo: build firmware
 	scripts/demo.sh

@@ -220,6 +220,39 @@
           </executions>
         </plugin>
         <plugin>
+          <!-- PIT mutation testing (`make mutation`, docs/testing.md): it changes one operator at a
+               time in the compiled classes and reruns the tests that cover it, showing where a
+               real bug would pass every test; no coverage tool shows that. Never bound to a
+               phase, so `make test` does not run it; each module names its own targets in
+               executions invoked as pitest-maven:mutationCoverage@ID. -->
+          <groupId>org.pitest</groupId>
+          <artifactId>pitest-maven</artifactId>
+          <version>1.30.2</version>
+          <dependencies>
+            <dependency>
+              <groupId>org.pitest</groupId>
+              <artifactId>pitest-junit5-plugin</artifactId>
+              <version>1.2.3</version>
+            </dependency>
+          </dependencies>
+          <configuration>
+            <!-- The machine is shared; each target's run is meant to be run once, not fast. -->
+            <threads>2</threads>
+            <timestampedReports>false</timestampedReports>
+            <outputFormats><format>HTML</format><format>XML</format><format>CSV</format></outputFormats>
+            <!-- The same environment as surefire's above: OpenCV's JNI path, the repository
+                 root, and no installed system config. -->
+            <jvmArgs>
+              <jvmArg>-Djava.library.path=${opencv.jni.dir}</jvmArg>
+              <jvmArg>-Dglovearm.repo.root=${maven.multiModuleProjectDirectory}</jvmArg>
+            </jvmArgs>
+            <environmentVariables>
+              <GLOVEARM_SYSTEM_CONFIG>${project.build.directory}/no-system-config.properties</GLOVEARM_SYSTEM_CONFIG>
+            </environmentVariables>
+            <timeoutConstant>8000</timeoutConstant>
+          </configuration>
+        </plugin>
+        <plugin>
           <!-- A module's *IT tests inspect what `package` made (its .deb), so they run after it. -->
           <groupId>org.apache.maven.plugins</groupId>
           <artifactId>maven-failsafe-plugin</artifactId>

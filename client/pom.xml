@@ -34,6 +34,46 @@
   <build>
     <plugins>
       <plugin>
+        <!-- make mutation: control and fuzzy logic; the vision stages, which need images, not a camera (docs/testing.md). -->
+        <groupId>org.pitest</groupId>
+        <artifactId>pitest-maven</artifactId>
+        <executions>
+          <execution>
+            <id>control</id>
+            <phase>none</phase>
+            <configuration>
+              <reportsDirectory>${project.build.directory}/pit-reports/control</reportsDirectory>
+              <targetClasses>
+              <param>org.glovearm.client.control.*</param>
+              </targetClasses>
+              <targetTests>
+              <param>org.glovearm.client.control.*</param>
+              </targetTests>
+            </configuration>
+          </execution>
+          <execution>
+            <id>vision</id>
+            <phase>none</phase>
+            <configuration>
+              <reportsDirectory>${project.build.directory}/pit-reports/vision</reportsDirectory>
+              <targetClasses>
+              <param>org.glovearm.client.vision.*</param>
+              </targetClasses>
+              <targetTests>
+              <param>org.glovearm.client.vision.*</param>
+              </targetTests>
+              <!-- Whole-video accuracy and the native-memory soak take minutes per run and
+                   test the same stages the unit tests cover; the OpenCV loader is not logic. -->
+              <excludedTestClasses>
+                <param>org.glovearm.client.vision.VideoAccuracyTest</param>
+                <param>org.glovearm.client.vision.NativeMemorySoakTest</param>
+              </excludedTestClasses>
+              <excludedClasses><param>org.glovearm.client.vision.OpenCv</param></excludedClasses>
+            </configuration>
+          </execution>
+        </executions>
+      </plugin>
+      <plugin>
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-enforcer-plugin</artifactId>
         <executions>

@@ -14,6 +14,26 @@
   <build>
     <plugins>
       <plugin>
+        <!-- make mutation: every class of the wire formats (docs/testing.md). -->
+        <groupId>org.pitest</groupId>
+        <artifactId>pitest-maven</artifactId>
+        <executions>
+          <execution>
+            <id>protocol</id>
+            <phase>none</phase>
+            <configuration>
+              <reportsDirectory>${project.build.directory}/pit-reports/protocol</reportsDirectory>
+              <targetClasses>
+              <param>org.glovearm.protocol.*</param>
+              </targetClasses>
+              <targetTests>
+              <param>org.glovearm.protocol.*</param>
+              </targetTests>
+            </configuration>
+          </execution>
+        </executions>
+      </plugin>
+      <plugin>
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-enforcer-plugin</artifactId>
         <executions>

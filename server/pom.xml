@@ -42,6 +42,30 @@
   <build>
     <plugins>
       <plugin>
+        <!-- make mutation: the hub logic that runs without sockets (docs/testing.md). -->
+        <groupId>org.pitest</groupId>
+        <artifactId>pitest-maven</artifactId>
+        <executions>
+          <execution>
+            <id>hub</id>
+            <phase>none</phase>
+            <configuration>
+              <reportsDirectory>${project.build.directory}/pit-reports/hub</reportsDirectory>
+              <targetClasses>
+              <param>org.glovearm.server.Outbox*</param>
+              <param>org.glovearm.server.StrikeBucket*</param>
+              <param>org.glovearm.server.Tokens</param>
+              </targetClasses>
+              <targetTests>
+              <param>org.glovearm.server.OutboxTest</param>
+              <param>org.glovearm.server.StrikeBucketTest</param>
+              <param>org.glovearm.server.TokensTest</param>
+              </targetTests>
+            </configuration>
+          </execution>
+        </executions>
+      </plugin>
+      <plugin>
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-enforcer-plugin</artifactId>
         <executions>

@@ -8,9 +8,12 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.HashMap;
+import java.util.HashSet;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.Set;
 import org.glovearm.client.control.fuzzy.FclLexer.Kind;
 import org.glovearm.client.control.fuzzy.FclLexer.Token;
 
@@ -21,7 +24,10 @@ import org.glovearm.client.control.fuzzy.FclLexer.Token;
  * {@code trape a b c d}; DEFUZZIFY with METHOD : COG; RULEBLOCKs whose operators, when stated,
  * are AND : MIN, OR : MAX, ACT : MIN, ACCU : MAX; rules {@code RULE n : IF a IS [NOT] b AND/OR
  * (...) THEN c IS d, e IS f;}. Anything else is refused with the line and column, never ignored,
- * so a rule file means exactly what it says.
+ * so a rule file means exactly what it says. So is a file that parses but cannot mean what it
+ * seems to: a term's x outside its variable's RANGE (where {@code trian -1e308 0 1e308} would
+ * overflow the centroid and turn a curve upside down), an output no rule sets (it would sit still
+ * at its centre) and a term no rule names (a set that can never take part).
  */
 public final class Fcl {
     /** The classpath resource of the file the client ships. */
@@ -41,12 +47,22 @@ public final class Fcl {
     private final Map<String, LinguisticVariable> fuzzified = new LinkedHashMap<>();
     private final Map<String, LinguisticVariable> defuzzified = new LinkedHashMap<>();
     private final List<RuleText> ruleTexts = new ArrayList<>();
+    /** Where each FUZZIFY/DEFUZZIFY block names its variable, and where each term is defined. */
+    private final Map<String, Token> blockNames = new LinkedHashMap<>();
+    /** The terms that rules name, by variable, filled as the rules are resolved. */
+    private final Map<String, Set<String>> named = new HashMap<>();
+    private final Map<String, Map<String, Token>> termNames = new LinkedHashMap<>();
+    /** The x coordinates of the term being read, with where each was written. */
+    private final List<XAt> termXs = new ArrayList<>();
 
     /** A rule as read, resolved against the variables once the whole block is known. */
     private record RuleText(String label, Token at, Condition condition, List<Token[]> consequents) {}
 
     /** Unresolved antecedent tree: leaf (variable, term, not) or (op, left, right). */
     private record Condition(Token variable, Token term, boolean negated, String op, Condition left, Condition right) {}
+
+    /** One x coordinate of a term, kept to check against the RANGE, which may come after it. */
+    private record XAt(Token at, double x) {}
 
     private Fcl(String source, List<Token> tokens) {
         this.source = source;
@@ -153,12 +169,15 @@ public final class Fcl {
             throw error(nameToken, at.text() + " " + variable + " appears twice");
         }
         Map<String, MembershipFunction> terms = new LinkedHashMap<>();
+        List<XAt> xs = new ArrayList<>();
+        blockNames.put(variable, nameToken);
+        termNames.put(variable, new LinkedHashMap<>());
         double[] range = null;
         boolean method = false;
         while (!peek().is(end)) {
             Token item = take();
             if (item.is("TERM")) {
-                term(variable, terms);
+                term(variable, terms, xs);
             } else if (item.is("RANGE")) {
                 if (range != null) {
                     throw error(item, "RANGE is given twice for '" + variable + "'");
@@ -185,10 +204,16 @@ public final class Fcl {
         if (isOutput && !method) {
             throw error(endToken, "'" + variable + "' needs METHOD : COG;");
         }
+        for (XAt x : xs) {
+            if (x.x() < range[0] || x.x() > range[1]) {
+                throw error(x.at(), "x " + x.at().text() + " lies outside the RANGE of '" + variable + "' ("
+                        + range[0] + " .. " + range[1] + ")");
+            }
+        }
         into.put(variable, new LinguisticVariable(variable, range[0], range[1], terms));
     }
 
-    private void term(String variable, Map<String, MembershipFunction> terms) throws FclException {
+    private void term(String variable, Map<String, MembershipFunction> terms, List<XAt> xs) throws FclException {
         Token nameToken = peek();
         String term = name("a term name");
         if (terms.containsKey(term)) {
@@ -200,6 +225,7 @@ public final class Fcl {
         expectSymbol(":=");
         Token shapeAt = peek();
         MembershipFunction shape;
+        termXs.clear();
         try {
             shape = shape();
         } catch (IllegalArgumentException e) {
@@ -207,17 +233,19 @@ public final class Fcl {
         }
         expectSymbol(";");
         terms.put(term, shape);
+        termNames.get(variable).put(term, nameToken);
+        xs.addAll(termXs);
     }
 
     private MembershipFunction shape() throws FclException {
         Token at = peek();
         if (at.is("trian")) {
             next++;
-            return MembershipFunction.triangle(number(), number(), number());
+            return MembershipFunction.triangle(x(), x(), x());
         }
         if (at.is("trape")) {
             next++;
-            return MembershipFunction.trapezoid(number(), number(), number(), number());
+            return MembershipFunction.trapezoid(x(), x(), x(), x());
         }
         if (at.is("(")) {
             return pointList();
@@ -232,7 +260,7 @@ public final class Fcl {
                 throw error(peek(), "a term has more than " + MAX_POINTS + " points");
             }
             next++;
-            double x = number();
+            double x = x();
             expectSymbol(",");
             double degree = number();
             expectSymbol(")");
@@ -384,6 +412,19 @@ public final class Fcl {
         for (RuleText text : ruleTexts) {
             rules.add(resolve(text, inputs, outputs));
         }
+        for (LinguisticVariable output : outputs) {
+            if (!named.containsKey(output.name())) {
+                throw error(blockNames.get(output.name()), "no RULE sets the output '" + output.name() + "'");
+            }
+        }
+        for (Map.Entry<String, Map<String, Token>> variable : termNames.entrySet()) {
+            for (Map.Entry<String, Token> term : variable.getValue().entrySet()) {
+                if (!named.getOrDefault(variable.getKey(), Set.of()).contains(term.getKey())) {
+                    throw error(term.getValue(), "no RULE names the term '" + term.getKey() + "' of '"
+                            + variable.getKey() + "'");
+                }
+            }
+        }
         return new FuzzySystem(name, inputs, outputs, rules);
     }
 
@@ -440,6 +481,7 @@ public final class Fcl {
             throw error(at, "'" + variable.name() + "' has no term '" + at.text() + "' (terms: "
                     + String.join(", ", variable.termNames()) + ")");
         }
+        named.computeIfAbsent(variable.name(), v -> new HashSet<>()).add(at.text());
         return index;
     }
 
@@ -475,6 +517,14 @@ public final class Fcl {
             throw error(token, "number " + token.text() + " is out of range");
         }
         return value;
+    }
+
+    /** A number that is an x coordinate of the term being read. */
+    private double x() throws FclException {
+        Token at = peek();
+        double x = number();
+        termXs.add(new XAt(at, x));
+        return x;
     }
 
     private void expectWord(String word) throws FclException {

@@ -182,6 +182,11 @@ class FclTest {
         "long name            | FUNCTION_BLOCK small | FUNCTION_BLOCK aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa | 1 | 16 | longer than 64",
         "undeclared fuzzify   | FUZZIFY x         | FUZZIFY w           | 8  | 9  | 'w' is not declared",
         "junk after the end   | END_FUNCTION_BLOCK | END_FUNCTION_BLOCK x | 26 | 20 | expected the end of the file",
+        "x far outside range  | trian -50 0 50    | trian -1e308 0 1e308 | 14 | 23 | x -1e308 lies outside the RANGE of 'y' (-50.0 .. 150.0)",
+        "x just above range   | trian 50 100 150  | trian 50 100 150.5  | 15 | 28 | x 150.5 lies outside the RANGE of 'y'",
+        "point x below range  | (0, 1) (10, 0)    | (-1, 1) (10, 0)     | 10 | 16 | x -1 lies outside the RANGE of 'x'",
+        "output term unused   | THEN y IS big     | THEN y IS small     | 15 | 8  | no RULE names the term 'big' of 'y'",
+        "input term unused    | IF x IS high      | IF x IS NOT low     | 11 | 8  | no RULE names the term 'high' of 'x'",
     })
     void malformedFilesNameLineAndColumn(String what, String from, String to, int line, int column, String message) {
         assertTrue(SMALL.contains(from), "test setup: " + from);
@@ -206,9 +211,56 @@ class FclTest {
     }
 
     @Test
+    void aTermMayTouchTheEndsOfItsRange() throws FclException {
+        // The refusal above is for x beyond the RANGE, not at it: SMALL's own sets end exactly on it.
+        FuzzySystem system = Fcl.parse("edge.fcl", SMALL.replace("trian 50 100 150", "trian 50 150 150"));
+        assertEquals(150, system.outputs().get(0).term(1).x(2), 0);
+    }
+
+    @Test
+    void anOutputThatNoRuleSetsIsRefusedWhereItIsDefined() {
+        // Every rule for 'base' deleted: the file used to run with the base frozen at 90 degrees.
+        String shipped = FuzzyOracleTest.readQuietly("/org/glovearm/client/control/default.fcl");
+        String noBaseRules = shipped.replaceAll("(?m)^ *RULE [1-5] :.*\\n", "");
+        assertTrue(noBaseRules.length() < shipped.length(), "test setup: the base's rules were deleted");
+        FclException e = assertThrows(FclException.class, () -> Fcl.parse("nobase.fcl", noBaseRules));
+        assertEquals("no RULE sets the output 'base'", e.getMessage().substring(e.getMessage().indexOf(": ") + 2));
+        int line = lineOf(shipped, "DEFUZZIFY base");
+        assertEquals(line, e.line(), e.getMessage());
+        assertEquals("DEFUZZIFY ".length() + 1, e.column(), e.getMessage());
+    }
+
+    @Test
+    void aSecondOutputWithoutRulesIsNamed() {
+        String text = SMALL.replace("  y : REAL;", "  y : REAL;\n  q : REAL;")
+                .replace("END_DEFUZZIFY", "END_DEFUZZIFY\nDEFUZZIFY q\n  RANGE := (0 .. 1);\n  TERM t := trian 0 0.5 1;\n"
+                        + "  METHOD : COG;\nEND_DEFUZZIFY");
+        FclException e = assertThrows(FclException.class, () -> Fcl.parse("q.fcl", text));
+        assertTrue(e.getMessage().startsWith("q.fcl:20:11: no RULE sets the output 'q'"), e.getMessage());
+    }
+
+    private static int lineOf(String text, String start) {
+        String[] lines = text.split("\n", -1);
+        for (int i = 0; i < lines.length; i++) {
+            if (lines[i].startsWith(start)) {
+                return i + 1;
+            }
+        }
+        throw new AssertionError("no line starts with " + start);
+    }
+
+    @Test
     void commentsAndCaseOfKeywordsDoNotMatter() throws FclException {
         String text = "// leading comment\n" + SMALL.replace("FUZZIFY x", "fuzzify x (* inline *)")
-                .replace("RULE 1 : IF", "rule 1 : if");
-        assertEquals(2, Fcl.parse("c.fcl", text).rules().size());
+                .replace("RULE 1 : IF", "rule 1 : if").replace("THEN y IS big", "then y is big")
+                .replace("END_FUZZIFY", "end_fuzzify // trailing comment");
+        assertTrue(!text.equals(SMALL) && text.contains("then y is big"), "test setup");
+        FuzzySystem original = Fcl.parse("small.fcl", SMALL);
+        FuzzySystem relaxed = Fcl.parse("c.fcl", text);
+        assertEquals(original.rules().size(), relaxed.rules().size());
+        // The same sets and rules, so the same output everywhere across the input's range.
+        for (double x = -1; x <= 11; x += 0.25) {
+            assertEquals(original.evaluate(x).get(0).getAsDouble(), relaxed.evaluate(x).get(0).getAsDouble(), 0, "x=" + x);
+        }
     }
 }
