@@ -75,6 +75,42 @@ class ArmCommandCodecTest {
     }
 
     @Test
+    void everyErrorMessageNamesTheColumnWhereTheLineWentWrong() {
+        // Columns count from 1, as an editor's do.
+        assertEquals("line does not match the grammar: line ends where ',' was expected (column 3)",
+                assertThrows(ProtocolException.class, () -> ArmCommandCodec.parse("(1")).getMessage());
+        assertEquals("line does not match the grammar: x angle expected at column 2, found ','",
+                assertThrows(ProtocolException.class, () -> ArmCommandCodec.parse("(,2,3)")).getMessage());
+        assertEquals("line does not match the grammar: z angle expected at column 6, found end of line",
+                assertThrows(ProtocolException.class, () -> ArmCommandCodec.parse("(1,2,")).getMessage());
+        assertEquals("line does not match the grammar: y angle has more than 3 digits at column 4",
+                assertThrows(ProtocolException.class, () -> ArmCommandCodec.parse("(1,0001,3)")).getMessage());
+        // A space is a printable character and is shown as one; a control byte by its number.
+        assertEquals("line does not match the grammar: unexpected ' ' at column 8",
+                assertThrows(ProtocolException.class, () -> ArmCommandCodec.parse("(1,2,3) ")).getMessage());
+        assertEquals("line does not match the grammar: unexpected byte 0x7f at column 8",
+                assertThrows(ProtocolException.class, () -> ArmCommandCodec.parse("(1,2,3)\u007f")).getMessage());
+    }
+
+    @Test
+    void everyAxisIsRangeChecked() {
+        for (int axis = 0; axis < 3; axis++) {
+            int[] angles = {90, 90, 90};
+            angles[axis] = 181;
+            IllegalArgumentException high = assertThrows(IllegalArgumentException.class,
+                    () -> new ArmCommand(angles[0], angles[1], angles[2]));
+            assertEquals("xyz".charAt(axis) + " angle 181 outside 0..180", high.getMessage());
+            angles[axis] = -1;
+            assertThrows(IllegalArgumentException.class, () -> new ArmCommand(angles[0], angles[1], angles[2]));
+        }
+    }
+
+    @Test
+    void aCommandPrintsAsItsWireText() {
+        assertEquals("(90,45,180)", new ArmCommand(90, 45, 180).toString());
+    }
+
+    @Test
     void commandRefusesAnglesOutsideRangeAndClampedRounds() {
         assertThrows(IllegalArgumentException.class, () -> new ArmCommand(-1, 0, 0));
         assertThrows(IllegalArgumentException.class, () -> new ArmCommand(0, 181, 0));

@@ -131,5 +131,33 @@ class LineFramerTest {
     @Test
     void refusesANonPositiveLimit() {
         assertThrows(IllegalArgumentException.class, () -> new LineFramer(0));
+        assertThrows(IllegalArgumentException.class, () -> new LineFramer(-1));
+    }
+
+    @Test
+    void aLimitOfOneByteIsTheSmallestThatWorks() {
+        LineFramer framer = new LineFramer(1);
+        Recorder r = new Recorder();
+        byte[] stream = ascii("a\nbc\n\nd\r\n");
+        framer.feed(stream, 0, stream.length, r);
+        assertEquals(List.of("a", "!2", "", "d"), r.events);
+    }
+
+    @Test
+    void aReadOfNoBytesIsNotTheEndOfTheStream() throws Exception {
+        // InputStream.read promises -1 at the end; a stream that hands out 0 bytes now and then
+        // (as some adapters do) has not ended, and what follows must still be read.
+        java.io.InputStream stuttering = new java.io.ByteArrayInputStream(ascii("(1,2,3)\n(4,5,6)\n")) {
+            private boolean empty = true;
+
+            @Override
+            public synchronized int read(byte[] b, int off, int len) {
+                empty = !empty;
+                return empty ? 0 : super.read(b, off, Math.min(len, 3));
+            }
+        };
+        Recorder r = new Recorder();
+        new LineFramer(16).feedAll(stuttering, r);
+        assertEquals(List.of("(1,2,3)", "(4,5,6)"), r.events);
     }
 }

@@ -30,17 +30,62 @@ class TemporalStagesTest {
     }
 
     @Test
-    void firRemovesMostOfATenHertzTremor() {
+    void firCutsTheWholeTremorBandItWasDesignedFor() {
+        // The design's point is the 8..12 Hz band: at least -16 dB across it and -20 dB at its
+        // centre. A design that forgot the white sensor noise (lag-0 autocorrelation) passes 20%
+        // at 10 Hz and half at 8 Hz.
         TremorFir fir = new TremorFir(6, 0.8, 1000.0 / 30, 8, 12, 4);
+        for (double hz = 8; hz <= 12; hz += 0.5) {
+            double gain = sineGain(fir, hz);
+            assertTrue(gain < 0.15, hz + " Hz gain " + gain);
+        }
+        double centre = sineGain(fir, 10);
+        assertTrue(centre < 0.1, "10 Hz gain " + centre);
+        // ... while slow motion, what the arm must follow, passes: 1 Hz within 10%.
+        assertEquals(1, sineGain(fir, 1), 0.1);
+    }
+
+    /** Peak output after the start-up transient for a unit sine at hz, sampled at 30 fps. */
+    private static double sineGain(TremorFir fir, double hz) {
         fir.reset(0);
         double peak = 0;
         for (int k = 0; k < 300; k++) {
-            double y = fir.filter(Math.sin(2 * Math.PI * 10 * k * DT_S));
+            double y = fir.filter(Math.sin(2 * Math.PI * hz * k * DT_S));
             if (k > 10) {
                 peak = Math.max(peak, Math.abs(y));
             }
         }
-        assertTrue(peak < 0.25, "10 Hz gain " + peak);
+        return peak;
+    }
+
+    @Test
+    void oneEuroAtRestIsAFirstOrderLowPassWithItsCutoffsTimeConstant() {
+        // beta 0: the cutoff stays at 1 Hz, tau = 1/(2 pi 1 Hz) = 0.159 s. A unit step then follows
+        // 1 - exp(-t/tau) (within the sampling's discretisation error), at 30 and at 100 samples/s
+        // alike: the filter works in seconds, not in samples.
+        double tauS = 1 / (2 * Math.PI);
+        for (double dtS : new double[] {1 / 30.0, 1 / 100.0}) {
+            OneEuroFilter filter = new OneEuroFilter(1, 0, 1);
+            filter.reset(0);
+            for (int k = 1; k * dtS <= 1; k++) {
+                double t = k * dtS;
+                double out = filter.filter(1, dtS);
+                assertEquals(1 - Math.exp(-t / tauS), out, 0.05, "t=" + t + " dt=" + dtS);
+            }
+        }
+    }
+
+    @Test
+    void oneEuroResetForgetsTheValueAndTheSpeed() {
+        OneEuroFilter filter = new OneEuroFilter(1, 100, 1);
+        filter.reset(0);
+        for (int k = 1; k <= 30; k++) {
+            filter.filter(k * DT_S, DT_S);
+        }
+        assertTrue(filter.speed() > 0.5, "moving at 1/s: " + filter.speed());
+        filter.reset(3);
+        assertEquals(0, filter.speed(), 0);
+        assertEquals(3, filter.filter(3, DT_S), 0, "held at the reset value: nothing to smooth");
     }
 
     @Test
