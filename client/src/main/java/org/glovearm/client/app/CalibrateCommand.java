@@ -1,6 +1,8 @@
 package org.glovearm.client.app;
 
 import java.nio.file.Path;
+import java.util.LinkedHashMap;
+import java.util.Map;
 import java.util.Optional;
 import java.util.concurrent.Callable;
 import org.glovearm.client.capture.Clock;
@@ -23,8 +25,9 @@ final class CalibrateCommand implements Callable<Integer> {
     @Mixin
     SourceOptions source;
 
-    @Option(names = "--save", description = "Write the result into the config file (--config, or /etc/glovearm/client.properties),"
-            + " with the camera options given here; --video, --fast and --detector are not saved.")
+    @Option(names = "--save", description = "Write the result into the config file (--config, or /etc/glovearm/client.properties):"
+            + " only its calibration.* lines and those of the camera options given here change, every other line"
+            + " stays as it was; the file as it was is kept as FILE.bak. --video, --fast and --detector are not saved.")
     boolean save;
 
     @Option(names = "--seconds", defaultValue = "120", description = "Give up after this long (default: ${DEFAULT-VALUE}).")
@@ -35,7 +38,7 @@ final class CalibrateCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws Exception {
-        ClientConfig config = source.resolve();
+        ClientConfig config = source.resolve().validate();
         Path file = source.configFile();
         if (save && file == null) {
             throw new IllegalArgumentException("--save needs a config file: give --config FILE");
@@ -53,10 +56,11 @@ final class CalibrateCommand implements Callable<Integer> {
             return 1;
         }
         if (save) {
-            ClientConfig saved = source.forSaving();
-            Calibrator.store(result.get(), saved);
-            saved.save(file);
-            System.out.println("calibrate: saved to " + file);
+            Map<String, String> updates = new LinkedHashMap<>(source.cameraOptionsGiven());
+            updates.putAll(Calibrator.settings(result.get()));
+            Path backup = ConfigFileEdit.rewrite(file, updates);
+            System.out.println("calibrate: saved " + String.join(", ", updates.keySet()) + " to " + file
+                    + " (the file as it was: " + backup + ")");
         }
         return 0;
     }

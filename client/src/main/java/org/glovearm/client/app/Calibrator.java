@@ -3,7 +3,9 @@ package org.glovearm.client.app;
 import java.io.IOException;
 import java.io.PrintStream;
 import java.util.List;
+import java.util.LinkedHashMap;
 import java.util.Locale;
+import java.util.Map;
 import java.util.Optional;
 import org.glovearm.client.capture.Clock;
 import org.glovearm.client.capture.FrameSource;
@@ -65,12 +67,13 @@ public final class Calibrator {
         r.advice().forEach(a -> out.println("          -> " + a));
     }
 
-    /** Writes a steady observation's numbers into the config's calibration keys. */
-    public static void store(Calibration.Observation o, ClientConfig config) {
-        config.put("calibration.leds", Integer.toString(o.ledsFound()));
-        config.put("calibration.led_radius_px", String.format(Locale.ROOT, "%.2f", Calibration.median(o.radiiPx())));
-        config.put("calibration.led_brightness", String.format(Locale.ROOT, "%.0f",
-                Calibration.median(o.brightness())));
-        config.put("calibration.range", o.rangeMin() + ".." + o.rangeMax());
+    /** A steady observation's numbers as the config's calibration keys, in the file's order. */
+    public static Map<String, String> settings(Calibration.Observation o) {
+        Map<String, String> m = new LinkedHashMap<>();
+        m.put("calibration.leds", Integer.toString(o.ledsFound()));
+        m.put("calibration.led_radius_px", String.format(Locale.ROOT, "%.2f", Calibration.median(o.radiiPx())));
+        m.put("calibration.led_brightness", String.format(Locale.ROOT, "%.0f", Calibration.median(o.brightness())));
+        m.put("calibration.range", o.rangeMin() + ".." + o.rangeMax());
+        return m;
     }
 }

@@ -2,23 +2,25 @@ package org.glovearm.client.app;
 
 import java.io.IOException;
 import java.io.Reader;
-import java.io.Writer;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Collections;
 import java.util.LinkedHashMap;
+import java.util.List;
 import java.util.Map;
 import java.util.Properties;
 import java.util.TreeMap;
 import org.glovearm.client.capture.CameraSettings;
 import org.glovearm.client.vision.Detectors;
+import org.glovearm.protocol.net.NetCodec;
 
 /**
  * The client's settings: built-in defaults, overridden by a properties file, overridden by the
  * command line. Every key is listed in {@link #DEFAULTS} with its default; a file with an unknown
- * key is refused (a typo would otherwise be silently ignored). Values are checked when read, and
- * a bad one is reported with its key and where it came from.
+ * key is refused (a typo would otherwise be silently ignored). {@link #validate()} checks every
+ * value at start, whatever the run uses (a bad camera width is as wrong in a replay as on the
+ * camera), and a bad one is reported with its key and where it came from.
  */
 public final class ClientConfig {
     /**
@@ -31,6 +33,21 @@ public final class ClientConfig {
 
     /** Every key and its default; calibration.* record what calibrate last saw (nothing reads them back yet). */
     public static final Map<String, String> DEFAULTS = defaultTable();
+
+    /**
+     * The serial speeds the firmware can be built for (firmware/config.h refuses any other
+     * BAUD_RATE): the board answers at no other rate, so any other is refused before a port opens.
+     */
+    public static final List<Integer> BOARD_BAUDS = List.of(9600, 115200);
+
+    /** How each key's value is checked by {@link #validate()}; every key of DEFAULTS has one. */
+    private static final Map<String, Check> CHECKS = checkTable();
+
+    @FunctionalInterface
+    private interface Check {
+        /** Throws an IllegalArgumentException naming the key when {@code c}'s value is bad. */
+        void apply(ClientConfig c, String key);
+    }
 
     private final Map<String, String> values = new TreeMap<>();
     private final Map<String, String> origins = new TreeMap<>();
@@ -65,6 +82,103 @@ public final class ClientConfig {
         d.put("calibration.led_brightness", "");
         d.put("calibration.range", "");
         return Collections.unmodifiableMap(d);
+    }
+
+    private static Map<String, Check> checkTable() {
+        Check text = (c, k) -> { };
+        Check device = (c, k) -> {
+            if (c.string(k).isBlank()) {
+                throw c.bad(k, "a camera index (0) or path (/dev/video0)");
+            }
+        };
+        Check name = (c, k) -> {
+            if (!NetCodec.isValidName(c.string(k))) {
+                throw c.bad(k, "a client name: 1.." + NetCodec.MAX_NAME_CHARS
+                        + " characters of A-Z a-z 0-9 . _ -, not starting with '.'");
+            }
+        };
+        Check token = (c, k) -> {
+            if (c.isSet(k) && !NetCodec.isValidToken(c.string(k))) {
+                throw c.bad(k, "a token as the server makes them (letters, digits, _ and -): copy it from the"
+                        + " server's tokens.properties");
+            }
+        };
+        Check flag = ClientConfig::flag;
+        Check positive = (c, k) -> c.wholeIn(k, 1, Integer.MAX_VALUE);
+        Map<String, Check> m = new LinkedHashMap<>();
+        m.put("camera.device", device);
+        m.put("camera.width", positive);
+        m.put("camera.height", positive);
+        m.put("camera.fps", (c, k) -> {
+            double fps = c.number(k);
+            if (!(fps > 0) || Double.isInfinite(fps)) {
+                throw c.bad(k, "a frame rate above 0");
+            }
+        });
+        m.put("camera.fourcc", (c, k) -> {
+            int n = c.string(k).length();
+            if (n != 0 && n != 4) {
+                throw c.bad(k, "four characters (e.g. MJPG or YUYV) or empty");
+            }
+        });
+        m.put("camera.exposure", (c, k) -> {
+            if (c.isSet(k)) {
+                c.number(k);
+            }
+        });
+        m.put("video", text);
+        m.put("video.fast", flag);
+        m.put("vision.detector", (c, k) -> {
+            if (!Detectors.NAMES.contains(c.string(k))) {
+                throw c.bad(k, "one of " + String.join(", ", Detectors.NAMES));
+            }
+        });
+        m.put("control.rules", text);
+        m.put("serial.port", text);
+        m.put("serial.baud", (c, k) -> {
+            int baud;
+            try {
+                baud = Integer.parseInt(c.string(k));
+            } catch (NumberFormatException e) {
+                baud = -1;
+            }
+            if (!BOARD_BAUDS.contains(baud)) {
+                throw c.bad(k, "a speed the firmware supports: " + BOARD_BAUDS.get(0) + " (its default) or "
+                        + BOARD_BAUDS.get(1) + " (firmware built with BAUD_RATE=" + BOARD_BAUDS.get(1) + ")");
+            }
+        });
+        m.put("server.host", text);
+        m.put("server.port", (c, k) -> c.wholeIn(k, 1, 65_535));
+        m.put("server.name", name);
+        m.put("server.token", token);
+        m.put("follow.source", name);
+        m.put("follow.name", name);
+        m.put("trace", text);
+        m.put("realtime.priority", (c, k) -> c.wholeIn(k, 0, RealtimePriority.MAX));
+        m.put("warmup.frames", (c, k) -> c.wholeIn(k, 0, Integer.MAX_VALUE));
+        m.put("preview", flag);
+        m.put("preview.record", text);
+        m.put("calibration.leds", (c, k) -> {
+            if (c.isSet(k)) {
+                c.wholeIn(k, 0, 5);
+            }
+        });
+        m.put("calibration.led_radius_px", (c, k) -> {
+            if (c.isSet(k)) {
+                c.number(k);
+            }
+        });
+        m.put("calibration.led_brightness", (c, k) -> {
+            if (c.isSet(k)) {
+                c.number(k);
+            }
+        });
+        m.put("calibration.range", (c, k) -> {
+            if (c.isSet(k) && !c.string(k).matches("\\d{1,3}\\.\\.\\d{1,3}")) {
+                throw c.bad(k, "a range MIN..MAX of grey levels, e.g. 12..250");
+            }
+        });
+        return Collections.unmodifiableMap(m);
     }
 
     private ClientConfig() {
@@ -108,12 +222,6 @@ public final class ClientConfig {
         if (valueOrNull != null) {
             set(requireKnown(key), valueOrNull.toString(), "command line");
         }
-        return this;
-    }
-
-    /** Sets a value found by a command (e.g. calibrate), to be saved. */
-    public ClientConfig put(String key, String value) {
-        set(requireKnown(key), value, "calibrate");
         return this;
     }
 
@@ -182,28 +290,25 @@ public final class ClientConfig {
         }
     }
 
-    /** Where {@code key}'s value came from: default, a file name, command line or calibrate. */
-    public String origin(String key) {
-        return origins.get(requireKnown(key));
+    /**
+     * Checks every key's value, whether or not this run reads it, so a mistake in the file shows at
+     * the first start and not on the day a setting comes into use; returns this.
+     */
+    public ClientConfig validate() {
+        DEFAULTS.keySet().forEach(k -> CHECKS.get(k).apply(this, k));
+        return this;
     }
 
-    /**
-     * Writes every key that is not at its default into {@code file}. Comments of an earlier file
-     * are not kept (java.util.Properties drops them); the header says where to read about keys.
-     */
-    public void save(Path file) throws IOException {
-        Properties p = new Properties();
-        values.forEach((k, v) -> {
-            if (!v.equals(DEFAULTS.get(k))) {
-                p.setProperty(k, v);
-            }
-        });
-        Path parent = file.toAbsolutePath().getParent();
-        if (parent != null) {
-            Files.createDirectories(parent);
+    private void wholeIn(String key, int min, int max) {
+        int v = integer(key);
+        if (v < min || v > max) {
+            throw bad(key, max == Integer.MAX_VALUE ? "a whole number of " + min + " or more"
+                    : "a whole number from " + min + " to " + max);
         }
-        try (Writer w = Files.newBufferedWriter(file, StandardCharsets.UTF_8)) {
-            p.store(w, "glovearm client settings; keys left out are at their defaults (glovearm-client --help)");
-        }
+    }
+
+    /** Where {@code key}'s value came from: default, a file name or command line. */
+    public String origin(String key) {
+        return origins.get(requireKnown(key));
     }
 }

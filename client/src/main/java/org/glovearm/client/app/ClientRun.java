@@ -53,14 +53,11 @@ final class ClientRun {
     private volatile ClientStateMachine running;
 
     ClientRun(ClientConfig config, RunOptions options, PrintStream out, PrintStream err) {
-        this.config = config;
+        this.config = config.validate();
         this.options = options;
         this.out = out;
         this.err = err;
         this.warmUpFrames = config.integer("warmup.frames");
-        if (warmUpFrames < 0) {
-            throw new IllegalArgumentException("warmup.frames must be 0 or more, not " + warmUpFrames);
-        }
     }
 
     /**

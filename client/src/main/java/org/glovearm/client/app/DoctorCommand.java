@@ -34,6 +34,7 @@ final class DoctorCommand implements Callable<Integer> {
             config.override("follow.name", run.links.name) // --name is the arm's name, as for follow
                     .override("follow.source", followSource);
         }
+        config.validate();
         List<Doctor.Finding> report = new Doctor(Doctor.Timeouts.DEFAULT).examine(config, follow);
         report.forEach(f -> System.out.println(f.line()));
         boolean healthy = Doctor.healthy(report);

@@ -8,7 +8,6 @@ import org.glovearm.client.link.SerialPortOpener;
 import org.glovearm.client.link.server.ClientTiming;
 import org.glovearm.client.link.server.ServerEndpoint;
 import org.glovearm.client.link.server.ServerFeed;
-import org.glovearm.protocol.net.NetCodec;
 
 /**
  * The {@code follow} command: the Pi beside an arm that a glove elsewhere drives. It connects to
@@ -28,7 +27,7 @@ final class FollowRun {
     private final CountDownLatch stop = new CountDownLatch(1);
 
     FollowRun(ClientConfig config, PrintStream out) {
-        this.config = config;
+        this.config = config.validate();
         this.out = out;
     }
 
@@ -37,10 +36,7 @@ final class FollowRun {
         String port = required("serial.port", "the arm's serial port: --serial PORT");
         String host = required("server.host", "the server: --server HOST:PORT");
         String token = required("server.token", "the server's arm token: --token T");
-        String source = config.string("follow.source");
-        if (!NetCodec.isValidName(source)) {
-            throw new IllegalArgumentException("follow.source '" + source + "' is not a valid client name");
-        }
+        String source = config.string("follow.source"); // a valid name: ClientConfig.validate
         if (source.equals(config.string("follow.name"))) {
             // Names are unique on the server: whichever of the two came second would be refused.
             throw new IllegalArgumentException("the arm's name '" + source + "' is that of the glove it follows:"

@@ -2,6 +2,8 @@ package org.glovearm.client.app;
 
 import java.io.IOException;
 import java.nio.file.Path;
+import java.util.LinkedHashMap;
+import java.util.Map;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 
@@ -52,13 +54,21 @@ public final class SourceOptions {
     }
 
     /**
-     * What {@code calibrate --save} writes: the file as it is plus the camera options of this
-     * command line (the settings the result was found with). A replay ({@code --video},
+     * The camera options given on this command line, as config keys: {@code calibrate --save}
+     * writes them with its result (the settings it was found with). A replay ({@code --video},
      * {@code --fast}) or a trial detector is this session's choice, not a setting: saved, it would
      * make the service replay a recording instead of using the camera.
      */
-    ClientConfig forSaving() throws IOException {
-        return withCamera(file.load());
+    Map<String, String> cameraOptionsGiven() {
+        Map<String, String> given = new LinkedHashMap<>();
+        ClientConfig mine = withCamera(ClientConfig.defaults());
+        for (String key : ClientConfig.DEFAULTS.keySet()) {
+            if (key.startsWith("camera.") && mine.origin(key).equals("command line")) {
+                String v = mine.string(key); // --fps 25 is read as a Double: written back as the user wrote it
+                given.put(key, v.endsWith(".0") ? v.substring(0, v.length() - 2) : v);
+            }
+        }
+        return given;
     }
 
     private ClientConfig withCamera(ClientConfig c) {

@@ -8,6 +8,7 @@ import java.io.ByteArrayOutputStream;
 import java.io.PrintStream;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
+import java.util.Map;
 import java.util.Optional;
 import org.glovearm.client.capture.VideoFileSource;
 import org.glovearm.client.testing.FakeClock;
@@ -83,12 +84,11 @@ class CalibrationTest {
         assertTrue(o.isPresent(), out);
         assertTrue(out.contains("all five LEDs found steadily"), out);
 
-        ClientConfig config = ClientConfig.defaults();
-        Calibrator.store(o.get(), config);
-        assertEquals(5, config.integer("calibration.leds"));
-        assertTrue(config.number("calibration.led_radius_px") > 1, config.string("calibration.led_radius_px"));
-        assertTrue(config.number("calibration.led_brightness") >= 200, config.string("calibration.led_brightness"));
-        assertTrue(config.string("calibration.range").matches("\\d+\\.\\.\\d+"));
+        Map<String, String> saved = Calibrator.settings(o.get());
+        assertEquals("5", saved.get("calibration.leds"));
+        assertTrue(Double.parseDouble(saved.get("calibration.led_radius_px")) > 1, saved.toString());
+        assertTrue(Double.parseDouble(saved.get("calibration.led_brightness")) >= 200, saved.toString());
+        assertTrue(saved.get("calibration.range").matches("\\d+\\.\\.\\d+"), saved.toString());
     }
 
     @Test

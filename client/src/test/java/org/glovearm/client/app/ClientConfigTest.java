@@ -69,13 +69,25 @@ class ClientConfigTest {
     }
 
     @Test
-    void savedValuesReadBackAndDefaultsAreLeftOut() throws IOException {
-        Path f = dir.resolve("sub/saved.properties");
-        ClientConfig.defaults().override("camera.device", "/dev/video2").put("calibration.leds", "5").save(f);
-        String text = Files.readString(f);
-        assertFalse(text.contains("camera.fps"), text);
-        ClientConfig back = ClientConfig.load(f);
-        assertEquals("/dev/video2", back.string("camera.device"));
-        assertEquals(5, back.integer("calibration.leds"));
+    void everyKeyHasACheckAndTheDefaultsPassIt() {
+        ClientConfig.defaults().validate();
+    }
+
+    @Test
+    void validateChecksValuesNoRunReads() throws IOException {
+        Path f = dir.resolve("bad.properties");
+        Files.writeString(f, "camera.fourcc=MJPEG\n");
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class, ClientConfig.load(f)::validate);
+        assertEquals("config camera.fourcc = 'MJPEG' (from " + f + ") is not four characters (e.g. MJPG or YUYV) or"
+                + " empty", e.getMessage());
+        assertThrows(IllegalArgumentException.class,
+                () -> ClientConfig.defaults().override("serial.baud", 4800).validate());
+        assertThrows(IllegalArgumentException.class,
+                () -> ClientConfig.defaults().override("realtime.priority", 100).validate());
+        assertThrows(IllegalArgumentException.class,
+                () -> ClientConfig.defaults().override("vision.detector", "fast").validate());
+        assertThrows(IllegalArgumentException.class,
+                () -> ClientConfig.defaults().override("server.token", "a b").validate());
+        ClientConfig.defaults().override("serial.baud", 115200).override("calibration.range", "12..250").validate();
     }
 }

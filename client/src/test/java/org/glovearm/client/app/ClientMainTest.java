@@ -72,7 +72,8 @@ class ClientMainTest {
         Outcome badSource = run("follow", "--serial", "/dev/ttyACM-absent", "--server", "127.0.0.1:7077",
                 "--token", "abc", "--source", "two words");
         assertEquals(2, badSource.status(), badSource.err());
-        assertEquals("glovearm-client: follow.source 'two words' is not a valid client name", badSource.err().strip());
+        assertEquals("glovearm-client: config follow.source = 'two words' (from command line) is not a client name: 1..48"
+                + " characters of A-Z a-z 0-9 . _ -, not starting with '.'", badSource.err().strip());
         Outcome itself = run("follow", "--serial", "/dev/ttyACM-absent", "--server", "127.0.0.1:7077",
                 "--token", "abc", "--source", "glove", "--name", "glove");
         assertEquals(2, itself.status(), itself.err());
@@ -147,7 +148,8 @@ class ClientMainTest {
         Outcome negative = run("run", "--video", ROOT.resolve("test-videos/rest_640x480.avi").toString(), "--fast",
                 "--warmup-frames", "-1", "--quiet");
         assertEquals(2, negative.status(), negative.err());
-        assertTrue(negative.err().contains("warmup.frames must be 0 or more, not -1"), negative.err());
+        assertTrue(negative.err().contains("config warmup.frames = '-1' (from command line) is not a whole number of 0"
+                + " or more"), negative.err());
     }
 
     @Test
@@ -184,21 +186,71 @@ class ClientMainTest {
         assertTrue(o.err().contains("client: nothing reached the serial link: it never got through"), o.err());
     }
 
+    /**
+     * On the shipped file with a user's note added: only calibration.* and the camera option given
+     * change, every other byte stays, and the file as it was is kept beside it.
+     */
     @Test
-    void calibrateSavesItsResultIntoTheConfigFile() throws IOException {
+    void calibrateSavesItsResultIntoTheConfigFileKeepingEveryOtherLine() throws IOException {
         Path config = dir.resolve("client.properties");
-        Files.writeString(config, "serial.port=/dev/ttyACM0\n");
+        String shipped = Files.readString(ROOT.resolve("client/src/deb/client.properties"));
+        String mine = shipped.replace("serial.port=/dev/ttyACM0\n",
+                "# my note: the Uno on the left USB port\nserial.port=/dev/ttyACM0\n");
+        assertTrue(!mine.equals(shipped) && mine.contains("camera.exposure") == false, "the note went in");
+        Files.writeString(config, mine);
         Outcome o = run("calibrate", "-c", config.toString(), "--video",
-                ROOT.resolve("test-videos/rest_640x480.avi").toString(), "--fast", "--exposure", "12", "--steady-frames", "10", "--save");
+                ROOT.resolve("test-videos/rest_640x480.avi").toString(), "--fast", "--fps", "25", "--steady-frames",
+                "10", "--save");
         assertEquals(0, o.status(), o.out() + o.err());
         assertTrue(o.out().contains("all five LEDs found steadily"), o.out());
-        ClientConfig saved = ClientConfig.load(config);
+        assertTrue(o.out().contains("calibrate: saved camera.fps, calibration.leds"), o.out());
+
+        assertEquals(mine, Files.readString(dir.resolve("client.properties.bak")), "the backup is the file as it was");
+        String after = Files.readString(config);
+        List<String> changed = after.lines().filter(l -> !mine.lines().toList().contains(l))
+                .filter(l -> !l.equals(ConfigFileEdit.NEW_GROUP_COMMENT)).toList();
+        assertEquals(5, changed.size(), after);
+        assertTrue(changed.contains("camera.fps=25"), changed.toString());
+        assertTrue(changed.stream().skip(1).allMatch(l -> l.startsWith("calibration.")), changed.toString());
+        String withoutNew = after.lines().filter(l -> !changed.contains(l))
+                .filter(l -> !l.equals(ConfigFileEdit.NEW_GROUP_COMMENT)).map(l -> l + "\n")
+                .reduce("", String::concat);
+        assertEquals(mine.replace("camera.fps=30\n", ""), withoutNew, "every other line stays, in its order");
+
+        ClientConfig saved = ClientConfig.load(config).validate();
         assertEquals(5, saved.integer("calibration.leds"));
-        assertEquals("/dev/ttyACM0", saved.string("serial.port"), "other settings are kept");
-        assertEquals(12.0, saved.number("camera.exposure"), "the camera options it ran with are saved");
+        assertEquals("/dev/ttyACM0", saved.string("serial.port"));
         for (String key : List.of("video", "video.fast")) {
             assertEquals("default", saved.origin(key), key + " is this session's, not a setting to save");
         }
+        // A second calibration changes the same lines in place, adding none.
+        Outcome again = run("calibrate", "-c", config.toString(), "--video",
+                ROOT.resolve("test-videos/rest_640x480.avi").toString(), "--fast", "--steady-frames", "10", "--save");
+        assertEquals(0, again.status(), again.out() + again.err());
+        assertEquals(after.lines().count(), Files.readString(config).lines().count());
+    }
+
+    /** Every value is checked at start, also one this run never reads (a camera setting in a replay). */
+    @Test
+    void aBadValueIsRefusedAtStartWhateverTheRunUses() throws IOException {
+        String video = ROOT.resolve("test-videos/rest_640x480.avi").toString();
+        for (String line : List.of("camera.width=banana", "serial.baud=fast", "camera.fps=-5", "server.port=0",
+                "calibration.range=wide")) {
+            Path config = dir.resolve("bad.properties");
+            Files.writeString(config, line + "\n");
+            Outcome o = run("run", "-c", config.toString(), "--video", video, "--fast", "--quiet");
+            assertEquals(2, o.status(), line + ": " + o.out() + o.err());
+            String key = line.substring(0, line.indexOf('='));
+            assertTrue(o.err().startsWith("glovearm-client: config " + key + " = '"), o.err());
+            assertTrue(o.err().contains("(from " + config + ")"), o.err());
+            assertTrue(o.out().isEmpty(), "refused before the first frame: " + o.out());
+        }
+        Outcome baud = run("follow", "--serial", "/dev/ttyACM-absent", "--baud", "12345");
+        assertEquals(2, baud.status(), baud.err());
+        assertEquals("glovearm-client: config serial.baud = '12345' (from command line) is not a speed the firmware"
+                + " supports: 9600 (its default) or 115200 (firmware built with BAUD_RATE=115200)", baud.err().strip());
+        assertEquals(0, run("run", "--video", video, "--fast", "--quiet", "--warmup-frames", "0", "--baud", "115200")
+                .status());
     }
 
     /** doctor --follow takes follow's own options, --source included, so a user checks what follow will run. */
