@@ -143,6 +143,8 @@
             <environmentVariables>
               <!-- Not the installed /etc/glovearm/client.properties: tests must not drive a real arm. -->
               <GLOVEARM_SYSTEM_CONFIG>${project.build.directory}/no-system-config.properties</GLOVEARM_SYSTEM_CONFIG>
+              <!-- OpenCV's native warnings (videoio backends tried, absent cameras) as the launchers set it. -->
+              <OPENCV_LOG_LEVEL>ERROR</OPENCV_LOG_LEVEL>
             </environmentVariables>
           </configuration>
         </plugin>

@@ -3,6 +3,7 @@
 # Usage: scripts/benchmark.sh [JMH arguments...]   e.g. scripts/benchmark.sh VisionBenchmark
 # Without arguments runs VisionBenchmark. Compiles the modules it needs first (no install).
 set -euo pipefail
+export OPENCV_LOG_LEVEL="${OPENCV_LOG_LEVEL:-ERROR}" # OpenCV's native warnings off; set it to INFO to see them
 here=$(cd "$(dirname "$0")/.." && pwd)
 cd "$here"
 source scripts/test-classpath.sh

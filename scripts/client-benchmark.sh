@@ -7,6 +7,7 @@
 # JAVA_OPTS and REALTIME_PRIORITY (default: those of client/src/deb/glovearm-client.service),
 # RIG_NICE (default 10), CLIENT_ARGS (more options for the client, e.g. --warmup-frames 0).
 set -euo pipefail
+export OPENCV_LOG_LEVEL="${OPENCV_LOG_LEVEL:-ERROR}" # OpenCV's native warnings off; set it to INFO to see them
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 frames=${FRAMES:-1800}

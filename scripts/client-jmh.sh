@@ -3,6 +3,7 @@
 # class path; arguments go to JMH (e.g. a benchmark name pattern). Compiles first, in the reactor,
 # so the class path holds this tree's modules and never stale copies from ~/.m2.
 set -euo pipefail
+export OPENCV_LOG_LEVEL="${OPENCV_LOG_LEVEL:-ERROR}" # OpenCV's native warnings off; set it to INFO to see them
 cd "$(dirname "$0")/.."
 cp_file=$(mktemp)
 trap 'rm -f "$cp_file"' EXIT

@@ -8,6 +8,7 @@
 #   DEMO_ARM    firmware (default): the real ATmega328p firmware running in the simavr emulator,
 #               whose servo pulse widths are measured; java: the pure-Java simulated arm on a socat pty
 set -euo pipefail
+export OPENCV_LOG_LEVEL="${OPENCV_LOG_LEVEL:-ERROR}" # OpenCV's native warnings off; set it to INFO to see them
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 video=${DEMO_VIDEO:-test-videos/circle_640x480_ambient.avi}

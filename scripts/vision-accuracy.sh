@@ -3,6 +3,7 @@
 # videos (test-videos/) and on the extended set, generated into a temporary folder.
 # Usage: scripts/vision-accuracy.sh [VIDEO_DIR] [--no-extended]
 set -euo pipefail
+export OPENCV_LOG_LEVEL="${OPENCV_LOG_LEVEL:-ERROR}" # OpenCV's native warnings off; set it to INFO to see them
 here=$(cd "$(dirname "$0")/.." && pwd)
 cd "$here"
 source scripts/test-classpath.sh

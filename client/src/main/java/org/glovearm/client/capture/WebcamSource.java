@@ -39,6 +39,12 @@ public final class WebcamSource implements FrameSource {
         if (!settings.byIndex() && !Files.exists(Path.of(settings.device()))) {
             throw new IOException("camera " + settings.device() + " does not exist (is it plugged in? `ls /dev/video*`)");
         }
+        // OpenCV's V4L2 backend finds index N at /dev/videoN; asked for one that is not there it
+        // prints a native warning of its own before failing, which would bury this plain line.
+        if (settings.byIndex() && !Files.exists(Path.of("/dev/video" + settings.device()))) {
+            throw new IOException("camera " + settings.device() + " cannot be opened: there is no /dev/video"
+                    + settings.device() + " (is it plugged in? `ls /dev/video*`)");
+        }
         capture = settings.byIndex()
                 ? new VideoCapture(Integer.parseInt(settings.device()), Videoio.CAP_V4L2)
                 : new VideoCapture(settings.device(), Videoio.CAP_V4L2);

@@ -1,6 +1,7 @@
 package org.glovearm.client.app;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.IOException;
@@ -44,6 +45,41 @@ class ClientProcessTest {
         } finally {
             client.destroyForcibly();
         }
+    }
+
+    /**
+     * A file that is no video, and a doctor on a machine without a camera, print one plain line
+     * each and none of OpenCV's native warnings, also with no OPENCV_LOG_LEVEL set (the bare jar).
+     */
+    @Test
+    void noOpenCvNativeNoiseBuriesThePlainLine() throws Exception {
+        Path random = dir.resolve("random.avi");
+        byte[] bytes = new byte[20_000];
+        new java.util.Random(17).nextBytes(bytes);
+        Files.write(random, bytes);
+        Path empty = Files.createFile(dir.resolve("empty.avi"));
+        for (Path video : List.of(random, empty)) {
+            String text = runToEnd("run", "--video", video.toString(), "--fast", "--quiet", "--warmup-frames", "0");
+            assertEquals(1, text.lines().count(), text);
+            assertTrue(text.startsWith("glovearm-client: video " + video + " is "), text);
+        }
+        String doctor = runToEnd("doctor", "--camera", "9");
+        assertTrue(doctor.startsWith("ok    OpenCV native library found"), doctor);
+        assertTrue(doctor.contains("FAIL  camera 9 cannot be opened: there is no /dev/video9"), doctor);
+        assertFalse(doctor.contains("WARN") || doctor.contains("cap_"), doctor);
+    }
+
+    private String runToEnd(String... args) throws IOException, InterruptedException {
+        Path javaBin = Path.of(System.getProperty("java.home"), "bin", "java");
+        Path out = Files.createTempFile(dir, "client", ".out");
+        List<String> command = new java.util.ArrayList<>(List.of(javaBin.toString(), "-Djava.library.path=/usr/lib/jni",
+                "-cp", System.getProperty("java.class.path"), ClientMain.class.getName()));
+        command.addAll(List.of(args));
+        ProcessBuilder pb = new ProcessBuilder(command).redirectErrorStream(true).redirectOutput(out.toFile());
+        pb.environment().remove("OPENCV_LOG_LEVEL");
+        Process p = pb.start();
+        assertTrue(p.waitFor(60, TimeUnit.SECONDS), "ended");
+        return Files.readString(out, StandardCharsets.UTF_8);
     }
 
     private static void awaitLine(Path file, String text, Process p) throws IOException, InterruptedException {

@@ -241,7 +241,8 @@ class DoctorTest {
                 absent.stream().map(Finding::verdict).toList(), absent.toString());
         assertEquals("video " + missing + " does not exist or is not readable", absent.get(2).words());
         java.nio.file.Files.writeString(missing, "not a video");
-        assertEquals("OpenCV cannot decode video " + missing, doctor.video(missing).words());
+        assertTrue(doctor.video(missing).words().startsWith("video " + missing + " is not a video file: its first"
+                + " bytes are none of a known container's (AVI, "), doctor.video(missing).words());
         Finding good = doctor.video(Path.of(System.getProperty("glovearm.repo.root", "..")).resolve("test-videos/rest_640x480.avi"));
         assertEquals(Verdict.OK, good.verdict(), good.line());
         assertTrue(good.words().endsWith("opens: 640x480 at 30.0 fps"), good.words());

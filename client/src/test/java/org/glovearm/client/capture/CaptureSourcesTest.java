@@ -40,6 +40,20 @@ class CaptureSourcesTest {
     }
 
     @Test
+    void anEmptyOrNonVideoFileIsRefusedBeforeOpenCvSeesIt(@org.junit.jupiter.api.io.TempDir Path dir)
+            throws IOException {
+        Path empty = java.nio.file.Files.createFile(dir.resolve("empty.avi"));
+        IOException e = assertThrows(IOException.class, () -> new VideoFileSource(empty));
+        assertEquals("video " + empty + " is empty (0 bytes)", e.getMessage());
+        Path text = java.nio.file.Files.writeString(dir.resolve("notes.avi"), "frame,t_ms\n1,0\n");
+        e = assertThrows(IOException.class, () -> new VideoFileSource(text));
+        assertTrue(e.getMessage().startsWith("video " + text + " is not a video file"), e.getMessage());
+        assertEquals("AVI", VideoFileSource.container(java.nio.file.Files.readAllBytes(VIDEO)));
+        assertEquals("MP4/MOV", VideoFileSource.container(new byte[] {0, 0, 0, 0x20, 'f', 't', 'y', 'p', 'i'}));
+        assertEquals(null, VideoFileSource.container(new byte[] {'R', 'I', 'F', 'F', 0, 0, 0, 0, 'W', 'A', 'V', 'E'}));
+    }
+
+    @Test
     void pacedReplayWaitsOnlyForWhatIsLeftOfEachFramesSlot() throws IOException {
         FakeClock clock = new FakeClock();
         Mat gray = new Mat();
