@@ -17,8 +17,9 @@
  * --speed X paces emulated time to X times wall time (default 1: a real 9600-bps board); 0 runs
  * as fast as the host allows. After a stall of the host it catches up by at most --catch-up-ms
  * (default 2) of wall time and forgets the rest, as a real board never runs faster to make up for
- * a slow host; a benchmark that wants emulated time to equal wall time over a run sets it large. The process ends on SIGTERM/SIGINT/SIGHUP, on EOF of stdin (unless
- * --ignore-stdin), after --max-wall-s seconds of wall time (default 900), and when its parent
+ * a slow host; a benchmark that wants emulated time to equal wall time over a run sets it large. The process ends on SIGTERM/SIGINT/SIGHUP, on EOF of stdin when stdin is a
+ * pipe (unless --ignore-stdin), after --max-wall-s seconds of wall time (default 900; 0: no
+ * limit), and when its parent
  * dies (PR_SET_PDEATHSIG). --eeprom FILE loads the EEPROM from FILE when it exists and saves it
  * there on exit, so settings survive a restart of the emulator like a power cycle of the board.
  *
@@ -35,6 +36,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/prctl.h>
+#include <sys/stat.h>
 #include <termios.h>
 #include <time.h>
 #include <unistd.h>
@@ -104,11 +106,34 @@ static double emulated_us(const avr_t *avr, avr_cycle_count_t cycle)
     return (double)cycle * 1e6 / avr->frequency;
 }
 
+#define USAGE "usage: glovearm_sim [--speed X] [--catch-up-ms M] [--link PATH] [--eeprom FILE]" \
+              " [--max-wall-s S] [--ignore-stdin] FIRMWARE.elf\n"
+
 static void usage_exit(const char *why)
 {
-    fprintf(stderr, "glovearm_sim: %s\nusage: glovearm_sim [--speed X] [--catch-up-ms M] [--link PATH] "
-                    "[--eeprom FILE] [--max-wall-s S] [--ignore-stdin] FIRMWARE.elf\n", why);
+    fprintf(stderr, "glovearm_sim: %s\n" USAGE "Try 'glovearm_sim --help'.\n", why);
     exit(2);
+}
+
+static void help_exit(void)
+{
+    printf(USAGE
+           "Run the glovearm firmware (firmware/build/glovearm-simavr.elf) in simavr, its UART on a pty.\n"
+           "stdout: 'pty PATH' first, then one line per servo pulse change (docs/protocol.md).\n"
+           "\n"
+           "  --speed X         emulated time per wall time; 1 a real board (default), 0 as fast as possible\n"
+           "  --catch-up-ms M   after a host stall, catch up by at most M ms of wall time (default 2)\n"
+           "  --link PATH       also make a symlink PATH to the pty (a fixed name across restarts)\n"
+           "  --eeprom FILE     load the EEPROM from FILE if it exists, save it there on exit\n"
+           "  --max-wall-s S    stop after S seconds of wall time (default 900, a guard for tests);\n"
+           "                    0 runs until stopped\n"
+           "  --ignore-stdin    do not stop at the end of stdin (it is watched only when it is a pipe,\n"
+           "                    so that a parent's end closing stops the emulator)\n"
+           "  --help            show this and exit\n"
+           "\n"
+           "Stops on SIGTERM, SIGINT (Ctrl-C) or SIGHUP, when its parent dies, and as above;\n"
+           "last line 'exit t_us=... reason=signal|stdin|wall-limit|firmware'.\n");
+    exit(0);
 }
 
 static options_t parse_options(int argc, char **argv)
@@ -117,7 +142,9 @@ static options_t parse_options(int argc, char **argv)
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         int has_value = i + 1 < argc;
-        if (strcmp(a, "--speed") == 0 && has_value) {
+        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+            help_exit();
+        } else if (strcmp(a, "--speed") == 0 && has_value) {
             o.speed = atof(argv[++i]);
         } else if (strcmp(a, "--catch-up-ms") == 0 && has_value) {
             o.catch_up_max_s = atof(argv[++i]) / 1000;
@@ -132,10 +159,12 @@ static options_t parse_options(int argc, char **argv)
         } else if (a[0] != '-' && o.elf_path == NULL) {
             o.elf_path = a;
         } else {
-            usage_exit("bad argument");
+            static char why[160];
+            snprintf(why, sizeof why, "unknown option, missing value or second firmware: '%s'", a);
+            usage_exit(why);
         }
     }
-    if (o.elf_path == NULL || o.speed < 0 || o.catch_up_max_s < 0 || o.max_wall_s <= 0) {
+    if (o.elf_path == NULL || o.speed < 0 || o.catch_up_max_s < 0 || o.max_wall_s < 0) {
         usage_exit("missing firmware or bad value");
     }
     return o;
@@ -411,7 +440,7 @@ static const char *run(sim_t *sim, const options_t *o)
         if (o->watch_stdin && stdin_closed()) {
             return "stdin";
         }
-        if (wall_s() - wall_start > o->max_wall_s) {
+        if (o->max_wall_s > 0 && wall_s() - wall_start > o->max_wall_s) {
             return "wall-limit";
         }
         pace(sim, o->speed, o->catch_up_max_s, &pace_start);
@@ -424,6 +453,13 @@ int main(int argc, char **argv)
     options_t o = parse_options(argc, argv);
     die_with_parent();
     install_signals();
+    /* Only a pipe's end is a parent saying "stop": a shell's `glovearm_sim ... &` gives it
+     * /dev/null (EOF at once) or leaves the terminal (reading it in the background would stop the
+     * process), and stdin may be closed. */
+    struct stat in;
+    if (o.watch_stdin && (fstat(STDIN_FILENO, &in) != 0 || !(S_ISFIFO(in.st_mode) || S_ISSOCK(in.st_mode)))) {
+        o.watch_stdin = 0;
+    }
     if (o.watch_stdin) {
         fcntl(STDIN_FILENO, F_SETFL, fcntl(STDIN_FILENO, F_GETFL) | O_NONBLOCK);
     }
