@@ -12,7 +12,7 @@
   <name>glovearm server</name>
   <description>The PC server: many clients, roles, routing, recording, the web app.</description>
   <properties>
-    <glovearm.main.class>org.glovearm.server.ServerMain</glovearm.main.class>
+    <glovearm.main.class>org.glovearm.server.cli.ServerMain</glovearm.main.class>
     <deb.name>glovearm-server</deb.name>
   </properties>
   <dependencies>
@@ -41,6 +41,30 @@
   </dependencies>
   <build>
     <plugins>
+      <plugin>
+        <!-- make mutation: the hub logic that runs without sockets (docs/testing.md). -->
+        <groupId>org.pitest</groupId>
+        <artifactId>pitest-maven</artifactId>
+        <executions>
+          <execution>
+            <id>hub</id>
+            <phase>none</phase>
+            <configuration>
+              <reportsDirectory>${project.build.directory}/pit-reports/hub</reportsDirectory>
+              <targetClasses>
+              <param>org.glovearm.server.Outbox*</param>
+              <param>org.glovearm.server.StrikeBucket*</param>
+              <param>org.glovearm.server.Tokens</param>
+              </targetClasses>
+              <targetTests>
+              <param>org.glovearm.server.OutboxTest</param>
+              <param>org.glovearm.server.StrikeBucketTest</param>
+              <param>org.glovearm.server.TokensTest</param>
+              </targetTests>
+            </configuration>
+          </execution>
+        </executions>
+      </plugin>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-enforcer-plugin</artifactId>
