@@ -13,9 +13,11 @@ import org.glovearm.protocol.ArmCommand;
 import org.opencv.core.Mat;
 
 /**
- * One frame through the paper's chain: detect the glove, take its displacement from the reference,
- * let the controller turn it into angles, hand the command to every link. Owns no thread and no
- * camera: the caller supplies frames and their capture time, which makes replays deterministic.
+ * The stages of one frame through the paper's chain: detect the glove, take its displacement from
+ * the reference, let the controller turn it into angles, hand the command to every link. Owns no
+ * thread and no camera. The one thing that runs a frame through them is {@link ClientStateMachine},
+ * a state per stage (Fig. 9), in runs and tests alike; {@link WarmUp} calls the same stages, without
+ * links, to compile them before the first frame.
  */
 public final class ClientPipeline {
     private final HandDetector detector;
@@ -28,14 +30,6 @@ public final class ClientPipeline {
         this.detector = detector;
         this.controller = controller;
         this.links = List.copyOf(links);
-    }
-
-    /** Processes one grey frame captured at {@code tMs}: the four stages below in order. */
-    public FrameResult process(Mat gray, long tMs) {
-        HandDetection d = detect(gray);
-        Optional<ArmCommand> command = control(measure(d, gray.rows(), tMs));
-        command.ifPresent(this::send);
-        return result(tMs, d, command.orElse(null));
     }
 
     /** Stage 1: finds the glove in the frame. */

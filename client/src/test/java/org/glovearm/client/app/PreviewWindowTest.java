@@ -12,6 +12,8 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.TimeUnit;
 import javax.imageio.ImageIO;
+import org.glovearm.client.base.Backoff;
+import org.glovearm.client.base.Clock;
 import org.glovearm.client.capture.VideoFileSource;
 import org.glovearm.client.opencv.OpenCv;
 import org.junit.jupiter.api.Test;
@@ -124,25 +126,32 @@ class PreviewWindowTest {
     }
 
     @Test
-    void aHeadlessPreviewRecordingHoldsEveryFrameSideBySide() throws IOException {
+    void aHeadlessPreviewRecordingHoldsEveryFrameSideBySide() throws Exception {
         OpenCv.load();
         Path avi = dir.resolve("preview.avi");
-        Mat gray = new Mat();
-        int frames = 0;
-        try (VideoFileSource source = new VideoFileSource(VIDEO);
-             org.glovearm.client.vision.PaperDetector detector = new org.glovearm.client.vision.PaperDetector();
+        double fps;
+        try (VideoFileSource source = new VideoFileSource(VIDEO)) {
+            fps = source.fps();
+        }
+        int[] frames = {0};
+        try (org.glovearm.client.vision.PaperDetector detector = new org.glovearm.client.vision.PaperDetector();
              FigureWriter figures = new FigureWriter();
-             Preview preview = new Preview(false, avi, source.fps(), figures)) {
+             Preview preview = new Preview(false, avi, fps, figures)) {
             ClientPipeline pipeline = new ClientPipeline(detector,
                     new org.glovearm.client.testing.LinearArmController(180), List.of());
-            for (; frames < 10 && source.read(gray); frames++) {
-                FrameResult r = pipeline.process(gray, frames * 33L);
-                figures.track(r);
-                preview.show(gray, pipeline.lastBinary(), r);
-            }
+            // The frames go through the client's own loop, the state machine, as in a run.
+            ClientStateMachine[] machine = {null};
+            machine[0] = new ClientStateMachine(VideoFileSource.factory(VIDEO, false, Clock.SYSTEM), pipeline,
+                    Clock.SYSTEM, new Backoff(10, 100), (from, to, why) -> { }, (gray, r, timing) -> {
+                        figures.track(r);
+                        preview.show(gray, pipeline.lastBinary(), r);
+                        if (++frames[0] == 10) {
+                            machine[0].requestStop();
+                        }
+                    });
+            assertTrue(machine[0].run(), machine[0].failure());
+            assertEquals(10, frames[0]);
             assertEquals(null, preview.window(), "headless: no window");
-        } finally {
-            gray.release();
         }
         try (VideoFileSource back = new VideoFileSource(avi)) {
             assertEquals(10, back.frameCount());
