@@ -3,15 +3,16 @@ package org.glovearm.protocol.net;
 import org.glovearm.protocol.ErrorCode;
 
 /**
- * The error table of the TCP protocol, sent as {@code error:N detail}. Codes 1..4 mean what they
- * mean on the serial line (3 is the line cap: 13 characters there, 256 bytes here) ({@link ErrorCode}); codes from 10 on belong to the server. Numbers are
- * never reused.
+ * The error table of the TCP protocol, sent as {@code error:N detail}. Codes 1..4 are the serial
+ * line's ({@link ErrorCode}): they take their number and words from it, the one source of both
+ * (3 is the line cap: 21 characters there, 256 bytes here). Codes from 10 on belong to the
+ * server. Numbers are never reused.
  */
 public enum NetError {
-    BAD_SYNTAX(1, "line does not match the grammar"),
-    ANGLE_OUT_OF_RANGE(2, "angle out of range"),
-    LINE_TOO_LONG(3, "line too long"),
-    UNKNOWN_COMMAND(4, "unknown command"),
+    BAD_SYNTAX(ErrorCode.BAD_SYNTAX),
+    ANGLE_OUT_OF_RANGE(ErrorCode.ANGLE_OUT_OF_RANGE),
+    LINE_TOO_LONG(ErrorCode.LINE_TOO_LONG),
+    UNKNOWN_COMMAND(ErrorCode.UNKNOWN_COMMAND),
     UNSUPPORTED_VERSION(10, "protocol version not supported"),
     HANDSHAKE_REQUIRED(11, "hello expected first"),
     AUTH_FAILED(12, "token refused"),
@@ -28,10 +29,19 @@ public enum NetError {
 
     private final int code;
     private final String description;
+    /** The serial line's code this one is, or null for the server's own. */
+    private final ErrorCode serial;
+
+    NetError(ErrorCode serial) {
+        this.code = serial.code();
+        this.description = serial.description();
+        this.serial = serial;
+    }
 
     NetError(int code, String description) {
         this.code = code;
         this.description = description;
+        this.serial = null;
     }
 
     public int code() {
@@ -42,18 +52,17 @@ public enum NetError {
         return description;
     }
 
-    /** The serial code's TCP twin; both tables carry the same number. */
+    /**
+     * The serial code's TCP twin, the same number and words; a serial code with no twin (a
+     * setting's value, stop, the receive ring: the board's own) is a {@link #BAD_SYNTAX} here.
+     */
     public static NetError of(ErrorCode serial) {
-        switch (serial) {
-            case ANGLE_OUT_OF_RANGE:
-                return ANGLE_OUT_OF_RANGE;
-            case LINE_TOO_LONG:
-                return LINE_TOO_LONG;
-            case UNKNOWN_COMMAND:
-                return UNKNOWN_COMMAND;
-            default:
-                return BAD_SYNTAX;
+        for (NetError e : values()) {
+            if (e.serial == serial) {
+                return e;
+            }
         }
+        return BAD_SYNTAX;
     }
 
     /** Looks a wire number up; {@code null} when no code has it. */
