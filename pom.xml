@@ -13,9 +13,11 @@
 
   <!-- Dependency direction (checked by the enforcer below and by the module poms):
        common-protocol depends on the JDK alone; client, server and sim depend on it and
-       never on each other in main scope. -->
+       never on each other in main scope. common-cli (picocli only) is what the client's and
+       the server's command lines share. -->
   <modules>
     <module>common-protocol</module>
+    <module>common-cli</module>
     <module>sim</module>
     <module>server</module>
     <module>client</module>
@@ -51,6 +53,11 @@
       <dependency>
         <groupId>org.glovearm</groupId>
         <artifactId>common-protocol</artifactId>
+        <version>${project.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>org.glovearm</groupId>
+        <artifactId>common-cli</artifactId>
         <version>${project.version}</version>
       </dependency>
       <dependency>

@@ -17,6 +17,7 @@
   </properties>
   <dependencies>
     <dependency><groupId>org.glovearm</groupId><artifactId>common-protocol</artifactId></dependency>
+    <dependency><groupId>org.glovearm</groupId><artifactId>common-cli</artifactId></dependency>
     <dependency><groupId>org.slf4j</groupId><artifactId>slf4j-api</artifactId></dependency>
     <dependency><groupId>info.picocli</groupId><artifactId>picocli</artifactId></dependency>
     <dependency><groupId>org.slf4j</groupId><artifactId>slf4j-simple</artifactId><scope>runtime</scope></dependency>

@@ -1,10 +1,8 @@
 package org.glovearm.client.app;
 
-import java.nio.file.AccessDeniedException;
-import java.nio.file.FileAlreadyExistsException;
-import java.nio.file.FileSystemException;
-import java.nio.file.NoSuchFileException;
+import java.io.IOException;
 import java.util.concurrent.Callable;
+import org.glovearm.cli.PlainErrors;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
@@ -35,35 +33,9 @@ public final class ClientMain implements Callable<Integer> {
     static CommandLine commandLine() {
         CommandLine cl = new CommandLine(new ClientMain());
         cl.setExecutionStrategy(ClientMain::refuseOptionsBeforeASubcommand);
-        cl.setExecutionExceptionHandler((e, line, parsed) -> {
-            if (e instanceof IllegalArgumentException || e instanceof java.io.IOException
-                    || e instanceof IllegalStateException) {
-                line.getErr().println("glovearm-client: " + plainMessage(e));
-                return 2;
-            }
-            throw e;
-        });
+        cl.setExecutionExceptionHandler(PlainErrors.handler("glovearm-client", PlainErrors::plainMessage,
+                IllegalArgumentException.class, IOException.class, IllegalStateException.class));
         return cl;
-    }
-
-    /**
-     * The user's mistake in one line. A file the system refused carries only its path as message
-     * (java.nio's NoSuchFileException), which alone says nothing about what went wrong.
-     */
-    static String plainMessage(Exception e) {
-        if (e instanceof NoSuchFileException f) {
-            return f.getFile() + ": no such file or folder";
-        }
-        if (e instanceof AccessDeniedException f) {
-            return f.getFile() + ": permission denied";
-        }
-        if (e instanceof FileAlreadyExistsException f) {
-            return f.getFile() + ": exists and is not a folder"; // what Files.createDirectories means by it
-        }
-        if (e instanceof FileSystemException f && f.getReason() == null) {
-            return f.getFile() + ": cannot be used (" + e.getClass().getSimpleName() + ")";
-        }
-        return e.getMessage() == null ? e.toString() : e.getMessage();
     }
 
     /**

@@ -3,12 +3,11 @@ package org.glovearm.server.cli;
 import java.io.IOException;
 import java.net.BindException;
 import java.net.InetAddress;
-import java.nio.file.AccessDeniedException;
 import java.nio.file.Files;
-import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
 import java.util.concurrent.CountDownLatch;
+import org.glovearm.cli.PlainErrors;
 import org.glovearm.server.GloveServer;
 import org.glovearm.server.ServerConfig;
 import org.glovearm.server.bridge.MqttConfig;
@@ -114,13 +113,8 @@ public final class ServerMain implements Callable<Integer> {
     /** The command line; a user's mistake (a port in use, a missing file) is one plain line and status 2. */
     static CommandLine commandLine() {
         CommandLine cl = new CommandLine(new ServerMain());
-        cl.setExecutionExceptionHandler((e, line, parsed) -> {
-            if (e instanceof IOException || e instanceof IllegalArgumentException) {
-                line.getErr().println("glovearm-server: " + plainMessage(e));
-                return 2;
-            }
-            throw e;
-        });
+        cl.setExecutionExceptionHandler(PlainErrors.handler("glovearm-server", ServerMain::plainMessage,
+                IOException.class, IllegalArgumentException.class));
         return cl;
     }
 
@@ -129,17 +123,11 @@ public final class ServerMain implements Callable<Integer> {
      * file the system refused is named with the reason (java.nio gives only the path).
      */
     static String plainMessage(Exception e) {
-        if (e instanceof NoSuchFileException f) {
-            return f.getFile() + ": no such file or folder";
-        }
-        if (e instanceof AccessDeniedException f) {
-            return f.getFile() + ": permission denied";
-        }
         if (e.getCause() instanceof BindException || e.getCause() instanceof IOException c
                 && c.getCause() instanceof BindException) {
             return e.getMessage() + " (another program, e.g. a running glovearm-server service, holds the"
                     + " port: stop it or choose another port)";
         }
-        return e.getMessage() == null ? e.toString() : e.getMessage();
+        return PlainErrors.plainMessage(e);
     }
 }
