@@ -3,7 +3,8 @@
  * org.glovearm.client.control.ArmController} contract the pipeline calls, its inputs ({@link
  * org.glovearm.client.control.HandSample}), and the controllers: {@link
  * org.glovearm.client.control.FuzzyArmController} (fuzzy rules from {@code fuzzy}, wrapped in a
- * tremor filter, rate limit, hysteresis quantiser, hold and ramped re-centre). Pure logic on the JDK and
- * common-protocol: no camera, no serial port, no clock; time comes in with each sample.
+ * tremor filter, rate limit, hysteresis quantiser, hold and ramped re-centre). Pure logic: no
+ * camera, no serial port, no clock; time comes in with each sample. May import the JDK,
+ * {@code base}, {@code control.fuzzy} and common-protocol.
  */
 package org.glovearm.client.control;
