@@ -136,11 +136,13 @@ class NetCodecLimitsTest {
     }
 
     @Test
-    void aCommandOfThirteenCharactersIsTheLongestTaken() throws Exception {
+    void aFiveAngleCommandOfTwentyOneCharactersIsTheLongestTaken() throws Exception {
         assertEquals(new ClientMessage.Publish(new ArmCommand(180, 180, 180)), NetCodec.parseClient("(180,180,180)"));
-        NetProtocolException e = client("(180,180,180,)");
+        assertEquals(new ClientMessage.Publish(new ArmCommand(180, 180, 180, 180, 180)),
+                NetCodec.parseClient("(180,180,180,180,180)"));
+        NetProtocolException e = client("(180,180,180,180,180,)");
         assertEquals(NetError.BAD_SYNTAX, e.error());
-        assertTrue(e.getMessage().contains("a command is at most 13 characters, found 14"), e.getMessage());
+        assertTrue(e.getMessage().contains("a command is at most 21 characters, found 22"), e.getMessage());
     }
 
     @Test
