@@ -159,7 +159,10 @@ final class ChannelConnection extends ServerConnection {
     }
 
     /**
-     * Waits on {@code selector} until its key is ready (true) or the deadline passes (false).
+     * Waits on {@code selector} until its key is ready (true) or the deadline passes (false). The
+     * deadlines of this class are the kernel's waits (a selector's timeout), so they are on the
+     * system's monotonic clock, not an injected one: a stepped clock cannot wake a selector. The
+     * link's own timing (back-off, pings) is on the injected clock.
      * A closed connection ends the wait with {@link AsynchronousCloseException}, an interrupt
      * with {@link InterruptedIOException}.
      */
