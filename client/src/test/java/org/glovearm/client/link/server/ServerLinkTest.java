@@ -20,6 +20,7 @@ import java.util.List;
 import java.util.concurrent.CopyOnWriteArrayList;
 import org.glovearm.client.link.ArmLink;
 import org.glovearm.client.link.LinkStats;
+import org.glovearm.client.testing.FakeClock;
 import org.glovearm.protocol.ArmCommand;
 import org.glovearm.protocol.net.Role;
 import org.glovearm.server.GloveServer;
@@ -159,12 +160,15 @@ class ServerLinkTest {
     }
 
     /**
-     * A server that answers every hello with {@code reply} and closes: counts the attempts the
-     * link makes in 1.5 s. FAST waits 20 ms, doubling to 200 ms: about ten attempts. A back-off
-     * that did not grow, or was reset by every session however short, would make about seventy.
+     * A server that answers every hello with {@code reply} and closes: the back-off waits the
+     * link takes over its first eight attempts, on a clock that moves only when the link sleeps on
+     * it (no real waiting, so no count that depends on the machine's load). FAST waits 20 ms,
+     * doubling to 200 ms; a back-off that did not grow, or that every session however short
+     * reset, would wait 20 ms each time.
      */
-    private static List<String> helloLinesIn1500Ms(String reply) throws Exception {
+    private static List<Long> backoffsOverEightAttempts(String reply) throws Exception {
         List<String> hellos = new CopyOnWriteArrayList<>();
+        FakeClock clock = new FakeClock();
         try (ServerSocket scripted = new ServerSocket(0, 50, InetAddress.getLoopbackAddress())) {
             Thread server = new Thread(() -> {
                 while (!scripted.isClosed()) {
@@ -180,25 +184,26 @@ class ServerLinkTest {
             server.setDaemon(true);
             server.start();
             try (ServerLink glove = new ServerLink(ServerEndpoint.plain("127.0.0.1", scripted.getLocalPort(),
-                    "glove-1", "a-token"), FAST)) {
+                    "glove-1", "a-token"), FAST, clock)) {
                 glove.submit(new ArmCommand(1, 2, 3));
-                Thread.sleep(1_500);
+                ServerLinkInlineTest.await(() -> hellos.size() >= 8, "eight attempts");
             }
         }
-        return hellos;
+        assertTrue(hellos.stream().allMatch(l -> l.startsWith("hello ")), hellos.toString());
+        List<Long> sleeps = clock.sleepsMs();
+        assertTrue(sleeps.size() >= 7, sleeps.toString());
+        return sleeps.subList(0, 7);
     }
 
     @Test
     void aRefusedTokenIsRetriedWithAGrowingBackoff() throws Exception {
-        List<String> hellos = helloLinesIn1500Ms("error:12 token refused");
-        assertTrue(hellos.size() >= 2 && hellos.size() <= 20, hellos.size() + " attempts");
-        assertTrue(hellos.stream().allMatch(l -> l.startsWith("hello ")), hellos.toString());
+        assertEquals(List.of(20L, 40L, 80L, 160L, 200L, 200L, 200L), backoffsOverEightAttempts("error:12 token refused"));
     }
 
     @Test
     void aServerThatWelcomesThenClosesAtOnceIsRetriedWithAGrowingBackoff() throws Exception {
-        List<String> hellos = helloLinesIn1500Ms("welcome v=1 name=glove-1 role=source idle_ms=60000");
-        assertTrue(hellos.size() >= 2 && hellos.size() <= 20, hellos.size() + " attempts");
+        assertEquals(List.of(20L, 40L, 80L, 160L, 200L, 200L, 200L),
+                backoffsOverEightAttempts("welcome v=1 name=glove-1 role=source idle_ms=60000"));
     }
 
     @Test
