@@ -2,8 +2,8 @@ package org.glovearm.client.app;
 
 import java.io.IOException;
 import java.io.PrintStream;
-import java.util.List;
 import java.util.LinkedHashMap;
+import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.Optional;

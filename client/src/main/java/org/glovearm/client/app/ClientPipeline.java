@@ -2,9 +2,9 @@ package org.glovearm.client.app;
 
 import java.util.List;
 import java.util.Optional;
+import org.glovearm.client.base.TrackingStatus;
 import org.glovearm.client.control.ArmController;
 import org.glovearm.client.control.HandSample;
-import org.glovearm.client.base.TrackingStatus;
 import org.glovearm.client.link.ArmLink;
 import org.glovearm.client.vision.HandDetection;
 import org.glovearm.client.vision.HandDetector;

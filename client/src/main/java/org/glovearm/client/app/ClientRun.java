@@ -8,8 +8,9 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.concurrent.TimeUnit;
-import org.glovearm.client.capture.CameraSettings;
+import org.glovearm.client.base.Backoff;
 import org.glovearm.client.base.Clock;
+import org.glovearm.client.capture.CameraSettings;
 import org.glovearm.client.capture.FrameSourceFactory;
 import org.glovearm.client.capture.VideoFileSource;
 import org.glovearm.client.capture.WebcamSource;
@@ -19,16 +20,15 @@ import org.glovearm.client.control.FuzzyArmController;
 import org.glovearm.client.control.fuzzy.Fcl;
 import org.glovearm.client.control.fuzzy.FclException;
 import org.glovearm.client.link.ArmLink;
-import org.glovearm.client.base.Backoff;
 import org.glovearm.client.link.LinkStats;
 import org.glovearm.client.link.SerialArmLink;
 import org.glovearm.client.link.SerialPortOpener;
 import org.glovearm.client.link.server.ClientTiming;
 import org.glovearm.client.link.server.ServerEndpoint;
 import org.glovearm.client.link.server.ServerLink;
+import org.glovearm.client.opencv.OpenCv;
 import org.glovearm.client.vision.Detectors;
 import org.glovearm.client.vision.HandDetector;
-import org.glovearm.client.opencv.OpenCv;
 
 /**
  * The {@code run} command: builds the links, the frame source and the pipeline from the config,

@@ -2,13 +2,13 @@ package org.glovearm.client.app;
 
 import java.io.IOException;
 import java.util.Optional;
+import org.glovearm.client.base.Backoff;
 import org.glovearm.client.base.Clock;
+import org.glovearm.client.base.Retry;
+import org.glovearm.client.base.TrackingStatus;
 import org.glovearm.client.capture.FrameSource;
 import org.glovearm.client.capture.FrameSourceFactory;
 import org.glovearm.client.control.HandSample;
-import org.glovearm.client.base.TrackingStatus;
-import org.glovearm.client.base.Backoff;
-import org.glovearm.client.base.Retry;
 import org.glovearm.client.vision.HandDetection;
 import org.glovearm.protocol.ArmCommand;
 import org.opencv.core.Mat;

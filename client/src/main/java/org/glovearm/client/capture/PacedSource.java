@@ -1,8 +1,7 @@
 package org.glovearm.client.capture;
 
-import org.glovearm.client.base.Clock;
-
 import java.io.IOException;
+import org.glovearm.client.base.Clock;
 import org.opencv.core.Mat;
 
 /**

@@ -1,12 +1,11 @@
 package org.glovearm.client.capture;
 
-import org.glovearm.client.base.Clock;
-
 import java.io.IOException;
 import java.io.InputStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Arrays;
+import org.glovearm.client.base.Clock;
 import org.glovearm.client.opencv.OpenCv;
 import org.opencv.core.Mat;
 import org.opencv.imgproc.Imgproc;

@@ -1,11 +1,10 @@
 package org.glovearm.client.capture;
 
-import org.glovearm.client.base.Clock;
-
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
+import org.glovearm.client.base.Clock;
 import org.glovearm.client.opencv.OpenCv;
 import org.opencv.core.Mat;
 import org.opencv.imgproc.Imgproc;

@@ -1,8 +1,7 @@
 package org.glovearm.client.control;
 
-import org.glovearm.client.base.TrackingStatus;
-
 import java.util.Optional;
+import org.glovearm.client.base.TrackingStatus;
 import org.glovearm.client.control.fuzzy.Fcl;
 import org.glovearm.client.control.fuzzy.FuzzySystem;
 import org.glovearm.protocol.ArmCommand;

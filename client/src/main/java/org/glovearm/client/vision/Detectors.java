@@ -1,8 +1,7 @@
 package org.glovearm.client.vision;
 
-import org.glovearm.client.opencv.OpenCv;
-
 import java.util.List;
+import org.glovearm.client.opencv.OpenCv;
 
 /** The one place a detector is chosen by name: {@code robust} (the default) or {@code paper}. */
 public final class Detectors {

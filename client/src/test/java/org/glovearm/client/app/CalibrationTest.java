@@ -11,8 +11,8 @@ import java.nio.file.Path;
 import java.util.Map;
 import java.util.Optional;
 import org.glovearm.client.capture.VideoFileSource;
-import org.glovearm.client.testing.FakeClock;
 import org.glovearm.client.opencv.OpenCv;
+import org.glovearm.client.testing.FakeClock;
 import org.glovearm.client.vision.PaperDetector;
 import org.junit.jupiter.api.Test;
 

@@ -10,9 +10,9 @@ import javax.imageio.ImageIO;
 import org.glovearm.client.base.Backoff;
 import org.glovearm.client.base.Clock;
 import org.glovearm.client.capture.VideoFileSource;
+import org.glovearm.client.opencv.OpenCv;
 import org.glovearm.client.testing.LinearArmController;
 import org.glovearm.client.vision.LedSpot;
-import org.glovearm.client.opencv.OpenCv;
 import org.glovearm.client.vision.PaperDetector;
 
 /**

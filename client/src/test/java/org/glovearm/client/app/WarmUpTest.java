@@ -3,11 +3,11 @@ package org.glovearm.client.app;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import org.glovearm.client.testing.FakeClock;
 import org.glovearm.client.control.FuzzyArmController;
+import org.glovearm.client.opencv.OpenCv;
+import org.glovearm.client.testing.FakeClock;
 import org.glovearm.client.vision.Detectors;
 import org.glovearm.client.vision.HandDetector;
-import org.glovearm.client.opencv.OpenCv;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 

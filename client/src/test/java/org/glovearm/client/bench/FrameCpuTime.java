@@ -4,12 +4,12 @@ import java.lang.management.ManagementFactory;
 import java.lang.management.ThreadMXBean;
 import java.util.Arrays;
 import java.util.Locale;
+import org.glovearm.client.base.TrackingStatus;
 import org.glovearm.client.control.FuzzyArmController;
 import org.glovearm.client.control.HandSample;
 import org.glovearm.client.control.SyntheticHand;
 import org.glovearm.client.control.SyntheticHand.Noise;
 import org.glovearm.client.control.SyntheticHand.Trajectory;
-import org.glovearm.client.base.TrackingStatus;
 
 /**
  * The controller's per-frame cost in this thread's CPU time, beside JMH's wall-clock figure: on a

@@ -2,12 +2,12 @@ package org.glovearm.client.bench;
 
 import java.util.Optional;
 import java.util.concurrent.TimeUnit;
+import org.glovearm.client.base.TrackingStatus;
 import org.glovearm.client.control.FuzzyArmController;
 import org.glovearm.client.control.HandSample;
 import org.glovearm.client.control.SyntheticHand;
 import org.glovearm.client.control.SyntheticHand.Noise;
 import org.glovearm.client.control.SyntheticHand.Trajectory;
-import org.glovearm.client.base.TrackingStatus;
 import org.glovearm.client.control.fuzzy.Fcl;
 import org.glovearm.client.control.fuzzy.FuzzySystem;
 import org.glovearm.protocol.ArmCommand;

@@ -5,10 +5,10 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import org.glovearm.client.base.TrackingStatus;
+import org.glovearm.client.opencv.OpenCv;
 import org.glovearm.client.vision.Detectors;
 import org.glovearm.client.vision.HandDetection;
 import org.glovearm.client.vision.HandDetector;
-import org.glovearm.client.opencv.OpenCv;
 import org.opencv.core.Mat;
 
 /**

@@ -2,10 +2,10 @@ package org.glovearm.client.bench;
 
 import java.util.List;
 import java.util.concurrent.TimeUnit;
+import org.glovearm.client.opencv.OpenCv;
 import org.glovearm.client.vision.Detectors;
 import org.glovearm.client.vision.HandDetection;
 import org.glovearm.client.vision.HandDetector;
-import org.glovearm.client.opencv.OpenCv;
 import org.opencv.core.Core;
 import org.opencv.core.CvType;
 import org.opencv.core.Mat;

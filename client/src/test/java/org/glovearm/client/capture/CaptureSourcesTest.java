@@ -7,9 +7,9 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.IOException;
 import java.nio.file.Path;
+import org.glovearm.client.opencv.OpenCv;
 import org.glovearm.client.testing.FakeClock;
 import org.glovearm.client.testing.ScriptedSource;
-import org.glovearm.client.opencv.OpenCv;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.opencv.core.Mat;

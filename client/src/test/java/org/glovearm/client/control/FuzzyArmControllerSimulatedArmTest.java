@@ -1,7 +1,5 @@
 package org.glovearm.client.control;
 
-import org.glovearm.client.base.TrackingStatus;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -9,6 +7,7 @@ import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
 import java.util.List;
+import org.glovearm.client.base.TrackingStatus;
 import org.glovearm.client.control.SyntheticHand.Noise;
 import org.glovearm.client.control.SyntheticHand.Trajectory;
 import org.glovearm.protocol.ArmCommand;

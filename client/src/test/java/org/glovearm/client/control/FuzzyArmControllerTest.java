@@ -1,7 +1,5 @@
 package org.glovearm.client.control;
 
-import org.glovearm.client.base.TrackingStatus;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
@@ -9,6 +7,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.Optional;
 import java.util.Random;
+import org.glovearm.client.base.TrackingStatus;
 import org.glovearm.client.control.SyntheticHand.Noise;
 import org.glovearm.client.control.SyntheticHand.Trajectory;
 import org.glovearm.client.control.fuzzy.Fcl;

@@ -1,12 +1,11 @@
 package org.glovearm.client.link;
 
-import org.glovearm.client.base.Outage;
-
 import static org.glovearm.client.link.SerialArmLinkTest.await;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.List;
+import org.glovearm.client.base.Outage;
 import org.glovearm.protocol.ArmCommand;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;

@@ -1,9 +1,9 @@
 package org.glovearm.client.testing;
 
 import java.util.Optional;
+import org.glovearm.client.base.TrackingStatus;
 import org.glovearm.client.control.ArmController;
 import org.glovearm.client.control.HandSample;
-import org.glovearm.client.base.TrackingStatus;
 import org.glovearm.protocol.ArmCommand;
 
 /**

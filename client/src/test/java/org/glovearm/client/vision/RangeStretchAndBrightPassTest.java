@@ -1,10 +1,9 @@
 package org.glovearm.client.vision;
 
-import org.glovearm.client.opencv.OpenCv;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
 import java.util.SplittableRandom;
+import org.glovearm.client.opencv.OpenCv;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.opencv.core.Core;

@@ -1,7 +1,5 @@
 package org.glovearm.client.vision;
 
-import org.glovearm.client.opencv.OpenCv;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 import static org.junit.jupiter.api.Assumptions.assumeTrue;
@@ -10,8 +8,9 @@ import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
-import org.glovearm.client.capture.VideoFileSource;
 import org.glovearm.client.base.TrackingStatus;
+import org.glovearm.client.capture.VideoFileSource;
+import org.glovearm.client.opencv.OpenCv;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.opencv.core.Mat;

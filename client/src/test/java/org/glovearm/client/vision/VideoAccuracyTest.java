@@ -1,7 +1,5 @@
 package org.glovearm.client.vision;
 
-import org.glovearm.client.opencv.OpenCv;
-
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.IOException;
@@ -10,6 +8,7 @@ import java.util.ArrayList;
 import java.util.List;
 import org.glovearm.client.TestVideos;
 import org.glovearm.client.bench.Accuracy;
+import org.glovearm.client.opencv.OpenCv;
 import org.glovearm.sim.video.GenerateVideos;
 import org.glovearm.sim.video.SceneSpec;
 import org.glovearm.sim.video.VideoSet;
