@@ -13,6 +13,8 @@ import org.glovearm.server.auth.TokenStore;
 import org.glovearm.server.auth.Tokens;
 import org.glovearm.server.bridge.MqttBridge;
 import org.glovearm.server.hub.Hub;
+import org.glovearm.server.recording.FileRecordingStore;
+import org.glovearm.server.recording.RecordingDesk;
 import org.glovearm.server.recording.RecordingStore;
 import org.glovearm.server.recording.Replayer;
 import org.glovearm.server.transport.NioTransport;
@@ -34,6 +36,7 @@ public final class GloveServer implements AutoCloseable {
     private final ServerConfig config;
     private final Tokens tokens;
     private final Hub hub;
+    private final RecordingDesk desk;
     private final Replayer replayer;
     private final ScheduledExecutorService timer;
     private final ScheduledExecutorService replayThread;
@@ -41,10 +44,11 @@ public final class GloveServer implements AutoCloseable {
     private Transport transport;
     private volatile boolean closing;
 
-    private GloveServer(ServerConfig config, Tokens tokens, Hub hub) {
+    private GloveServer(ServerConfig config, Tokens tokens, RecordingDesk desk) {
         this.config = config;
         this.tokens = tokens;
-        this.hub = hub;
+        this.desk = desk;
+        this.hub = new Hub(config.hubConfig(), tokens, desk);
         this.timer = Executors.newSingleThreadScheduledExecutor(r -> new Thread(r, "glovearm-timer"));
         this.replayThread = Executors.newSingleThreadScheduledExecutor(r -> new Thread(r, "glovearm-replay"));
         this.replayer = new Replayer(replayThread, config.nanoClock, hub::deliverToArm);
@@ -58,8 +62,9 @@ public final class GloveServer implements AutoCloseable {
     /** Loads or creates the tokens, binds, and starts accepting. */
     public static GloveServer start(ServerConfig config) throws IOException {
         Tokens tokens = config.tokens != null ? config.tokens : TokenStore.loadOrCreate(config.dataDir, config.announce);
-        RecordingStore recordings = new RecordingStore(config.dataDir);
-        GloveServer server = new GloveServer(config, tokens, new Hub(config.hubConfig(), tokens, recordings));
+        RecordingStore store = config.recordings != null ? config.recordings : new FileRecordingStore(config.dataDir);
+        GloveServer server = new GloveServer(config, tokens,
+                new RecordingDesk(store, RecordingDesk.DEFAULT_APPEND_CAPACITY));
         try {
             if (config.tls != null) {
                 SSLContext context = config.tls.serverContext(); // fails on a bad key store before binding
@@ -141,7 +146,8 @@ public final class GloveServer implements AutoCloseable {
 
     /**
      * Stops accepting, tells every client {@code error:19}, gives them the grace period to drain,
-     * then cuts what is left and stops the timer, replay and MQTT threads.
+     * then cuts what is left, closes the recordings and stops the timer, replay, recording and MQTT
+     * threads.
      */
     @Override
     public void close() {
@@ -159,6 +165,7 @@ public final class GloveServer implements AutoCloseable {
     private void stopThreads() {
         timer.shutdownNow();
         replayThread.shutdownNow();
+        desk.close();
         if (bridge != null) {
             bridge.close();
         }

@@ -9,6 +9,7 @@ import java.util.function.LongSupplier;
 import org.glovearm.server.auth.Tokens;
 import org.glovearm.server.bridge.MqttConfig;
 import org.glovearm.server.hub.HubConfig;
+import org.glovearm.server.recording.RecordingStore;
 import org.glovearm.server.transport.TlsConfig;
 import org.glovearm.server.transport.TransportConfig;
 
@@ -36,6 +37,7 @@ public final class ServerConfig {
     final long closeGraceMs;
     final TlsConfig tls;
     final MqttConfig mqtt;
+    final RecordingStore recordings;
     final LongSupplier nanoClock;
     final Clock wallClock;
     final PrintStream announce;
@@ -56,6 +58,7 @@ public final class ServerConfig {
         closeGraceMs = b.closeGraceMs;
         tls = b.tls;
         mqtt = b.mqtt;
+        recordings = b.recordings;
         nanoClock = b.nanoClock;
         wallClock = b.wallClock;
         announce = b.announce;
@@ -99,6 +102,7 @@ public final class ServerConfig {
         private long closeGraceMs = 2_000;
         private TlsConfig tls;
         private MqttConfig mqtt;
+        private RecordingStore recordings;
         private LongSupplier nanoClock = System::nanoTime;
         private Clock wallClock = Clock.systemUTC();
         private PrintStream announce = System.out;
@@ -186,6 +190,12 @@ public final class ServerConfig {
         /** Bridges every source stream to this broker and takes arm commands from it. */
         public Builder mqtt(MqttConfig mqtt) {
             this.mqtt = mqtt;
+            return this;
+        }
+
+        /** Keeps recordings here instead of in the data directory's files (tests: a slow disk). */
+        public Builder recordings(RecordingStore store) {
+            this.recordings = store;
             return this;
         }
 

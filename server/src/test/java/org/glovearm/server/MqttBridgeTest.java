@@ -2,6 +2,7 @@ package org.glovearm.server;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.glovearm.server.ServerTestSupport.await;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import com.hivemq.client.mqtt.MqttClient;
@@ -12,7 +13,6 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
 import java.util.Optional;
 import java.util.concurrent.TimeUnit;
-import java.util.function.BooleanSupplier;
 import org.glovearm.protocol.net.Role;
 import org.glovearm.server.bridge.MqttConfig;
 import org.junit.jupiter.api.Test;
@@ -30,16 +30,6 @@ class MqttBridgeTest {
                 .serverHost("127.0.0.1").serverPort(port).buildBlocking();
         c.connect();
         return c;
-    }
-
-    private static void await(BooleanSupplier condition, String what) throws InterruptedException {
-        long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(20);
-        while (!condition.getAsBoolean()) {
-            if (System.nanoTime() > deadline) {
-                throw new AssertionError("timed out waiting for " + what);
-            }
-            Thread.sleep(10);
-        }
     }
 
     private GloveServer startServer(int brokerPort) throws Exception {

@@ -18,6 +18,14 @@ class RecordingTest {
     @TempDir
     Path dir;
 
+    private static List<String> lines(Path file) {
+        try {
+            return Files.readAllLines(file, StandardCharsets.US_ASCII);
+        } catch (java.io.IOException e) {
+            throw new java.io.UncheckedIOException(e);
+        }
+    }
+
     private static void roundTrip(LineClient c) throws Exception {
         c.send("ping");
         assertEquals("pong", c.read());
@@ -41,8 +49,10 @@ class RecordingTest {
                 Thread.sleep(60);
             }
             Path file = dir.resolve("recordings/wave.rec");
-            List<String> whileRecording = Files.readAllLines(file, StandardCharsets.US_ASCII);
-            assertEquals(6, whileRecording.size(), "every line is on disk before the recording stops");
+            // The recording thread writes behind the routing and flushes when it has caught up:
+            // every line is on disk soon after it was routed, before the recording stops.
+            ServerTestSupport.await(() -> lines(file).size() == 6, "every line on disk while recording");
+            List<String> whileRecording = lines(file);
             assertEquals("# glovearm recording v=1 source=glove-1", whileRecording.get(0));
             assertEquals("0 (0,90,90)", whileRecording.get(1));
 

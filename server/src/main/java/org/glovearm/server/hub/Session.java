@@ -1,6 +1,7 @@
 package org.glovearm.server.hub;
 
 import java.util.concurrent.TimeUnit;
+import java.util.concurrent.atomic.AtomicBoolean;
 import java.util.concurrent.atomic.LongAdder;
 import org.HdrHistogram.Histogram;
 import org.HdrHistogram.SynchronizedHistogram;
@@ -23,6 +24,8 @@ public final class Session {
     private volatile String follow;
     private final LongAdder in = new LongAdder();
     private final LongAdder out = new LongAdder();
+    /** True while a {@code recordings} listing for this client is being read. */
+    private final AtomicBoolean listing = new AtomicBoolean();
     private final Histogram latencyUs = new SynchronizedHistogram(MAX_LATENCY_US, 2);
 
     Session(String name, Role role, String follow, Outbox outbox, Peer peer, StrikeBucket strikes) {
@@ -46,6 +49,15 @@ public final class Session {
 
     void follow(String source) {
         this.follow = source;
+    }
+
+    /** Claims the one listing this client may have in progress; false when one already is. */
+    boolean startListing() {
+        return listing.compareAndSet(false, true);
+    }
+
+    void endListing() {
+        listing.set(false);
     }
 
     void countIn() {
@@ -77,7 +89,7 @@ public final class Session {
         }
     }
 
-        void kick(NetError error, String detail) {
+    void kick(NetError error, String detail) {
         peer.closeAfter(new ServerMessage.Error(error, detail).line() + "\n");
     }
 
