@@ -65,9 +65,15 @@ class TlsRobustnessTest {
         assertEquals("pong", c.in.readLine());
     }
 
-    /** Reads until the peer closes or resets; true when it did so before the read timeout. */
+    /**
+     * Reads until the peer closes or resets; true when it did so before the read timeout. The
+     * deadlines are real time because the TLS transport's sweep runs on it; the handshake
+     * deadline is 3 s, not 1 s, so that a client's own TLS handshake and hello fit in it on a
+     * machine loaded to a load average of 30 (seen: 1 s did not), and the idle deadline 6 s, so
+     * that the watched clients outlast the wait for the silent connection's cut.
+     */
     private static boolean closedByServer(Socket s) throws IOException {
-        s.setSoTimeout(5_000);
+        s.setSoTimeout(15_000); // only bounds a server that never cuts; well above the 3 s deadline
         InputStream in = s.getInputStream();
         byte[] buf = new byte[512];
         try {
@@ -87,7 +93,7 @@ class TlsRobustnessTest {
         Path ks = TlsTest.selfSigned(dir);
         SSLContext ctx = TlsTest.trusting(ks);
         try (GloveServer server = GloveServer.start(ServerTestSupport.config(dir).tls(new TlsConfig(ks, TlsTest.PASSWORD))
-                .handshakeTimeoutMs(1_000).idleTimeoutMs(3_000).maxConnections(8).build());
+                .handshakeTimeoutMs(3_000).idleTimeoutMs(6_000).maxConnections(8).build());
              TlsClient glove = new TlsClient(ctx, server, Role.SOURCE, "glove-1");
              TlsClient watcher = new TlsClient(ctx, server, Role.OBSERVER, "watcher")) {
             Random random = new Random(7);
@@ -111,7 +117,7 @@ class TlsRobustnessTest {
             try (TlsClient idle = new TlsClient(ctx, server, Role.OBSERVER, "idle")) {
                 idle.socket.setSoTimeout(300);
                 String last = null;
-                for (int i = 0; i < 40; i++) {
+                for (int i = 0; i < 80; i++) {
                     try {
                         String line = idle.in.readLine();
                         if (line == null) {
@@ -123,7 +129,7 @@ class TlsRobustnessTest {
                         keepAlive(watcher);
                     }
                 }
-                assertEquals("error:17 no complete line for 3000 ms", last);
+                assertEquals("error:17 no complete line for 6000 ms", last);
             }
             keepAlive(glove);
             keepAlive(watcher);
