@@ -12,6 +12,7 @@ import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 import org.glovearm.protocol.ArmCommand;
 import org.glovearm.protocol.ArmCommandCodec;
+import org.glovearm.protocol.BoardReply;
 import org.glovearm.protocol.ErrorCode;
 import org.glovearm.protocol.LineFramer;
 import org.glovearm.protocol.ProtocolException;
@@ -97,7 +98,7 @@ public final class SimulatedArm {
         checkMode = false;
         pose = null;
         framer.reset();
-        write(replies, "glovearm " + FIRMWARE_VERSION + " reset:" + cause);
+        write(replies, new BoardReply.Banner(FIRMWARE_VERSION, cause).line());
     }
 
     /**
@@ -117,7 +118,7 @@ public final class SimulatedArm {
             @Override
             public void onOverflow(long droppedBytes) {
                 errors++;
-                out.add(ErrorCode.LINE_TOO_LONG.replyLine());
+                out.add(BoardReply.Rejected.of(ErrorCode.LINE_TOO_LONG).line());
             }
         };
         for (int i = offset; i < offset + count; i++) {
@@ -137,7 +138,10 @@ public final class SimulatedArm {
         update(replies);
     }
 
-    /** The last accepted (x,y,z) command, or null while no pulses are sent (power-up, reset). */
+    /**
+     * The last accepted {@code (x,y,z)} or {@code (x,y,z,w,g)} command, or null while no pulses
+     * are sent (power-up, reset).
+     */
     public synchronized ArmCommand pose() {
         return pose;
     }
@@ -209,19 +213,19 @@ public final class SimulatedArm {
     }
 
     private String status() {
-        StringBuilder b = new StringBuilder("<").append(state.name().toLowerCase()).append("|A:");
+        List<Integer> anglesDeg = new ArrayList<>(CHANNELS);
         for (int ch = 0; ch < CHANNELS; ch++) {
-            b.append(ch > 0 ? "," : "").append(Math.round(posDeg[ch]));
+            anglesDeg.add((int) Math.round(posDeg[ch]));
         }
-        return b.append("|C:").append(checkMode ? 1 : 0).append('>').toString();
+        return BoardReply.Status.of(state.name().toLowerCase(), anglesDeg, checkMode).line();
     }
 
     private String reply(ErrorCode error) {
         if (error == null) {
-            return "ok";
+            return BoardReply.Ok.INSTANCE.line();
         }
         errors++;
-        return error.replyLine();
+        return BoardReply.Rejected.of(error).line();
     }
 
     /** Runs one line; null means ok. Listing lines go to {@code out} before the reply. */
@@ -233,7 +237,9 @@ public final class SimulatedArm {
             // The framer already dropped the one CR the board ignores; a CR left is part of the
             // line, which parse must not drop too (the board answers "(1,2,3)\r\r" error:1).
             ArmCommand command = ArmCommandCodec.parse(line + "\r");
-            int[] deg = {command.xDeg(), command.yDeg(), command.zDeg()};
+            int[] deg = command.setsWristAndClaw()
+                    ? new int[] {command.xDeg(), command.yDeg(), command.zDeg(), command.wDeg(), command.gDeg()}
+                    : new int[] {command.xDeg(), command.yDeg(), command.zDeg()};
             ErrorCode refused = checkMotion(deg);
             if (refused != null || checkMode) {
                 return refused;
@@ -250,7 +256,7 @@ public final class SimulatedArm {
     private ErrorCode system(String line, List<String> out) {
         switch (line) {
             case "$" -> {
-                out.add("[HLP:(x,y,z) $$ $N=V $C $Pc=deg $RST ? ! ~ ^X]");
+                out.add("[HLP:(x,y,z) (x,y,z,w,g) $$ $N=V $C $Pc=deg $RST ? ! ~ ^X]");
                 return null;
             }
             case "$$" -> {
