@@ -8,9 +8,10 @@ import java.net.InetAddress;
 import java.net.Socket;
 import java.net.SocketTimeoutException;
 import java.nio.charset.StandardCharsets;
+import java.util.function.Predicate;
 import org.glovearm.protocol.net.Role;
 
-/** A raw line client for tests: writes what it is told, reads lines with a bounded wait. */
+/** The tests' one TCP line client (an arm, a source, an observer beside what is tested): writes what it is told, reads lines with a bounded wait. */
 public final class LineClient implements AutoCloseable {
     static final int READ_TIMEOUT_MS = 5_000;
     final Socket socket;
@@ -18,7 +19,12 @@ public final class LineClient implements AutoCloseable {
     private final OutputStream out;
 
     public LineClient(int port) throws IOException {
-        socket = new Socket(InetAddress.getLoopbackAddress(), port);
+        this(new Socket(InetAddress.getLoopbackAddress(), port));
+    }
+
+    /** Over a socket already connected (a TLS one, say). */
+    public LineClient(Socket connected) throws IOException {
+        socket = connected;
         socket.setTcpNoDelay(true);
         socket.setSoTimeout(READ_TIMEOUT_MS);
         in = new BufferedReader(new InputStreamReader(socket.getInputStream(), StandardCharsets.ISO_8859_1));
@@ -26,8 +32,12 @@ public final class LineClient implements AutoCloseable {
     }
 
     /** Connects and completes a hello; fails unless the server welcomes it. */
-    static LineClient hello(GloveServer server, Role role, String name, String follow) throws IOException {
-        LineClient c = new LineClient(server.port());
+    public static LineClient hello(GloveServer server, Role role, String name, String follow) throws IOException {
+        return hello(new LineClient(server.port()), server, role, name, follow);
+    }
+
+    /** Completes a hello on {@code c}; fails (and closes it) unless the server welcomes it. */
+    static LineClient hello(LineClient c, GloveServer server, Role role, String name, String follow) throws IOException {
         c.send("hello v=1 role=" + role.wireName() + " name=" + name + " token=" + server.tokens().of(role)
                 + (follow == null ? "" : " follow=" + follow));
         String welcome = c.read();
@@ -53,7 +63,7 @@ public final class LineClient implements AutoCloseable {
     }
 
     /** The next line, or null if the stream ended or nothing arrived in {@code ms}. */
-    String poll(int ms) throws IOException {
+    public String poll(int ms) throws IOException {
         socket.setSoTimeout(ms);
         try {
             return in.readLine();
@@ -62,6 +72,26 @@ public final class LineClient implements AutoCloseable {
         } finally {
             socket.setSoTimeout(READ_TIMEOUT_MS);
         }
+    }
+
+    /** Reads lines until one equals {@code wanted}; false when {@code ms} pass first. */
+    public boolean awaitLine(String wanted, long ms) throws IOException {
+        return awaitMatch(wanted::equals, ms) != null;
+    }
+
+    /** Reads lines until one matches; null when {@code ms} pass first or the stream ends. */
+    public String awaitMatch(Predicate<String> wanted, long ms) throws IOException {
+        long deadline = System.nanoTime() + ms * 1_000_000;
+        while (System.nanoTime() < deadline) {
+            String line = poll((int) Math.max(1, (deadline - System.nanoTime()) / 1_000_000));
+            if (line == null) {
+                return null;
+            }
+            if (wanted.test(line)) {
+                return line;
+            }
+        }
+        return null;
     }
 
     /** Reads until end of stream (bounded by the read timeout); the last line seen, or null. */

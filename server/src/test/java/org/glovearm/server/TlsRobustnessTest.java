@@ -3,23 +3,18 @@ package org.glovearm.server;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.io.BufferedReader;
 import java.io.IOException;
 import java.io.InputStream;
-import java.io.InputStreamReader;
 import java.io.OutputStream;
 import java.net.InetAddress;
 import java.net.Socket;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Random;
 import java.util.concurrent.TimeUnit;
-import javax.net.ssl.SSLContext;
 import javax.net.ssl.SSLSocket;
 import org.glovearm.protocol.net.Role;
-import org.glovearm.server.transport.TlsConfig;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
@@ -30,39 +25,10 @@ class TlsRobustnessTest {
     @TempDir
     Path dir;
 
-    /** A greeted TLS client with line reads bounded by a timeout. */
-    private static final class TlsClient implements AutoCloseable {
-        final SSLSocket socket;
-        final BufferedReader in;
-        final OutputStream out;
-
-        TlsClient(SSLContext ctx, GloveServer server, Role role, String name) throws IOException {
-            socket = (SSLSocket) ctx.getSocketFactory().createSocket(InetAddress.getLoopbackAddress(), server.port());
-            socket.setSoTimeout(5_000);
-            in = new BufferedReader(new InputStreamReader(socket.getInputStream(), StandardCharsets.US_ASCII));
-            out = socket.getOutputStream();
-            send("hello v=1 role=" + role.wireName() + " name=" + name + " token=" + server.tokens().of(role));
-            String welcome = in.readLine();
-            if (welcome == null || !welcome.startsWith("welcome")) {
-                throw new IOException("not welcomed: " + welcome);
-            }
-        }
-
-        void send(String line) throws IOException {
-            out.write((line + "\n").getBytes(StandardCharsets.US_ASCII));
-            out.flush();
-        }
-
-        @Override
-        public void close() throws IOException {
-            socket.close();
-        }
-    }
-
     /** The watched clients ping, so that only the client under test goes idle. */
-    private static void keepAlive(TlsClient c) throws IOException {
+    private static void keepAlive(LineClient c) throws IOException {
         c.send("ping");
-        assertEquals("pong", c.in.readLine());
+        assertEquals("pong", c.read());
     }
 
     /**
@@ -90,12 +56,11 @@ class TlsRobustnessTest {
 
     @Test
     void garbageSilenceIdleAndTheCapAreHandledWhileTlsClientsKeepReceiving() throws Exception {
-        Path ks = TlsTest.selfSigned(dir);
-        SSLContext ctx = TlsTest.trusting(ks);
-        try (GloveServer server = GloveServer.start(ServerTestSupport.config(dir).tls(new TlsConfig(ks, TlsTest.PASSWORD))
+        TlsTestSupport.Keys keys = TlsTestSupport.keys(dir);
+        try (GloveServer server = GloveServer.start(TlsTestSupport.config(dir, keys)
                 .handshakeTimeoutMs(3_000).idleTimeoutMs(6_000).maxConnections(8).build());
-             TlsClient glove = new TlsClient(ctx, server, Role.SOURCE, "glove-1");
-             TlsClient watcher = new TlsClient(ctx, server, Role.OBSERVER, "watcher")) {
+             LineClient glove = TlsTestSupport.hello(keys, server, Role.SOURCE, "glove-1");
+             LineClient watcher = TlsTestSupport.hello(keys, server, Role.OBSERVER, "watcher")) {
             Random random = new Random(7);
             for (int i = 0; i < 10; i++) {
                 try (Socket raw = new Socket(InetAddress.getLoopbackAddress(), server.port())) {
@@ -109,17 +74,17 @@ class TlsRobustnessTest {
                     assertTrue(closedByServer(raw), "garbage on the TLS port is cut off");
                 }
                 glove.send("(" + i + ",1,1)");
-                assertEquals("cmd glove-1 (" + i + ",1,1)", watcher.in.readLine());
+                assertEquals("cmd glove-1 (" + i + ",1,1)", watcher.read());
             }
             try (Socket silent = new Socket(InetAddress.getLoopbackAddress(), server.port())) {
                 assertTrue(closedByServer(silent), "a connection that never starts TLS is cut at the deadline");
             }
-            try (TlsClient idle = new TlsClient(ctx, server, Role.OBSERVER, "idle")) {
+            try (LineClient idle = TlsTestSupport.hello(keys, server, Role.OBSERVER, "idle")) {
                 idle.socket.setSoTimeout(300);
                 String last = null;
                 for (int i = 0; i < 80; i++) {
                     try {
-                        String line = idle.in.readLine();
+                        String line = idle.read();
                         if (line == null) {
                             break;
                         }
@@ -153,10 +118,10 @@ class TlsRobustnessTest {
                 }
             }
             glove.send("ping");
-            assertEquals("pong", glove.in.readLine());
+            assertEquals("pong", glove.read());
             watcher.send("ping");
             glove.send("(99,99,99)");
-            String line = watcher.in.readLine();
+            String line = watcher.read();
             assertTrue(line.equals("pong") || line.equals("cmd glove-1 (99,99,99)"), line);
         }
     }
@@ -169,13 +134,12 @@ class TlsRobustnessTest {
      */
     @Test
     void aPeerTricklingATlsRecordIsCutAtTheHandshakeDeadline() throws Exception {
-        Path ks = TlsTest.selfSigned(dir);
-        SSLContext ctx = TlsTest.trusting(ks);
+        TlsTestSupport.Keys keys = TlsTestSupport.keys(dir);
         long deadlineMs = 1_000;
-        try (GloveServer server = GloveServer.start(ServerTestSupport.config(dir).tls(new TlsConfig(ks, TlsTest.PASSWORD))
+        try (GloveServer server = GloveServer.start(TlsTestSupport.config(dir, keys)
                 .handshakeTimeoutMs(deadlineMs).idleTimeoutMs(30_000).build());
-             TlsClient glove = new TlsClient(ctx, server, Role.SOURCE, "glove-1");
-             TlsClient watcher = new TlsClient(ctx, server, Role.OBSERVER, "watcher")) {
+             LineClient glove = TlsTestSupport.hello(keys, server, Role.SOURCE, "glove-1");
+             LineClient watcher = TlsTestSupport.hello(keys, server, Role.OBSERVER, "watcher")) {
             for (int round = 0; round < 2; round++) {
                 try (Socket raw = new Socket(InetAddress.getLoopbackAddress(), server.port())) {
                     raw.setTcpNoDelay(true);
@@ -205,7 +169,7 @@ class TlsRobustnessTest {
                     assertTrue(elapsedMs < deadlineMs + 2_000, "cut after " + elapsedMs + " ms");
                 }
                 glove.send("(" + round + ",2,3)");
-                assertEquals("cmd glove-1 (" + round + ",2,3)", watcher.in.readLine());
+                assertEquals("cmd glove-1 (" + round + ",2,3)", watcher.read());
             }
             keepAlive(glove);
             keepAlive(watcher);

@@ -4,9 +4,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.io.ByteArrayOutputStream;
 import java.io.IOException;
-import java.io.PrintStream;
 import java.net.InetAddress;
 import java.net.URI;
 import java.net.http.HttpClient;
@@ -14,13 +12,10 @@ import java.net.http.HttpRequest;
 import java.net.http.HttpResponse;
 import java.net.http.WebSocket;
 import java.nio.file.Path;
-import java.security.SecureRandom;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.CompletionStage;
 import java.util.concurrent.TimeUnit;
 import org.glovearm.protocol.net.Role;
-import org.glovearm.server.auth.Tokens;
-import org.glovearm.server.transport.TlsConfig;
 import org.glovearm.server.web.WebConfig;
 import org.glovearm.server.web.WebServer;
 import org.junit.jupiter.api.Test;
@@ -39,14 +34,12 @@ class WebTlsTest {
 
     @Test
     void aTlsServerServesThePageAndTheWebSocketOverTls() throws Exception {
-        Path ks = TlsTest.selfSigned(dir);
-        ServerConfig config = ServerConfig.builder(dir).tokens(Tokens.generate(new SecureRandom()))
-                .announce(new PrintStream(new ByteArrayOutputStream())).closeGraceMs(500)
-                .tls(new TlsConfig(ks, TlsTest.PASSWORD)).build();
+        TlsTestSupport.Keys keys = TlsTestSupport.keys(dir);
+        ServerConfig config = TlsTestSupport.config(dir, keys).build();
         try (GloveServer glove = GloveServer.start(config);
                 WebServer web = WebServer.start(glove, WebConfig.of(InetAddress.getLoopbackAddress(), 0))) {
             assertEquals(URI.create("https://127.0.0.1:" + web.port() + "/"), web.pageUri());
-            HttpClient https = HttpClient.newBuilder().sslContext(TlsTest.trusting(ks)).build();
+            HttpClient https = HttpClient.newBuilder().sslContext(keys.trusting()).build();
             HttpResponse<String> page = https.send(HttpRequest.newBuilder(web.pageUri()).build(),
                     HttpResponse.BodyHandlers.ofString());
             assertEquals(200, page.statusCode());

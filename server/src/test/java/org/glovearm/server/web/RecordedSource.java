@@ -9,6 +9,7 @@ import java.util.List;
 import java.util.concurrent.TimeUnit;
 import org.glovearm.protocol.ArmCommand;
 import org.glovearm.protocol.ArmCommandCodec;
+import org.glovearm.server.LineClient;
 
 /**
  * A glove source for the browser test that publishes, over the TCP protocol, the commands the
@@ -22,7 +23,7 @@ final class RecordedSource implements AutoCloseable {
     record Step(long offsetMs, ArmCommand command) {
     }
 
-    private final TcpClient tcp;
+    private final LineClient tcp;
     private final List<Step> steps;
     private final Thread thread;
     private final long maxRunMs;
@@ -30,7 +31,7 @@ final class RecordedSource implements AutoCloseable {
     private volatile long published;
     private volatile IOException failure;
 
-    private RecordedSource(TcpClient tcp, List<Step> steps, long maxRunMs) {
+    private RecordedSource(LineClient tcp, List<Step> steps, long maxRunMs) {
         this.tcp = tcp;
         this.steps = steps;
         this.maxRunMs = maxRunMs;
@@ -38,7 +39,7 @@ final class RecordedSource implements AutoCloseable {
     }
 
     /** Starts publishing through {@code tcp} (a connected source) for at most {@code maxRunMs}. */
-    static RecordedSource start(TcpClient tcp, long maxRunMs) throws IOException {
+    static RecordedSource start(LineClient tcp, long maxRunMs) throws IOException {
         RecordedSource s = new RecordedSource(tcp, load(), maxRunMs);
         s.thread.start();
         return s;

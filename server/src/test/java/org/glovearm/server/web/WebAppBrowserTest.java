@@ -22,6 +22,7 @@ import java.util.regex.Pattern;
 import java.util.stream.Collectors;
 import org.glovearm.protocol.ArmCommandCodec;
 import org.glovearm.protocol.net.Role;
+import org.glovearm.server.LineClient;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
@@ -58,9 +59,9 @@ class WebAppBrowserTest {
         Set<String> recorded = RecordedSource.load().stream()
                 .map(s -> ArmCommandCodec.format(s.command())).collect(Collectors.toSet());
         try (WebTestServers servers = WebTestServers.start(dir);
-                TcpClient arm = TcpClient.hello(servers.glove, Role.ARM, "arm1", "glove");
+                LineClient arm = LineClient.hello(servers.glove, Role.ARM, "arm1", "glove");
                 RecordedSource source = RecordedSource.start(
-                        TcpClient.hello(servers.glove, Role.SOURCE, "glove", null), 60_000)) {
+                        LineClient.hello(servers.glove, Role.SOURCE, "glove", null), 60_000)) {
             WebDriver browser = chromium(dir.resolve("chromium-profile"));
             try {
                 browser.get("http://127.0.0.1:" + servers.web.port() + "/#name=phone"
@@ -129,7 +130,7 @@ class WebAppBrowserTest {
     }
 
     /** HOME puts the base slider at 0, END the shoulder at 180: keys as a phone's user would. */
-    private static void moveSlidersAndCheckTheArm(WebDriver browser, TcpClient arm) throws IOException {
+    private static void moveSlidersAndCheckTheArm(WebDriver browser, LineClient arm) throws IOException {
         browser.findElement(By.id("slider-x")).sendKeys(Keys.HOME);
         browser.findElement(By.id("slider-y")).sendKeys(Keys.END);
         String z = browser.findElement(By.id("slider-z")).getAttribute("value");
@@ -171,13 +172,13 @@ class WebAppBrowserTest {
     }
 
     /** Re-centre sends (90,90,90). */
-    private static void recentre(WebDriver browser, TcpClient arm) throws IOException {
+    private static void recentre(WebDriver browser, LineClient arm) throws IOException {
         tap(browser, "recentre");
         assertTrue(arm.awaitLine("cmd phone-ctl (90,90,90)", 10_000), "re-centre reached the arm");
     }
 
     /** Reads the arm's lines up to {@code stop}; the ones before it. */
-    private static List<String> linesUntilStop(TcpClient arm) throws IOException {
+    private static List<String> linesUntilStop(LineClient arm) throws IOException {
         List<String> before = new ArrayList<>();
         assertNotNull(arm.awaitMatch(l -> l.equals("stop") || !before.add(l), 10_000), "the arm was told to stop");
         return before;
@@ -189,7 +190,7 @@ class WebAppBrowserTest {
      * {@code arm arm1 FROM (x,y,z)} lines, so they hold at the last command the arm really got
      * while the source's go on. Resume: the arm follows the source again.
      */
-    private static void stopAndResume(WebDriver browser, TcpClient arm, RecordedSource source) throws IOException {
+    private static void stopAndResume(WebDriver browser, LineClient arm, RecordedSource source) throws IOException {
         WebDriverWait wait = new WebDriverWait(browser, WAIT);
         wait.withMessage(() -> "arm: " + text(browser, "#arms li[data-name=arm1]") + "; reply: " + text(browser, "#reply"));
         tap(browser, "stop");
@@ -222,7 +223,7 @@ class WebAppBrowserTest {
      * Teach and repeat from the page: record the source two seconds, stop, replay it to the arm;
      * then Stop cuts the replay short and Resume does not bring it back.
      */
-    private static void recordReplayAndStopTheReplay(WebDriver browser, TcpClient arm)
+    private static void recordReplayAndStopTheReplay(WebDriver browser, LineClient arm)
             throws IOException, InterruptedException {
         WebDriverWait wait = new WebDriverWait(browser, WAIT);
         wait.withMessage(() -> "page reply: " + text(browser, "#reply"));

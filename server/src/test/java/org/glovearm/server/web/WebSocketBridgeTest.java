@@ -16,6 +16,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.concurrent.ExecutionException;
 import org.glovearm.protocol.net.Role;
+import org.glovearm.server.LineClient;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
@@ -63,7 +64,7 @@ class WebSocketBridgeTest {
     @Test
     void aControllerOnTheWebSocketCommandsATcpArm() throws Exception {
         try (WebTestServers s = WebTestServers.start(dir);
-                TcpClient arm = TcpClient.hello(s.glove, Role.ARM, "arm1", "glove");
+                LineClient arm = LineClient.hello(s.glove, Role.ARM, "arm1", "glove");
                 WsClient phone = admitted(s, Role.CONTROLLER, "phone")) {
             phone.send("send arm1 (10,20,30)");
             assertTrue(arm.awaitLine("cmd phone (10,20,30)", 5_000));
@@ -75,7 +76,7 @@ class WebSocketBridgeTest {
     @Test
     void anObserverOnTheWebSocketSeesTcpSourcesAndTheStatusAsOneMessage() throws Exception {
         try (WebTestServers s = WebTestServers.start(dir);
-                TcpClient glove = TcpClient.hello(s.glove, Role.SOURCE, "glove", null);
+                LineClient glove = LineClient.hello(s.glove, Role.SOURCE, "glove", null);
                 WsClient phone = admitted(s, Role.OBSERVER, "phone")) {
             glove.send("(90,45,120)");
             assertEquals("cmd glove (90,45,120)", phone.nextStartingWith("cmd "));
@@ -91,7 +92,7 @@ class WebSocketBridgeTest {
     @Test
     void aSourceOnTheWebSocketDrivesTheArmsThatFollowIt() throws Exception {
         try (WebTestServers s = WebTestServers.start(dir);
-                TcpClient arm = TcpClient.hello(s.glove, Role.ARM, "arm1", "webglove");
+                LineClient arm = LineClient.hello(s.glove, Role.ARM, "arm1", "webglove");
                 WsClient glove = admitted(s, Role.SOURCE, "webglove")) {
             glove.send("(1,2,3)");
             assertTrue(arm.awaitLine("cmd webglove (1,2,3)", 5_000));
@@ -101,8 +102,8 @@ class WebSocketBridgeTest {
     @Test
     void aControllerOnTheWebSocketRecordsAndReplaysToATcpArm() throws Exception {
         try (WebTestServers s = WebTestServers.start(dir);
-                TcpClient arm = TcpClient.hello(s.glove, Role.ARM, "arm1", "glove");
-                TcpClient glove = TcpClient.hello(s.glove, Role.SOURCE, "glove", null);
+                LineClient arm = LineClient.hello(s.glove, Role.ARM, "arm1", "glove");
+                LineClient glove = LineClient.hello(s.glove, Role.SOURCE, "glove", null);
                 WsClient phone = admitted(s, Role.CONTROLLER, "phone")) {
             phone.send("record start glove take1");
             assertEquals("ok record take1", phone.next());
@@ -223,7 +224,7 @@ class WebSocketBridgeTest {
     @Test
     void aPeerVanishingMidFrameLeavesTheHubAndOthersCarryOn() throws Exception {
         try (WebTestServers s = WebTestServers.start(dir);
-                TcpClient arm = TcpClient.hello(s.glove, Role.ARM, "arm1", "glove")) {
+                LineClient arm = LineClient.hello(s.glove, Role.ARM, "arm1", "glove")) {
             RawWs raw = RawWs.connect(s.web.port());
             raw.text(hello(s, Role.SOURCE, "glove"));
             assertTrue(raw.read().text().startsWith("welcome v=1 name=glove role=source"));
