@@ -161,6 +161,86 @@ class FuzzyArmControllerTest {
         assertTrue(last != null && last.yDeg() > 120, "shoulder raised before: " + last);
     }
 
+    /** The z angle (a straight line of the filtered zNorm) before the quantiser, after one frame. */
+    private double zAfter(FuzzyArmController c, long tMs, double zNorm) {
+        c.update(new HandSample(tMs, TrackingStatus.OK, 0, 0, zNorm));
+        return c.smoothedAnglesDeg()[2];
+    }
+
+    @Test
+    void afterAGapLongerThanTheResetTimeTheFiltersStartFromTheNewSample() {
+        // A small step (4.5 degrees, within one frame's rate limit): with the filters restarted the
+        // arm aims at the new position itself; had they kept the hand from before the gap, the
+        // first frame after it would be a blend of old and new.
+        double stepNorm = 0.02;
+        double targetDeg = 90 + TUNING.zGainDegPerNorm() * stepNorm;
+        long gapMs = (long) TUNING.gapResetMs();
+        for (long[] gap : new long[][] {{gapMs + 1, 1}, {gapMs, 0}}) {
+            FuzzyArmController c = new FuzzyArmController(rules, TUNING);
+            long tMs = 0;
+            for (int k = 0; k < 60; k++, tMs += 33) {
+                zAfter(c, tMs, 0);
+            }
+            double zDeg = zAfter(c, tMs - 33 + gap[0], stepNorm);
+            if (gap[1] == 1) {
+                assertEquals(targetDeg, zDeg, 1e-9, "after a gap of " + gap[0] + " ms");
+            } else {
+                assertTrue(zDeg < targetDeg - 1, "a gap of exactly " + gap[0] + " ms is still smoothed: " + zDeg);
+            }
+        }
+    }
+
+    @Test
+    void recentreRestartsTheFiltersFromTheNextFrame() {
+        FuzzyArmController c = new FuzzyArmController(rules, TUNING);
+        for (int k = 0; k < 60; k++) {
+            zAfter(c, SyntheticHand.tMs(k), 0);
+        }
+        c.recentre();
+        // Under one frame's re-centre ramp (90 deg/s): reached at once when the filters restart.
+        double stepNorm = 0.005;
+        assertEquals(90 + TUNING.zGainDegPerNorm() * stepNorm, zAfter(c, SyntheticHand.tMs(60), stepNorm), 1e-9);
+        FuzzyArmController kept = new FuzzyArmController(rules, TUNING);
+        for (int k = 0; k < 60; k++) {
+            zAfter(kept, SyntheticHand.tMs(k), 0);
+        }
+        assertTrue(zAfter(kept, SyntheticHand.tMs(60), stepNorm) < 90 + TUNING.zGainDegPerNorm() * stepNorm * 0.8,
+                "without recentre() the same step is smoothed");
+    }
+
+    @Test
+    void atRestTheOneEuroStageSmoothsBeyondWhatTheTremorFilterDoes() {
+        // The One Euro stage runs in seconds (its cutoff is in Hz): fed the frame time in the wrong
+        // unit it would pass everything, leaving only the FIR's smoothing.
+        Random random = new Random(11);
+        double[] noise = new double[600];
+        for (int k = 0; k < noise.length; k++) {
+            noise[k] = 0.004 * random.nextGaussian();
+        }
+        TremorFir firAlone = new TremorFir(TUNING.firTaps(), TUNING.firDelayFrames(), TUNING.framePeriodMs(),
+                TUNING.tremorLowHz(), TUNING.tremorHighHz(), TUNING.tremorToSensorRatio());
+        double[] firOut = new double[noise.length];
+        double[] controllerOut = new double[noise.length];
+        for (int k = 0; k < noise.length; k++) {
+            firOut[k] = firAlone.filter(noise[k]);
+            controllerOut[k] = (zAfter(controller, SyntheticHand.tMs(k), noise[k]) - 90) / TUNING.zGainDegPerNorm();
+        }
+        double firSd = sdFrom(firOut, 60);
+        double controllerSd = sdFrom(controllerOut, 60);
+        assertTrue(controllerSd < 0.75 * firSd, "controller " + controllerSd + " FIR alone " + firSd);
+    }
+
+    private static double sdFrom(double[] values, int from) {
+        double sum = 0;
+        double squares = 0;
+        int n = values.length - from;
+        for (int k = from; k < values.length; k++) {
+            sum += values[k];
+            squares += values[k] * values[k];
+        }
+        return Math.sqrt(squares / n - (sum / n) * (sum / n));
+    }
+
     @Test
     void nonFiniteOrStaleFramesChangeNothing() {
         drive(30, 0.2, 0, 0);
