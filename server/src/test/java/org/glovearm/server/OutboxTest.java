@@ -2,6 +2,7 @@ package org.glovearm.server;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.List;
@@ -49,6 +50,43 @@ class OutboxTest {
         assertTrue(box.offerReply("r2"));
         assertFalse(box.offerReply("r3"), "a full reply queue reports the client as not reading");
         assertEquals(List.of("r1", "r2", "cmd"), texts(box.take()));
+    }
+
+    @Test
+    void theReplyQueueHoldsExactlyItsCapacityAndTakesMoreOnceRead() {
+        for (int capacity : new int[] {1, 3}) {
+            Outbox box = new Outbox(capacity, 1);
+            for (int i = 0; i < capacity; i++) {
+                assertTrue(box.offerReply("r" + i), "reply " + i + " of " + capacity);
+            }
+            assertEquals(capacity, box.queuedReplies());
+            assertFalse(box.offerReply("one too many"));
+            assertEquals(capacity, box.poll().size());
+            assertTrue(box.offerReply("after the client read"), "the bound is on unread replies, not on all");
+        }
+    }
+
+    @Test
+    void holdNamesTheLastStreamLineSentNeverAReplyTakenAfterIt() {
+        Outbox box = new Outbox(4, 1);
+        box.offerStream("g", bytes("cmd g (1,2,3)\n"), 0);
+        box.poll();
+        box.offerReply("pong\n");
+        assertEquals(List.of("pong\n"), texts(box.poll()));
+        Outbox.Held held = box.hold("ok stop arm\n");
+        assertEquals("cmd g (1,2,3)\n", new String(held.lastSent(), java.nio.charset.StandardCharsets.US_ASCII));
+        assertFalse(held.droppedUnsent(), "nothing was waiting");
+        assertTrue(held.replied());
+        Outbox fresh = new Outbox(4, 1);
+        fresh.offerReply("pong\n");
+        fresh.poll();
+        assertEquals(null, fresh.hold("ok stop arm\n").lastSent(), "only replies were ever sent");
+    }
+
+    @Test
+    void aStreamDepthBelowOneIsRefused() {
+        assertThrows(IllegalArgumentException.class, () -> new Outbox(4, 0));
+        new Outbox(4, 1).streamDepth(1);
     }
 
     @Test

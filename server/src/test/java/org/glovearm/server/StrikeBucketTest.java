@@ -18,6 +18,40 @@ class StrikeBucketTest {
     }
 
     @Test
+    void aBurstOfExactlyTheCapacityAtOneInstantIsForgivenAndOneMoreTrips() {
+        StrikeBucket b = new StrikeBucket(3, 1.0);
+        assertFalse(b.strike(5 * SECOND));
+        assertFalse(b.strike(5 * SECOND));
+        assertFalse(b.strike(5 * SECOND), "capacity strikes is the most forgiven, not already too many");
+        assertTrue(b.strike(5 * SECOND));
+    }
+
+    @Test
+    void theLeakForgivesOneStrikePerSecondAtItsRate() {
+        StrikeBucket b = new StrikeBucket(3, 2.0);
+        for (int i = 0; i < 3; i++) {
+            assertFalse(b.strike(0));
+        }
+        // Just over half a second at 2 per second leaks one strike: room for one more, not two.
+        long later = SECOND / 2 + 1_000;
+        assertFalse(b.strike(later));
+        assertTrue(b.strike(later));
+    }
+
+    @Test
+    void aLongQuietSpellEmptiesTheBucketButBanksNoCredit() {
+        StrikeBucket b = new StrikeBucket(3, 1.0);
+        for (int i = 0; i < 3; i++) {
+            assertFalse(b.strike(0));
+        }
+        long later = 1000 * SECOND;
+        for (int i = 0; i < 3; i++) {
+            assertFalse(b.strike(later));
+        }
+        assertTrue(b.strike(later), "a thousand quiet seconds do not buy a thousand strikes");
+    }
+
+    @Test
     void occasionalMistakesLeakAwayAndNeverTrip() {
         StrikeBucket b = new StrikeBucket(3, 1.0);
         for (int i = 0; i < 1000; i++) {
