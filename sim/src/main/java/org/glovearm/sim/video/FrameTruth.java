@@ -21,6 +21,42 @@ public record FrameTruth(int frame, double tMs, double[] ledX, double[] ledY, bo
         return n;
     }
 
+    /**
+     * The angle of the line index to little finger in image axes (x right, y down), degrees in
+     * (-180, 180]: {@code atan2(y_little - y_index, x_little - x_index)}. The hand's roll
+     * (issue 15) is this minus the same angle in the reference frame; see {@link #rollDegFrom}.
+     */
+    public double indexLittleAngleDeg() {
+        return Math.toDegrees(Math.atan2(ledY[LITTLE] - ledY[INDEX], ledX[LITTLE] - ledX[INDEX]));
+    }
+
+    /** {@code d(thumb, index) / d(index, little)} over the true LED centres; grip is this over the reference's. */
+    public double fingerRatio() {
+        return Math.hypot(ledX[THUMB] - ledX[INDEX], ledY[THUMB] - ledY[INDEX])
+                / Math.hypot(ledX[LITTLE] - ledX[INDEX], ledY[LITTLE] - ledY[INDEX]);
+    }
+
+    /** True roll of this frame from {@code reference}'s, degrees wrapped to (-180, 180]. */
+    public double rollDegFrom(FrameTruth reference) {
+        double d = indexLittleAngleDeg() - reference.indexLittleAngleDeg();
+        while (d <= -180) {
+            d += 360;
+        }
+        while (d > 180) {
+            d -= 360;
+        }
+        return d;
+    }
+
+    /** True grip of this frame from {@code reference}'s: 1 as at the reference, smaller pinched. */
+    public double gripFrom(FrameTruth reference) {
+        return fingerRatio() / reference.fingerRatio();
+    }
+
+    private static final int THUMB = 0;
+    private static final int INDEX = 1;
+    private static final int LITTLE = 4;
+
     static FrameTruth of(int frame, double tMs, double[] xs, double[] ys, boolean[] visible, HandPose pose) {
         double minX = Double.POSITIVE_INFINITY;
         double maxX = Double.NEGATIVE_INFINITY;

@@ -50,7 +50,7 @@ public final class SceneRenderer {
                 meanY[i] += ys[i] / samples;
                 visible[i] = !spec.hidden(i, k);
                 if (visible[i]) {
-                    addDisc(xs[i], ys[i], radius, LED_PEAK_DN / samples);
+                    addDisc(xs[i], ys[i], radius * GloveModel.radiusScale(pose, i), LED_PEAK_DN / samples);
                 }
             }
             if (spec.straySpot()) {

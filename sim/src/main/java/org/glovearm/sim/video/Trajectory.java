@@ -16,7 +16,22 @@ public enum Trajectory {
     /** The hand comes closer and goes away: span 0.7x..1.3x, period 3 s. */
     DEPTH,
     /** The hand rolls +-35 degrees about the camera axis, period 3 s. */
-    ROTATION;
+    ROTATION,
+    /**
+     * The wrist's motion: the hand rolls +-70 degrees (period 2 s) while it drifts round a small
+     * circle and comes a little closer and away; the hand stays open.
+     */
+    ROLL,
+    /**
+     * The claw's motion: the thumb closes toward the index and opens again once every 2 s (grip
+     * 1 to 0.3 and back), while the hand drifts, rolls +-20 degrees and changes distance.
+     */
+    PINCH,
+    /**
+     * The hand turns away from the camera over 2 s ({@link HandPose#turn} 0 to 1: LED radii
+     * spreading to 3x, the hand foreshortened) while it drifts round a small circle.
+     */
+    TURN_AWAY;
 
     /** Span at rest as a fraction of frame height: fingertips spread over about 0.3 H. */
     public static final double SPAN_OF_HEIGHT = 0.17;
@@ -55,6 +70,23 @@ public enum Trajectory {
                 return new HandPose(cx, cy, span * (1 + 0.3 * StrictMath.sin(2 * Math.PI * tSec / 3.0)), 0);
             case ROTATION:
                 return new HandPose(cx, cy, span, Math.toRadians(35) * StrictMath.sin(2 * Math.PI * tSec / 3.0));
+            case ROLL: {
+                double a = 2 * Math.PI * tSec / 2.0;
+                return new HandPose(cx + 0.08 * h * StrictMath.sin(a / 2), cy + 0.05 * h * (1 - StrictMath.cos(a / 2)),
+                        span * (1 + 0.1 * StrictMath.sin(a / 2)), Math.toRadians(70) * StrictMath.sin(a), 0, 0);
+            }
+            case PINCH: {
+                double a = 2 * Math.PI * tSec / 2.0;
+                return new HandPose(cx + 0.08 * h * StrictMath.sin(a / 2), cy - 0.04 * h * StrictMath.sin(a),
+                        span * (1 - 0.1 * StrictMath.sin(a / 2)), Math.toRadians(20) * StrictMath.sin(a / 1.25),
+                        0.7 * (1 - StrictMath.cos(a)) / 2, 0);
+            }
+            case TURN_AWAY: {
+                double a = 2 * Math.PI * tSec / 4.0;
+                double turn = (1 - StrictMath.cos(Math.min(Math.PI, Math.PI * Math.max(0, tSec) / 2.0))) / 2;
+                return new HandPose(cx + 0.1 * h * StrictMath.sin(a), cy + 0.1 * h * (1 - StrictMath.cos(a)), span,
+                        Math.toRadians(10) * StrictMath.sin(a), 0, turn);
+            }
             default:
                 throw new AssertionError(this);
         }

@@ -4,7 +4,7 @@ import java.util.List;
 
 /**
  * The videos committed under test-videos/: each named trajectory at least once, every fault the
- * detector must survive, and three resolutions. Short (2 s) to stay within the repository's 5 MB
+ * detector must survive, and three resolutions. Short (2 s) to stay within the repository's 5.5 MB
  * budget; {@link GenerateVideos} writes longer ones on demand.
  */
 public final class VideoSet {
@@ -23,7 +23,11 @@ public final class VideoSet {
                 SceneSpec.of("depth_640x480", Trajectory.DEPTH, 640, 480, FRAMES, 5),
                 SceneSpec.of("rotation_640x480", Trajectory.ROTATION, 640, 480, FRAMES, 6),
                 SceneSpec.of("circle_640x480_stray", Trajectory.CIRCLE, 640, 480, FRAMES, 7).withStraySpot(),
-                SceneSpec.of("circle_640x480_occluded", Trajectory.CIRCLE, 640, 480, FRAMES, 8).withOccludedLed(3));
+                SceneSpec.of("circle_640x480_occluded", Trajectory.CIRCLE, 640, 480, FRAMES, 8).withOccludedLed(3),
+                // Issue 15: the wrist's roll, the claw's pinch, a hand turning away past a stray light.
+                SceneSpec.of("roll_320x240", Trajectory.ROLL, 320, 240, FRAMES, 9),
+                SceneSpec.of("pinch_320x240", Trajectory.PINCH, 320, 240, FRAMES, 10),
+                SceneSpec.of("turnaway_320x240_stray", Trajectory.TURN_AWAY, 320, 240, FRAMES, 11).withStraySpot());
     }
 
     /**

@@ -44,7 +44,8 @@ class VideoGeneratorTest {
             Path d = repoRoot().resolve("test-videos");
             bytes += Files.size(d.resolve(s.name() + ".avi")) + Files.size(d.resolve(s.name() + ".truth.csv"));
         }
-        assertTrue(bytes <= 5_000_000, "committed videos take " + bytes + " bytes");
+        // 5 MB for the paper's set, and 0.5 MB for the three small videos of the wrist and claw (issue 15).
+        assertTrue(bytes <= 5_500_000, "committed videos take " + bytes + " bytes");
         for (Trajectory t : Trajectory.values()) {
             assertTrue(VideoSet.committed().stream().anyMatch(s -> s.trajectory() == t), t + " has no video");
         }
