@@ -25,6 +25,12 @@ public final class HandChooser {
     public static final int LEDS = 5;
     /** Spots of one glove differ in size by less than this (same LED type, similar distance). */
     static final double MAX_RADIUS_RATIO = 1.5;
+    /**
+     * The same bound once the template fits: a hand turning away from the camera brings some
+     * fingertips nearer than others and its LEDs' radii spread to 3x (issue 15, real IR footage);
+     * the template's shape, not the sizes, then tells the glove from a stray light.
+     */
+    static final double MAX_RADIUS_RATIO_TRACKED = 4.0;
     /** Template fit residual allowed: this many pixels plus {@link #RESIDUAL_OF_EXTENT} of the hand's extent. */
     static final double RESIDUAL_BASE_PX = 1.0;
     /** Fingers flex a little between frames; a wrong spot lies a finger's length away. */
@@ -94,7 +100,7 @@ public final class HandChooser {
         double bestRms = Double.POSITIVE_INFINITY;
         pairing.centreTemplate(templateX, templateY, IDENTITY_5, LEDS);
         for (int[] subset : subsets(candidates.size(), LEDS)) {
-            if (!similarSizes(candidates, subset)) {
+            if (radiusRatio(candidates, subset) > MAX_RADIUS_RATIO_TRACKED) {
                 continue;
             }
             pairing.centreCandidates(qx, qy, subset, LEDS);
@@ -136,7 +142,7 @@ public final class HandChooser {
         int[] bestQ = null;
         double bestRms = Double.POSITIVE_INFINITY;
         for (int[] subset : subsets(candidates.size(), LEDS - 1)) {
-            if (!similarSizes(candidates, subset)) {
+            if (radiusRatio(candidates, subset) > MAX_RADIUS_RATIO_TRACKED) {
                 continue;
             }
             pairing.centreCandidates(qx, qy, subset, LEDS - 1);
@@ -246,10 +252,6 @@ public final class HandChooser {
 
     private static boolean plausible(double scale, double angleRad) {
         return scale <= MAX_SCALE_CHANGE && scale >= 1 / MAX_SCALE_CHANGE && Math.abs(angleRad) <= MAX_ROLL_CHANGE_RAD;
-    }
-
-    private static boolean similarSizes(List<LedSpot> c, int[] subset) {
-        return radiusRatio(c, subset) <= MAX_RADIUS_RATIO;
     }
 
     private static double radiusRatio(List<LedSpot> c, int[] subset) {
