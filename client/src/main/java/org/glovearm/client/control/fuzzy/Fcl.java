@@ -26,6 +26,7 @@ import org.glovearm.client.control.fuzzy.FclLexer.Token;
 public final class Fcl {
     /** The classpath resource of the file the client ships. */
     public static final String DEFAULT_RESOURCE = "/org/glovearm/client/control/default.fcl";
+    public static final String WRIST_CLAW_RESOURCE = "/org/glovearm/client/control/wrist-claw.fcl";
     /** Larger files are refused before parsing: a rule file is a few kilobytes. */
     public static final int MAX_FILE_CHARS = 1 << 20;
     static final int MAX_TERMS = 64;
@@ -71,11 +72,21 @@ public final class Fcl {
 
     /** The rule file shipped in the client's resources. */
     public static FuzzySystem loadDefault() {
-        try (InputStream in = Fcl.class.getResourceAsStream(DEFAULT_RESOURCE)) {
+        return loadShipped(DEFAULT_RESOURCE);
+    }
+
+    /** The wrist and claw rules shipped beside the default (issue 15, docs/fuzzy.md). */
+    public static FuzzySystem loadWristClaw() {
+        return loadShipped(WRIST_CLAW_RESOURCE);
+    }
+
+    private static FuzzySystem loadShipped(String resource) {
+        String name = resource.substring(resource.lastIndexOf('/') + 1);
+        try (InputStream in = Fcl.class.getResourceAsStream(resource)) {
             if (in == null) {
-                throw new IllegalStateException("resource " + DEFAULT_RESOURCE + " is missing from the client jar");
+                throw new IllegalStateException("resource " + resource + " is missing from the client jar");
             }
-            return parse("default.fcl", decode("default.fcl", in.readAllBytes()));
+            return parse(name, decode(name, in.readAllBytes()));
         } catch (IOException | FclException e) {
             throw new IllegalStateException("the shipped rule file is unreadable: " + e.getMessage(), e);
         }
