@@ -10,7 +10,7 @@ import org.glovearm.protocol.ArmCommand;
  *
  * <p>Per frame: each normalised input (dx, dy, z) is smoothed by an {@link AxisFilter}; dx and dy
  * go through the fuzzy rules (outputs {@code base} and {@code shoulder}), z through a straight
- * line; each angle is clamped to 0..180, rate limited and quantised with hysteresis. A command is
+ * line (or, with {@link #cartesian}, all three through the claw's inverse kinematics); each angle is clamped to 0..180, rate limited and quantised with hysteresis. A command is
  * returned only when a whole-degree angle changed.
  *
  * <ul>
@@ -39,18 +39,13 @@ public final class FuzzyArmController implements ArmController {
     /** Larger displacements than this (frame heights) are taken as this. */
     private static final double MAX_ABS_NORM = 4;
 
-    private final FuzzySystem rules;
     private final ControllerTuning tuning;
-    private final int dxInput;
-    private final int dyInput;
-    private final int baseOutput;
-    private final int shoulderOutput;
+    private final JointMap map;
     private final AxisFilter[] filters = new AxisFilter[3];
     private final RateLimiter[] limiters = new RateLimiter[3];
     private final HysteresisQuantiser[] quantisers = new HysteresisQuantiser[3];
     private final double[] targetsDeg = {90, 90, 90};
-    private final double[] mapIn;
-    private final double[] mapOut;
+    private final double[] mapTargetsDeg = new double[3];
     private long lastTMs;
     private boolean started;
     private boolean restartFilters = true;
@@ -63,18 +58,12 @@ public final class FuzzyArmController implements ArmController {
      * @param tuning the temporal stages' parameters
      */
     public FuzzyArmController(FuzzySystem rules, ControllerTuning tuning) {
-        this.rules = rules.copy();
+        this(new RulesMap(rules, tuning), tuning);
+    }
+
+    private FuzzyArmController(JointMap map, ControllerTuning tuning) {
         this.tuning = tuning;
-        this.dxInput = require(this.rules.inputIndex("dxNorm"), "input dxNorm");
-        this.dyInput = require(this.rules.inputIndex("dyNorm"), "input dyNorm");
-        this.baseOutput = require(this.rules.outputIndex("base"), "output base");
-        this.shoulderOutput = require(this.rules.outputIndex("shoulder"), "output shoulder");
-        if (this.rules.inputs().size() != 2 || this.rules.outputs().size() != 2) {
-            throw new IllegalArgumentException("rule file " + rules.name()
-                    + " must have exactly the inputs dxNorm, dyNorm and the outputs base, shoulder");
-        }
-        this.mapIn = new double[2];
-        this.mapOut = new double[2];
+        this.map = map;
         for (int axis = 0; axis < 3; axis++) {
             filters[axis] = new AxisFilter(tuning);
             limiters[axis] = new RateLimiter(90);
@@ -82,16 +71,61 @@ public final class FuzzyArmController implements ArmController {
         }
     }
 
+    /**
+     * {@code --mapping cartesian}: the same temporal stages round the claw's inverse kinematics
+     * instead of the rules. The smoothing acts on the hand's displacement, before the map, so a
+     * straight hand path stays a straight claw path (to a millimetre at a hand's speeds: the One
+     * Euro stage's lag differs a little between axes moving at different speeds).
+     */
+    public static FuzzyArmController cartesian(CartesianMapping mapping, ControllerTuning tuning) {
+        return new FuzzyArmController(mapping, tuning);
+    }
+
+    /** The paper's map: dx and dy through the fuzzy rules (base, shoulder), z through a straight line. */
+    private static final class RulesMap implements JointMap {
+        private final FuzzySystem rules;
+        private final double zGainDegPerNorm;
+        private final int dxInput;
+        private final int dyInput;
+        private final int baseOutput;
+        private final int shoulderOutput;
+        private final double[] in = new double[2];
+        private final double[] out = new double[2];
+
+        RulesMap(FuzzySystem rules, ControllerTuning tuning) {
+            this.rules = rules.copy();
+            this.zGainDegPerNorm = tuning.zGainDegPerNorm();
+            this.dxInput = require(this.rules.inputIndex("dxNorm"), "input dxNorm");
+            this.dyInput = require(this.rules.inputIndex("dyNorm"), "input dyNorm");
+            this.baseOutput = require(this.rules.outputIndex("base"), "output base");
+            this.shoulderOutput = require(this.rules.outputIndex("shoulder"), "output shoulder");
+            if (this.rules.inputs().size() != 2 || this.rules.outputs().size() != 2) {
+                throw new IllegalArgumentException("rule file " + rules.name()
+                        + " must have exactly the inputs dxNorm, dyNorm and the outputs base, shoulder");
+            }
+        }
+
+        private int require(int index, String what) {
+            if (index < 0) {
+                throw new IllegalArgumentException("rule file " + rules.name() + " has no " + what);
+            }
+            return index;
+        }
+
+        @Override
+        public void targetsDeg(double dxNorm, double dyNorm, double zNorm, double[] targetsDeg) {
+            in[dxInput] = dxNorm;
+            in[dyInput] = dyNorm;
+            rules.evaluateInto(in, out);
+            targetsDeg[X] = out[baseOutput];
+            targetsDeg[Y] = out[shoulderOutput];
+            targetsDeg[Z] = 90 + zGainDegPerNorm * zNorm;
+        }
+    }
+
     /** The shipped rules (default.fcl) with the default tuning. */
     public static FuzzyArmController withDefaults() {
         return new FuzzyArmController(Fcl.loadDefault(), ControllerTuning.defaults());
-    }
-
-    private int require(int index, String what) {
-        if (index < 0) {
-            throw new IllegalArgumentException("rule file " + rules.name() + " has no " + what);
-        }
-        return index;
     }
 
     @Override
@@ -150,12 +184,10 @@ public final class FuzzyArmController implements ArmController {
     }
 
     private void updateTargets(double[] xNorm) {
-        mapIn[dxInput] = xNorm[X];
-        mapIn[dyInput] = xNorm[Y];
-        rules.evaluateInto(mapIn, mapOut);
-        holdOrSet(X, mapOut[baseOutput]);
-        holdOrSet(Y, mapOut[shoulderOutput]);
-        holdOrSet(Z, 90 + tuning.zGainDegPerNorm() * xNorm[Z]);
+        map.targetsDeg(xNorm[X], xNorm[Y], xNorm[Z], mapTargetsDeg);
+        for (int axis = 0; axis < 3; axis++) {
+            holdOrSet(axis, mapTargetsDeg[axis]);
+        }
     }
 
     private void holdOrSet(int axis, double angleDeg) {
