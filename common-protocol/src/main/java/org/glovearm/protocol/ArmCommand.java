@@ -84,21 +84,6 @@ public record ArmCommand(int xDeg, int yDeg, int zDeg, int wDeg, int gDeg) {
         return setsWristAndClaw() ? new ArmCommand(xDeg, yDeg, zDeg) : this;
     }
 
-    /**
-     * This command as a line for {@code servos} servos (3 or 5): a five-angle command is cut to
-     * three for 3; a three-angle one is sent as it is for 5, since it has no wrist or claw angle
-     * to add and leaves them where they are.
-     */
-    public ArmCommand forServos(int servos) {
-        if (servos == 3) {
-            return threeAngles();
-        }
-        if (servos == 5) {
-            return this;
-        }
-        throw new IllegalArgumentException("servos is 3 or 5, not " + servos);
-    }
-
     /** The wire text without its terminator, e.g. {@code (90,45,180)} or {@code (90,45,180,90,30)}. */
     @Override
     public String toString() {

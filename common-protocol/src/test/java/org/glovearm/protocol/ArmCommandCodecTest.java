@@ -125,15 +125,14 @@ class ArmCommandCodecTest {
     }
 
     @Test
-    void aCommandIsCutOrKeptForTheServosASenderDrives() {
+    void aCommandGainsOrLosesItsWristAndClaw() {
         ArmCommand five = new ArmCommand(10, 20, 30, 40, 50);
         ArmCommand three = new ArmCommand(10, 20, 30);
-        assertEquals(three, five.forServos(3));
-        assertEquals(five, five.forServos(5));
-        assertEquals(three, three.forServos(5));
         assertEquals(five, three.withWristAndClaw(40, 50));
         assertEquals(three, five.threeAngles());
-        assertThrows(IllegalArgumentException.class, () -> five.forServos(4));
+        assertEquals(three, three.threeAngles());
+        assertEquals(5, five.servoCount());
+        assertThrows(IllegalArgumentException.class, () -> three.withWristAndClaw(181, 0));
     }
 
     @Test

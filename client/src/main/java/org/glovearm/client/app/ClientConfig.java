@@ -49,6 +49,7 @@ public final class ClientConfig {
         d.put("control.rules", "");
         d.put("serial.port", "");
         d.put("serial.baud", "9600");
+        d.put("arm.servos", "3");
         d.put("server.host", "");
         d.put("server.port", "7077");
         d.put("server.name", "glove");

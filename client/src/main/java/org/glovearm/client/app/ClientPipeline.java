@@ -21,13 +21,24 @@ public final class ClientPipeline {
     private final HandDetector detector;
     private final ArmController controller;
     private final List<ArmLink> links;
+    private final int servos;
     private final ReferenceTracker reference = new ReferenceTracker();
     private long frames;
 
+    /** The paper's pipeline: every command is the three-angle line {@code (x,y,z)}. */
     public ClientPipeline(HandDetector detector, ArmController controller, List<ArmLink> links) {
+        this(detector, controller, links, ArmServos.PAPER);
+    }
+
+    /** @param servos 3, the paper's {@code (x,y,z)}, or 5, {@code (x,y,z,w,g)} ({@link ArmServos#toSend}) */
+    public ClientPipeline(HandDetector detector, ArmController controller, List<ArmLink> links, int servos) {
+        if (servos != ArmServos.PAPER && servos != ArmServos.ALL) {
+            throw new IllegalArgumentException("servos is 3 or 5, not " + servos);
+        }
         this.detector = detector;
         this.controller = controller;
         this.links = List.copyOf(links);
+        this.servos = servos;
     }
 
     /** Processes one grey frame captured at {@code tMs}: the four stages below in order. */
@@ -55,9 +66,12 @@ public final class ClientPipeline {
         return new HandSample(tMs, d.status(), delta[0] / heightPx, delta[1] / heightPx, delta[2] / heightPx);
     }
 
-    /** Stage 3: the controller's command for this sample, empty when the arm should hold. */
+    /**
+     * Stage 3: the controller's command for this sample as the line for the arm's servos, empty
+     * when the arm should hold.
+     */
     public Optional<ArmCommand> control(HandSample sample) {
-        return controller.update(sample);
+        return controller.update(sample).map(c -> ArmServos.toSend(c, servos));
     }
 
     /** Stage 4: hands the command to every link; returns at once (links never block). */

@@ -48,6 +48,8 @@ final class ClientRun {
     private final Map<String, ArmLink> links = new LinkedHashMap<>();
     private final LatencyRecorder latency = new LatencyRecorder(clock);
     private final int warmUpFrames;
+    /** 3 or 5: the line every link is sent (arm.servos). */
+    private final int servos;
     /** Set by the shutdown hook (SIGTERM): the machine is asked to stop as soon as it exists. */
     private volatile boolean stopping;
     private volatile ClientStateMachine running;
@@ -61,6 +63,7 @@ final class ClientRun {
         if (warmUpFrames < 0) {
             throw new IllegalArgumentException("warmup.frames must be 0 or more, not " + warmUpFrames);
         }
+        this.servos = ArmServos.of(config);
     }
 
     /**
@@ -118,7 +121,7 @@ final class ClientRun {
         try (FigureWriter figureWriter = new FigureWriter();
              TraceWriter trace = tracePath == null ? null : new TraceWriter(tracePath, LatencyLog.columns(linkNames));
              Preview preview = new Preview(config.flag("preview"), config.path("preview.record"), fps, figureWriter)) {
-            ClientPipeline pipeline = new ClientPipeline(detector, controller, new ArrayList<>(links.values()));
+            ClientPipeline pipeline = new ClientPipeline(detector, controller, new ArrayList<>(links.values()), servos);
             LatencyLog latencyLog = new LatencyLog(latency, linkNames, trace, LATENCY_LAG_FRAMES);
             ProgressBar progress = video && options.quiet ? new ProgressBar(err, totalFrames, 200) : null;
             ClientStateMachine machine = new ClientStateMachine(sources, pipeline, clock, new Backoff(200, 5_000),

@@ -14,7 +14,9 @@ import org.glovearm.protocol.net.NetCodec;
  * The {@code follow} command: the Pi beside an arm that a glove elsewhere drives. It connects to
  * the server as an {@code arm} following one source and hands every routed command to the serial
  * link; the server's {@code stop} and {@code resume} (a controller's Stop) become the board's
- * real-time bytes ({@link ServerFeed#arm}). Both links reconnect by themselves with back-off.
+ * real-time bytes ({@link ServerFeed#arm}). Both links reconnect by themselves with back-off. With
+ * {@code --servos 3} (the default) a five-angle line is sent to the board as its {@code (x,y,z)};
+ * with 5 every line goes as the glove sent it ({@link ArmServos#follower}).
  *
  * <p>While the server or the glove is away no command comes, and the board's own timeout (one
  * second, docs/protocol.md) moves the arm to its safe pose: nobody is steering it. A glove at
@@ -49,9 +51,10 @@ final class FollowRun {
         ServerEndpoint endpoint = ServerEndpoint.plain(host, config.integer("server.port"),
                 config.string("follow.name"), token);
         int baud = config.integer("serial.baud");
+        int servos = ArmServos.of(config);
         try (GracefulStop onSigterm = GracefulStop.install(this::requestStop);
              SerialArmLink arm = new SerialArmLink(new SerialPortOpener(port, baud), SerialArmLink.Timing.DEFAULT)) {
-            ServerFeed feed = ServerFeed.arm(endpoint, source, arm, ClientTiming.DEFAULT);
+            ServerFeed feed = ServerFeed.arm(endpoint, source, ArmServos.follower(arm, servos), ClientTiming.DEFAULT);
             try {
                 out.println("client: following " + source + " through " + endpoint + "; the arm on " + port);
                 stop.await();

@@ -14,6 +14,9 @@ public final class LinkOptions {
     @Option(names = "--baud", description = "Serial speed, bps. [serial.baud, default 9600]")
     Integer baud;
 
+    @Option(names = "--servos", paramLabel = "N", description = "Servos the arm is sent: 3, the paper's (x,y,z), leaving wrist and claw where they are; or 5, the line (x,y,z,w,g) with wrist and claw. [arm.servos, default 3]")
+    Integer servos;
+
     @Option(names = "--server", paramLabel = "HOST:PORT", description = "The glovearm server. [server.host, server.port]")
     String server;
 
@@ -25,7 +28,8 @@ public final class LinkOptions {
 
     /** These options over {@code c}. */
     ClientConfig apply(ClientConfig c) {
-        c.override("serial.port", serialPath).override("serial.baud", baud).override("server.name", name)
+        c.override("serial.port", serialPath).override("serial.baud", baud).override("arm.servos", servos)
+                .override("server.name", name)
                 .override("server.token", token);
         if (server != null) {
             int colon = server.lastIndexOf(':');

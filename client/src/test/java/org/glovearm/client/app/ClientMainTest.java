@@ -16,6 +16,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import org.glovearm.client.link.PtyPair;
+import org.glovearm.sim.arm.SimulatedArm;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -123,6 +124,28 @@ class ClientMainTest {
             assertTrue(o.out().matches("(?s).*command ready to bytes written on serial: p50 [0-9.]+ us, p99 [0-9.]+ us"
                     + " over " + written + " frames.*"), o.out());
         }
+    }
+
+    /** --servos 5: every line the board gets is (x,y,z,w,g); anything but 3 or 5 is one plain line. */
+    @Test
+    void aFiveServoReplaySendsTheBoardTheFiveAngleLine() throws Exception {
+        try (PtyPair pty = new PtyPair(dir)) {
+            SimulatedArm board = new SimulatedArm(System::currentTimeMillis);
+            pty.serve(board);
+            String video = ROOT.resolve("test-videos/circle_640x480_ambient.avi").toString();
+            Outcome o = run("run", "--video", video, "--fast", "--warmup-frames", "0", "--serial", pty.a.toString(),
+                    "--servos", "5");
+            assertEquals(0, o.status(), o.err());
+            assertTrue(o.out().matches("(?s).*\\(\\d+,\\d+,\\d+,90,90\\).*"), "printed commands: " + o.out());
+            List<SimulatedArm.Received> got = board.received();
+            assertTrue(!got.isEmpty(), o.out());
+            assertTrue(got.stream().allMatch(r -> r.command().servoCount() == 5), got.toString());
+            assertEquals(0, board.errors());
+        }
+        Outcome four = run("run", "--video", ROOT.resolve("test-videos/rest_640x480.avi").toString(), "--fast",
+                "--warmup-frames", "0", "--quiet", "--servos", "4");
+        assertEquals(2, four.status(), four.err());
+        assertTrue(four.err().contains("config arm.servos = 4 (from command line) is not 3"), four.err());
     }
 
     @Test

@@ -52,11 +52,7 @@ class FollowProcessTest {
              PtyPair pty = new PtyPair(dir)) {
             SimulatedArm board = new SimulatedArm(System::currentTimeMillis);
             pty.serve(board);
-            follow = new ProcessBuilder(Path.of(System.getProperty("java.home"), "bin", "java").toString(), "-Xmx64m",
-                    "-cp", System.getProperty("java.class.path"), ClientMain.class.getName(), "follow",
-                    "--serial", pty.a.toString(), "--server", "127.0.0.1:" + server.port(),
-                    "--token", tokens.of(Role.ARM), "--name", "arm-1", "--source", "glove-1")
-                    .redirectErrorStream(true).redirectOutput(out.toFile()).start();
+            follow = startFollow(server, pty, tokens, out);
             try (ServerLink glove = new ServerLink(ServerEndpoint.plain("127.0.0.1", server.port(), "glove-1",
                     tokens.of(Role.SOURCE)), FAST)) {
                 ArmCommand first = new ArmCommand(30, 60, 90);
@@ -77,6 +73,10 @@ class FollowProcessTest {
                     phone.say("resume arm-1", "ok resume arm-1");
                     ArmCommand next = new ArmCommand(120, 60, 90);
                     streamUntil(glove, next, () -> next.equals(board.pose()), out);
+                    // A five-servo glove: this arm drives three servos (the default), so its board
+                    // is sent the (x,y,z) of the line and its wrist and claw stay where they are.
+                    ArmCommand five = new ArmCommand(100, 50, 80, 10, 170);
+                    streamUntil(glove, five, () -> five.threeAngles().equals(board.pose()), out);
                 }
             }
             assertEquals(0, board.errors(), "every line the board got was well formed");
@@ -93,6 +93,59 @@ class FollowProcessTest {
                 follow.destroyForcibly();
             }
         }
+    }
+
+    /** follow --servos 5: the glove's five-angle line reaches the board as it was sent. */
+    @Test
+    void aFiveServoArmFollowsTheWholeLine() throws Exception {
+        Tokens tokens = Tokens.generate(new SecureRandom());
+        Path out = dir.resolve("follow5.out");
+        Process follow = null;
+        try (GloveServer server = GloveServer.start(ServerConfig.builder(dir).port(0).tokens(tokens)
+                     .announce(new PrintStream(OutputStream.nullOutputStream())).build());
+             PtyPair pty = new PtyPair(dir)) {
+            SimulatedArm board = new SimulatedArm(System::currentTimeMillis);
+            pty.serve(board);
+            follow = startFollow(server, pty, tokens, out, "--servos", "5");
+            try (ServerLink glove = new ServerLink(ServerEndpoint.plain("127.0.0.1", server.port(), "glove-1",
+                    tokens.of(Role.SOURCE)), FAST)) {
+                ArmCommand five = new ArmCommand(30, 60, 90, 15, 165);
+                streamUntil(glove, five, () -> five.equals(board.pose()), out);
+                ArmCommand three = new ArmCommand(40, 70, 100); // leaves the wrist and the claw
+                streamUntil(glove, three, () -> three.equals(board.pose()), out);
+                assertEquals("<run|A:40,70,100,15,165|C:0>", statusOf(board));
+            }
+            assertEquals(0, board.errors(), "every line the board got was well formed");
+        } finally {
+            if (follow != null) {
+                follow.destroyForcibly();
+            }
+        }
+    }
+
+    private static Process startFollow(GloveServer server, PtyPair pty, Tokens tokens, Path out, String... more)
+            throws IOException {
+        java.util.List<String> command = new java.util.ArrayList<>(java.util.List.of(
+                Path.of(System.getProperty("java.home"), "bin", "java").toString(), "-Xmx64m",
+                "-cp", System.getProperty("java.class.path"), ClientMain.class.getName(), "follow",
+                "--serial", pty.a.toString(), "--server", "127.0.0.1:" + server.port(),
+                "--token", tokens.of(Role.ARM), "--name", "arm-1", "--source", "glove-1"));
+        command.addAll(java.util.List.of(more));
+        return new ProcessBuilder(command).redirectErrorStream(true).redirectOutput(out.toFile()).start();
+    }
+
+    /** The board's status report, once its slew has reached the targets (180 deg/s: within 1 s). */
+    private static String statusOf(SimulatedArm board) throws Exception {
+        java.io.ByteArrayOutputStream replies = new java.io.ByteArrayOutputStream();
+        long deadlineNs = System.nanoTime() + TimeUnit.SECONDS.toNanos(3);
+        String status;
+        do {
+            Thread.sleep(50);
+            replies.reset();
+            board.receive(new byte[] {'?'}, 0, 1, replies);
+            status = replies.toString(StandardCharsets.US_ASCII).trim();
+        } while (!status.equals("<run|A:40,70,100,15,165|C:0>") && System.nanoTime() < deadlineNs);
+        return status;
     }
 
     /** The glove sends {@code pose} every 20 ms (as a hand at rest) until {@code reached}. */
