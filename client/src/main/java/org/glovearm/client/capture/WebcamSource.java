@@ -1,10 +1,12 @@
 package org.glovearm.client.capture;
 
+import org.glovearm.client.base.Clock;
+
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
-import org.glovearm.client.vision.OpenCv;
+import org.glovearm.client.opencv.OpenCv;
 import org.opencv.core.Mat;
 import org.opencv.imgproc.Imgproc;
 import org.opencv.videoio.VideoCapture;
@@ -38,6 +40,12 @@ public final class WebcamSource implements FrameSource {
         this.clock = clock;
         if (!settings.byIndex() && !Files.exists(Path.of(settings.device()))) {
             throw new IOException("camera " + settings.device() + " does not exist (is it plugged in? `ls /dev/video*`)");
+        }
+        // OpenCV's V4L2 backend finds index N at /dev/videoN; asked for one that is not there it
+        // prints a native warning of its own before failing, which would bury this plain line.
+        if (settings.byIndex() && !Files.exists(Path.of("/dev/video" + settings.device()))) {
+            throw new IOException("camera " + settings.device() + " cannot be opened: there is no /dev/video"
+                    + settings.device() + " (is it plugged in? `ls /dev/video*`)");
         }
         capture = settings.byIndex()
                 ? new VideoCapture(Integer.parseInt(settings.device()), Videoio.CAP_V4L2)

@@ -1,7 +1,7 @@
 package org.glovearm.client.vision;
 
 import java.util.List;
-import org.glovearm.client.control.TrackingStatus;
+import org.glovearm.client.base.TrackingStatus;
 
 /**
  * Roll and grip frame by frame ({@link RollAndGrip}). The fingers are named by the arc rule in the

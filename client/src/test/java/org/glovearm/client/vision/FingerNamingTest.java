@@ -8,7 +8,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.ArrayList;
 import java.util.List;
-import org.glovearm.client.control.TrackingStatus;
+import org.glovearm.client.base.TrackingStatus;
 import org.glovearm.sim.video.GloveModel;
 import org.glovearm.sim.video.HandPose;
 import org.junit.jupiter.api.Test;

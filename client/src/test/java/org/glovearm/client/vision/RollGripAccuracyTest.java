@@ -1,5 +1,6 @@
 package org.glovearm.client.vision;
 
+import org.glovearm.client.opencv.OpenCv;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -10,7 +11,7 @@ import java.util.List;
 import java.util.Locale;
 import org.glovearm.client.TestVideos;
 import org.glovearm.client.capture.VideoFileSource;
-import org.glovearm.client.control.TrackingStatus;
+import org.glovearm.client.base.TrackingStatus;
 import org.glovearm.sim.video.FrameTruth;
 import org.glovearm.sim.video.SceneSpec;
 import org.glovearm.sim.video.TruthCsv;

@@ -1,5 +1,6 @@
 package org.glovearm.client.vision;
 
+import org.glovearm.client.opencv.OpenCv;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -9,7 +10,7 @@ import java.util.List;
 import org.glovearm.client.TestVideos;
 import org.glovearm.client.bench.Accuracy;
 import org.glovearm.client.capture.VideoFileSource;
-import org.glovearm.client.control.TrackingStatus;
+import org.glovearm.client.base.TrackingStatus;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.opencv.core.Mat;
