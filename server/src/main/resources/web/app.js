@@ -12,9 +12,11 @@ const SEND_PERIOD_MS = 50;          // slider commands: at most 20 per second, l
 const SLIDER_IDLE_MS = 1500;        // after this long untouched, the sliders follow the arm again
 const TRACE_WINDOW_MS = 10000;
 const NAME_RE = /^[A-Za-z0-9_-][A-Za-z0-9._-]{0,47}$/;
-const CMD_RE = /^cmd ([A-Za-z0-9._-]+) \((\d{1,3}),(\d{1,3}),(\d{1,3})\)$/;
+// A command is the paper's (x,y,z) or the five-servo (x,y,z,w,g): docs/protocol.md.
+const ANGLES = '\\((\\d{1,3}),(\\d{1,3}),(\\d{1,3})(?:,(\\d{1,3}),(\\d{1,3}))?\\)';
+const CMD_RE = new RegExp('^cmd ([A-Za-z0-9._-]+) ' + ANGLES + '$');
 // What the server queued for an arm (any origin), and an arm's stop state: docs/protocol.md.
-const ARM_CMD_RE = /^arm ([A-Za-z0-9._-]+) ([A-Za-z0-9._-]+) \((\d{1,3}),(\d{1,3}),(\d{1,3})\)$/;
+const ARM_CMD_RE = new RegExp('^arm ([A-Za-z0-9._-]+) ([A-Za-z0-9._-]+) ' + ANGLES + '$');
 const ARM_STATE_RE = /^arm ([A-Za-z0-9._-]+) (stopped|running)$/;
 // Refusals that a retry cannot cure: version, token, name taken (or replaced by a newer tab).
 const FATAL_ERRORS = new Set([10, 12, 13]);
@@ -137,8 +139,18 @@ function parseKeyValues(line) {
   return out;
 }
 
+// The angles matched from index `at` on: x, y, z, and w (wrist), g (claw) for a five-angle line.
+function cmdOf(m, at) {
+  const cmd = { x: Number(m[at]), y: Number(m[at + 1]), z: Number(m[at + 2]) };
+  if (m[at + 3] !== undefined) {
+    cmd.w = Number(m[at + 3]);
+    cmd.g = Number(m[at + 4]);
+  }
+  return cmd;
+}
+
 function formatCmd(c) {
-  return `(${c.x},${c.y},${c.z})`;
+  return c.w === undefined ? `(${c.x},${c.y},${c.z})` : `(${c.x},${c.y},${c.z},${c.w},${c.g})`;
 }
 
 // ---- what the page knows ----
@@ -386,9 +398,9 @@ function startObserver(settings) {
       const a = m ? null : ARM_CMD_RE.exec(first);
       const st = m || a ? null : ARM_STATE_RE.exec(first);
       if (m) {
-        noteCommand(m[1], { x: Number(m[2]), y: Number(m[3]), z: Number(m[4]) });
+        noteCommand(m[1], cmdOf(m, 2));
       } else if (a) {
-        noteArmCommand(a[1], a[2], { x: Number(a[3]), y: Number(a[4]), z: Number(a[5]) });
+        noteArmCommand(a[1], a[2], cmdOf(a, 3));
       } else if (st) {
         noteArmState(st[1], st[2] === 'stopped');
       } else if (first.startsWith('begin status ')) {
@@ -478,14 +490,33 @@ function showReply(text, isError) {
   $('reply').className = 'reply' + (isError ? ' error' : '');
 }
 
-function sliderCmd() {
-  return { x: Number($('slider-x').value), y: Number($('slider-y').value), z: Number($('slider-z').value) };
+// The sliders send the paper's (x,y,z) unless "Wrist and claw" is on: then (x,y,z,w,g).
+function fiveServos() {
+  return $('five-servo').checked;
 }
 
+function sliderCmd() {
+  const cmd = { x: Number($('slider-x').value), y: Number($('slider-y').value), z: Number($('slider-z').value) };
+  if (fiveServos()) {
+    cmd.w = Number($('slider-w').value);
+    cmd.g = Number($('slider-g').value);
+  }
+  return cmd;
+}
+
+// Sets the sliders a command gives (wrist and claw only from a five-angle one).
 function setSliders(cmd) {
-  for (const axis of ['x', 'y', 'z']) {
-    $('slider-' + axis).value = cmd[axis];
-    $('out-' + axis).textContent = cmd[axis] + '°';
+  for (const axis of ['x', 'y', 'z', 'w', 'g']) {
+    if (cmd[axis] !== undefined) {
+      $('slider-' + axis).value = cmd[axis];
+      $('out-' + axis).textContent = cmd[axis] + '°';
+    }
+  }
+}
+
+function showFiveServos() {
+  for (const axis of ['w', 'g']) {
+    $('slider-' + axis).disabled = !fiveServos();
   }
 }
 
@@ -548,16 +579,17 @@ function followArmWithSliders() {
 }
 
 function wireControls() {
-  for (const axis of ['x', 'y', 'z']) {
+  for (const axis of ['x', 'y', 'z', 'w', 'g']) {
     $('slider-' + axis).addEventListener('input', onSliderInput);
   }
+  $('five-servo').addEventListener('change', showFiveServos);   // the next slider move sends the new line
   // Stop: drop what the sliders still had to send; the server stops the arm where it is.
   $('stop').addEventListener('click', () => haltArm('stop'));
   $('resume').addEventListener('click', () => haltArm('resume'));
   $('recentre').addEventListener('click', () => {
     pendingCmd = null;
     lastTouchMs = performance.now();
-    const centre = { x: 90, y: 90, z: 90 };
+    const centre = fiveServos() ? { x: 90, y: 90, z: 90, w: 90, g: 90 } : { x: 90, y: 90, z: 90 };
     setSliders(centre);
     sendToArm(centre);
   });
@@ -628,6 +660,7 @@ function wireSettings() {
 
 const initial = loadSettings();
 wireControls();
+showFiveServos();
 wireSettings();
 showSettings(initial);
 connect(initial);

@@ -6,12 +6,24 @@ const MARK_II = Object.freeze({
   baseWidthCm: 16, baseHeightCm: 11, lowerArmCm: 40, upperArmCm: 20, clawCm: 6,
 });
 
+// The claw's fingers at g = 180 (fully open) stand this far off the wrist's axis; at g = 0 they
+// touch. The SG90 claw of the paper opens about this wide.
+const CLAW_OPEN_MAX_RAD = 50 * Math.PI / 180;
+// Wrist and claw of a three-angle command: where the firmware holds them until told (its safe
+// angle); the drawing shows them faded, as not commanded by this line.
+const UNSET_DEG = 90;
+
 // Joint convention of the drawing (docs/protocol.md, "WebSocket (web app)"): xDeg turns the base,
 // 90 = straight ahead, more = to the right seen from above; yDeg is the lower arm's elevation
 // above horizontal, 90 = upright; zDeg is the elbow's inner angle between lower and upper arm,
-// 180 = straight on, 90 = square.
-function armPose(xDeg, yDeg, zDeg) {
+// 180 = straight on, 90 = square; wDeg rolls the claw about the upper arm's axis, 90 = its
+// fingers open in the arm's own vertical plane, 0 and 180 = across it; gDeg opens the claw,
+// 0 = closed, 180 = fully open. wDeg and gDeg may be undefined (the paper's (x,y,z)).
+function armPose(xDeg, yDeg, zDeg, wDeg, gDeg) {
   const rad = Math.PI / 180;
+  const wristSet = wDeg !== undefined && gDeg !== undefined;
+  const rollRad = ((wristSet ? wDeg : UNSET_DEG) - 90) * rad;
+  const clawOpenRad = (wristSet ? gDeg : UNSET_DEG) / 180 * CLAW_OPEN_MAX_RAD;
   const baseYawRad = (xDeg - 90) * rad;
   const lowerElevRad = yDeg * rad;
   const upperElevRad = (yDeg + zDeg - 180) * rad;
@@ -24,7 +36,19 @@ function armPose(xDeg, yDeg, zDeg) {
     reachCm: elbow.reachCm + MARK_II.upperArmCm * Math.cos(upperElevRad),
     heightCm: elbow.heightCm + MARK_II.upperArmCm * Math.sin(upperElevRad),
   };
-  return { baseYawRad, upperElevRad, shoulder, elbow, wrist };
+  return { baseYawRad, upperElevRad, shoulder, elbow, wrist, rollRad, clawOpenRad, wristSet };
+}
+
+// The claw's two fingers as a view sees them: each leaves the wrist `openRad` off the axis, in
+// the plane the roll turned it to; `across` is how much of that plane's width this view sees
+// (cos of the roll in the side view, sin in the top view).
+function fingerDirs(axisRad, openRad, across) {
+  return [-1, 1].map((side) => {
+    const along = Math.cos(openRad);
+    const off = side * Math.sin(openRad) * across;
+    return Math.atan2(Math.sin(axisRad) * along + Math.cos(axisRad) * off,
+      Math.cos(axisRad) * along - Math.sin(axisRad) * off);
+  });
 }
 
 function cssColor(name) {
@@ -59,13 +83,15 @@ function joint(ctx, p, radiusPx) {
   ctx.fill();
 }
 
-// A two-finger claw at `tip`, pointing along `dirRad` (canvas angle).
-function claw(ctx, tip, dirRad, lengthPx) {
-  const spread = 0.45;
-  for (const side of [-1, 1]) {
-    const a = dirRad + side * spread;
+// The wrist and a two-finger claw at `tip`, pointing along `dirRad` (canvas angle), opened and
+// rolled as `pose` says and seen `across` wide (fingerDirs).
+function claw(ctx, tip, dirRad, lengthPx, pose, across) {
+  ctx.globalAlpha = pose.wristSet ? 1 : 0.4;
+  for (const a of fingerDirs(dirRad, pose.clawOpenRad, across)) {
     segment(ctx, tip, [tip[0] + lengthPx * Math.cos(a), tip[1] + lengthPx * Math.sin(a)], 3, cssColor('--accent'));
   }
+  joint(ctx, tip, 3);
+  ctx.globalAlpha = 1;
 }
 
 // Side view: the arm's own vertical plane, reach to the right, height up; -65..65 cm by -25..75 cm.
@@ -89,7 +115,7 @@ function drawSide(canvas, cmd) {
   if (!cmd) {
     return;
   }
-  const pose = armPose(cmd.x, cmd.y, cmd.z);
+  const pose = armPose(cmd.x, cmd.y, cmd.z, cmd.w, cmd.g);
   const s = px(pose.shoulder);
   const e = px(pose.elbow);
   const w = px(pose.wrist);
@@ -97,7 +123,7 @@ function drawSide(canvas, cmd) {
   segment(ctx, e, w, 6, cssColor('--arm'));
   joint(ctx, s, 5);
   joint(ctx, e, 4);
-  claw(ctx, w, -pose.upperElevRad, MARK_II.clawCm * scale);
+  claw(ctx, w, -pose.upperElevRad, MARK_II.clawCm * scale, pose, Math.cos(pose.rollRad));
 }
 
 // Top view: from above, the base at the centre, straight ahead (x = 90) upwards.
@@ -119,7 +145,7 @@ function drawTop(canvas, cmd) {
   if (!cmd) {
     return;
   }
-  const pose = armPose(cmd.x, cmd.y, cmd.z);
+  const pose = armPose(cmd.x, cmd.y, cmd.z, cmd.w, cmd.g);
   // Ahead is up on the canvas; a larger base angle turns the arm to the right, as the hand moving
   // right raises the base angle (the client's controller, docs/fuzzy.md).
   const dir = -Math.PI / 2 + pose.baseYawRad;
@@ -131,7 +157,7 @@ function drawTop(canvas, cmd) {
   joint(ctx, [ox, oy], 5);
   joint(ctx, e, 4);
   const reachDir = pose.wrist.reachCm >= pose.elbow.reachCm ? dir : dir + Math.PI;
-  claw(ctx, w, reachDir, MARK_II.clawCm * scale);
+  claw(ctx, w, reachDir, MARK_II.clawCm * scale, pose, Math.sin(pose.rollRad));
 }
 
 // The hand's path as the source reports it: base angle across, shoulder angle up, newest brightest.
@@ -157,4 +183,4 @@ function drawTrace(canvas, points) {
   ctx.fill();
 }
 
-window.ArmView = Object.freeze({ MARK_II, armPose, drawSide, drawTop, drawTrace });
+window.ArmView = Object.freeze({ MARK_II, armPose, fingerDirs, drawSide, drawTop, drawTrace });

@@ -64,17 +64,28 @@ class MqttBridgeTest {
                 assertTrue(got.isPresent(), "the source's command reached the broker");
                 assertEquals("glovearm/source/glove-1", got.get().getTopic().toString());
                 assertEquals("(12,34,56)", new String(got.get().getPayloadAsBytes(), StandardCharsets.US_ASCII));
+                glove.send("(12,34,56,78,90)"); // the five-servo line goes out as it came
+                got = publishes.receive(10, TimeUnit.SECONDS);
+                assertTrue(got.isPresent(), "the five-angle command reached the broker");
+                assertEquals("(12,34,56,78,90)", new String(got.get().getPayloadAsBytes(), StandardCharsets.US_ASCII));
             }
 
             Mqtt3BlockingClient pub = mqttClient(broker.port(), "test-pub");
             pub.publishWith().topic("glovearm/arm/arm-1/cmd").payload("(1,2,3)".getBytes(StandardCharsets.US_ASCII)).send();
             assertEquals("cmd mqtt (1,2,3)", arm.read());
+            pub.publishWith().topic("glovearm/arm/arm-1/cmd").payload("(180,180,180,180,180)".getBytes(StandardCharsets.US_ASCII))
+                    .send(); // the longest command, 21 bytes
+            assertEquals("cmd mqtt (180,180,180,180,180)", arm.read());
+            pub.publishWith().topic("glovearm/arm/arm-1/cmd").payload("(1,2,3,4,5)\r".getBytes(StandardCharsets.US_ASCII)).send();
+            assertEquals("cmd mqtt (1,2,3,4,5)", arm.read()); // a CR after it is tolerated, as on every wire
 
             long rejectedBefore = server.bridge().rejected();
             pub.publishWith().topic("glovearm/arm/arm-1/cmd").payload("(1,2,999)".getBytes(StandardCharsets.US_ASCII)).send();
             pub.publishWith().topic("glovearm/arm/arm-1/cmd").payload(new byte[100_000]).send();
             pub.publishWith().topic("glovearm/arm/nobody/cmd").payload("(1,2,3)".getBytes(StandardCharsets.US_ASCII)).send();
-            await(() -> server.bridge().rejected() >= rejectedBefore + 3, "bad broker messages counted");
+            pub.publishWith().topic("glovearm/arm/arm-1/cmd").payload("(1,2,3,4)".getBytes(StandardCharsets.US_ASCII)).send();
+            pub.publishWith().topic("glovearm/arm/arm-1/cmd").payload("(1,2,3,4,181)".getBytes(StandardCharsets.US_ASCII)).send();
+            await(() -> server.bridge().rejected() >= rejectedBefore + 5, "bad broker messages counted");
             assertNull(arm.poll(200), "bad broker messages reach no arm");
 
             try (LineClient ctl = LineClient.hello(server, Role.CONTROLLER, "panel", null)) {

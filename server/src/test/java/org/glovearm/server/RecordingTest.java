@@ -87,6 +87,56 @@ class RecordingTest {
         }
     }
 
+    /**
+     * A recording keeps what it got, three or five angles, line by line; and a recording made
+     * before the five-servo line (three angles only, the same v=1 header) still replays.
+     */
+    @Test
+    void aRecordingKeepsThreeAndFiveAngleLinesAndAnOldOneStillReplays() throws Exception {
+        try (GloveServer server = ServerTestSupport.start(dir);
+             LineClient ctl = LineClient.hello(server, Role.CONTROLLER, "panel", null);
+             LineClient glove = LineClient.hello(server, Role.SOURCE, "glove-1", null)) {
+            ctl.send("record start glove-1 mixed");
+            assertEquals("ok record mixed", ctl.read());
+            List<String> sent = List.of("(10,20,30)", "(10,20,30,40,50)", "(11,20,30)", "(12,20,30,0,180)");
+            for (String line : sent) {
+                glove.send(line);
+                roundTrip(glove);
+                Thread.sleep(30);
+            }
+            ctl.send("record stop glove-1");
+            assertEquals("ok record-stop mixed lines=4", ctl.read());
+            List<String> file = Files.readAllLines(dir.resolve("recordings/mixed.rec"), StandardCharsets.US_ASCII);
+            assertEquals(sent, file.subList(1, 5).stream().map(l -> l.substring(l.indexOf(' ') + 1)).toList());
+
+            Files.writeString(dir.resolve("recordings/old.rec"),
+                    "# glovearm recording v=1 source=glove-0\n0 (1,2,3)\n40 (4,5,6)\n80 (7,8,9)\n");
+            try (LineClient arm = LineClient.hello(server, Role.ARM, "arm-1", null)) {
+                ctl.send("replay old arm-1");
+                assertEquals("ok replay old arm-1 lines=3 duration_ms=80", ctl.read());
+                assertEquals("cmd old (7,8,9)", lastStep(arm, "cmd old (7,8,9)"));
+                ctl.send("replay mixed arm-1");
+                assertTrue(ctl.read().startsWith("ok replay mixed arm-1 lines=4 "));
+                assertEquals("cmd mixed (12,20,30,0,180)", lastStep(arm, "cmd mixed (12,20,30,0,180)"));
+            }
+            Files.writeString(dir.resolve("recordings/four.rec"),
+                    "# glovearm recording v=1 source=g\n0 (1,2,3,4,5)\n10 (1,2,3,4)\n");
+            ctl.send("replay four arm-1");
+            String reply = ctl.read();
+            assertTrue(reply.startsWith("error:15 four: line 3"), reply);
+        }
+    }
+
+    /** Reads the arm's lines up to {@code last}; a replay's earlier steps may be superseded. */
+    private static String lastStep(LineClient arm, String last) throws Exception {
+        for (String line = arm.read(); ; line = arm.read()) {
+            assertTrue(line != null && line.startsWith("cmd "), "a replayed step: " + line);
+            if (line.equals(last)) {
+                return line;
+            }
+        }
+    }
+
     @Test
     void replayAndRecordRefuseWhatDoesNotExistOrIsMalformed() throws Exception {
         try (GloveServer server = ServerTestSupport.start(dir);

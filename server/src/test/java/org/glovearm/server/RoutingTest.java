@@ -39,6 +39,42 @@ class RoutingTest {
         }
     }
 
+    /** The five-servo line is routed as it came, beside the paper's one, and refused as malformed like it. */
+    @Test
+    void fiveAngleLinesAreRoutedAsTheyCame() throws Exception {
+        try (GloveServer server = ServerTestSupport.start(dir);
+             LineClient arm = LineClient.hello(server, Role.ARM, "arm-1", "glove-1");
+             LineClient observer = LineClient.hello(server, Role.OBSERVER, "phone", null);
+             LineClient ctl = LineClient.hello(server, Role.CONTROLLER, "panel", null);
+             LineClient glove = LineClient.hello(server, Role.SOURCE, "glove-1", null)) {
+            glove.send("(10,20,30,40,50)");
+            assertEquals("cmd glove-1 (10,20,30,40,50)", arm.read());
+            assertEquals("cmd glove-1 (10,20,30,40,50)", nextStreamLine(observer, "cmd "));
+            assertEquals("arm arm-1 glove-1 (10,20,30,40,50)", nextStreamLine(observer, "arm "));
+            glove.send("(11,20,30)");
+            assertEquals("cmd glove-1 (11,20,30)", arm.read());
+            assertEquals("cmd glove-1 (11,20,30)", nextStreamLine(observer, "cmd "));
+            glove.send("(1,2,3,4)");
+            assertTrue(glove.read().startsWith("error:1 "), "four angles is no line");
+            glove.send("(1,2,3,4,181)");
+            assertTrue(glove.read().startsWith("error:2 "), "the claw's angle is checked like the others");
+            ctl.send("send arm-1 (180,180,180,180,180)");
+            assertEquals("cmd panel (180,180,180,180,180)", arm.read());
+            assertEquals("arm arm-1 panel (180,180,180,180,180)", nextStreamLine(observer, "arm arm-1 panel "));
+            assertNull(arm.poll(200), "the refused lines reached nobody");
+        }
+    }
+
+    /** The observer's next line starting with {@code prefix}; its other stream lines are skipped. */
+    private static String nextStreamLine(LineClient observer, String prefix) throws Exception {
+        for (String line = observer.read(); ; line = observer.read()) {
+            assertTrue(line != null && (line.startsWith("cmd ") || line.startsWith("arm ")), "a stream line: " + line);
+            if (line.startsWith(prefix)) {
+                return line;
+            }
+        }
+    }
+
     @Test
     void lateJoinersGetEachConnectedSourcesLatestCommandButNotAGoneSourcesOne() throws Exception {
         try (GloveServer server = ServerTestSupport.start(dir);

@@ -4,8 +4,8 @@ import java.util.Objects;
 
 /**
  * The broker the server bridges to (off unless configured). Topics, under {@code topicPrefix}:
- * {@code PREFIX/source/NAME} carries each source's {@code (x,y,z)} out; a message on
- * {@code PREFIX/arm/NAME/cmd} is sent to the connected arm NAME as if from a controller called
+ * {@code PREFIX/source/NAME} carries each source's {@code (x,y,z)} or {@code (x,y,z,w,g)} out;
+ * a message on {@code PREFIX/arm/NAME/cmd} is sent to the connected arm NAME as if from a controller called
  * {@code mqtt}. Anyone who may publish there may move arms: guard it with the broker's ACLs.
  */
 public record MqttConfig(String host, int port, String topicPrefix, String clientId) {

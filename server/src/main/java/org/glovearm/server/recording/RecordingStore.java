@@ -20,9 +20,11 @@ import org.glovearm.protocol.net.NetCodec;
 
 /**
  * Recordings of source streams, one text file each under {@code DATA/recordings/NAME.rec}:
- * a header line {@code # glovearm recording v=1 source=S}, then {@code OFFSET_MS (x,y,z)} per
- * command, offsets counted from the first command. Each line is written with one unbuffered
- * write, so a crash loses at most the line being written.
+ * a header line {@code # glovearm recording v=1 source=S}, then {@code OFFSET_MS (x,y,z)} or
+ * {@code OFFSET_MS (x,y,z,w,g)} per command, as the source sent it, offsets counted from the
+ * first command. The five-angle line needs no new version: a v=1 file of three-angle lines
+ * from before it is read as it always was. Each line is written with one unbuffered write, so a
+ * crash loses at most the line being written.
  */
 public final class RecordingStore {
     static final String SUFFIX = ".rec";
@@ -107,7 +109,8 @@ public final class RecordingStore {
     private static Step parseStep(String name, int lineNo, String line) throws IOException {
         int space = line.indexOf(' ');
         if (space <= 0 || space > 12) {
-            throw new IOException(name + ": line " + lineNo + " is not 'OFFSET_MS (x,y,z)'");
+            throw new IOException(name + ": line " + lineNo
+                    + " is not 'OFFSET_MS (x,y,z)' or 'OFFSET_MS (x,y,z,w,g)'");
         }
         try {
             long offsetMs = Long.parseLong(line.substring(0, space));

@@ -48,7 +48,7 @@ class WebAppBrowserTest {
     private static final Path CHROMIUM = Path.of("/usr/bin/chromium");
     private static final Path CHROMEDRIVER = Path.of("/usr/bin/chromedriver");
     private static final Duration WAIT = Duration.ofSeconds(15);
-    private static final Pattern CMD = Pattern.compile("\\((\\d{1,3}),(\\d{1,3}),(\\d{1,3})\\)");
+    private static final Pattern CMD = Pattern.compile("\\((\\d{1,3}),(\\d{1,3}),(\\d{1,3})(,\\d{1,3},\\d{1,3})?\\)");
 
     @TempDir
     Path dir;
@@ -80,7 +80,9 @@ class WebAppBrowserTest {
                 assertTrue(text(browser, "#control-state").startsWith("Controlling as phone-ctl"));
 
                 checkTheDrawing(browser);
+                aFiveServoSourceIsShownAndDrawnWithItsWristAndClaw(browser, servers);
                 moveSlidersAndCheckTheArm(browser, arm);
+                moveTheWristAndClawSliders(browser, arm);
                 recentre(browser, arm);
                 stopAndResume(browser, arm, source);
                 recordReplayAndStopTheReplay(browser, arm);
@@ -112,6 +114,66 @@ class WebAppBrowserTest {
             Thread.sleep(100);
         }
         assertTrue(frames.size() >= 3, "the side view changed as commands flowed: " + frames.size() + " pictures");
+    }
+
+    /**
+     * The wrist and the claw in the drawing: the claw opens with g (0 closed, 180 fully open) and
+     * rolls with w; a three-angle command draws them where the board holds them (w = g = 90).
+     */
+    private static void checkTheClaw(JavascriptExecutor js) {
+        assertEquals(List.of(0L, 50L, 25L), js.executeScript("return [ArmView.armPose(90, 90, 90, 90, 0).clawOpenRad,"
+                + " ArmView.armPose(90, 90, 90, 90, 180).clawOpenRad, ArmView.armPose(90, 90, 90).clawOpenRad]"
+                + ".map(r => Math.round(r * 180 / Math.PI))"));
+        assertEquals(List.of(-90L, 0L, 90L), js.executeScript("return [0, 90, 180].map(w =>"
+                + " Math.round(ArmView.armPose(90, 90, 90, w, 90).rollRad * 180 / Math.PI))"));
+        // Fingers 50 degrees either side of an axis pointing right, seen full width; and seen
+        // edge-on (the roll turned them across the view), both along the axis.
+        assertEquals(List.of(-50L, 50L, 0L, 0L), js.executeScript("return [...ArmView.fingerDirs(0, 50 * Math.PI / 180, 1),"
+                + " ...ArmView.fingerDirs(0, 50 * Math.PI / 180, 0)].map(r => Math.round(r * 180 / Math.PI))"));
+        Object side = js.executeScript("const c = document.createElement('canvas'); c.width = 360; c.height = 210;"
+                + " const draw = (cmd) => { ArmView.drawSide(c, cmd); return c.toDataURL(); };"
+                + " return [draw({x: 90, y: 60, z: 120, w: 90, g: 0}), draw({x: 90, y: 60, z: 120, w: 90, g: 180}),"
+                + " draw({x: 90, y: 60, z: 120, w: 45, g: 180}), draw({x: 90, y: 60, z: 120})]");
+        assertEquals(4, new HashSet<>((List<?>) side).size(), "closed, open, rolled and unset claws all differ");
+        // Rolled a quarter turn, the open claw is edge-on in the side view (drawn as a closed one)
+        // and opens in the top view instead.
+        assertEquals(true, js.executeScript("const c = document.createElement('canvas'); c.width = 360; c.height = 210;"
+                + " const draw = (view, cmd) => { view(c, cmd); return c.toDataURL(); };"
+                + " const rolled = {x: 90, y: 60, z: 120, w: 0, g: 180}, closed = {x: 90, y: 60, z: 120, w: 0, g: 0};"
+                + " return draw(ArmView.drawSide, rolled) === draw(ArmView.drawSide, closed)"
+                + " && draw(ArmView.drawTop, rolled) !== draw(ArmView.drawTop, closed)"));
+    }
+
+    /** A source publishing (x,y,z,w,g): the page lists and draws its five angles. */
+    private static void aFiveServoSourceIsShownAndDrawnWithItsWristAndClaw(WebDriver browser, WebTestServers servers)
+            throws IOException, InterruptedException {
+        checkTheClaw((JavascriptExecutor) browser);
+        try (TcpClient glove5 = TcpClient.hello(servers.glove, Role.SOURCE, "glove5", null)) {
+            WebDriverWait wait = new WebDriverWait(browser, WAIT);
+            wait.withMessage(() -> "sources: " + text(browser, "#sources"));
+            for (int i = 0; i < 100 && !text(browser, "#sources li[data-name=glove5] .angles").equals("(10,20,30,40,50)");
+                    i++) {
+                glove5.send("(10,20,30,40,50)");
+                Thread.sleep(50);
+            }
+            wait.until(b -> text(b, "#sources li[data-name=glove5] .angles").equals("(10,20,30,40,50)"));
+        }
+    }
+
+    /** "Wrist and claw" on: the sliders send the five-angle line; the wrist at 0, the claw at 180. */
+    private static void moveTheWristAndClawSliders(WebDriver browser, TcpClient arm) throws IOException {
+        assertTrue(!browser.findElement(By.id("slider-w")).isEnabled(), "wrist and claw sliders are off by default");
+        tap(browser, "five-servo");
+        new WebDriverWait(browser, WAIT).withMessage(() -> "checked: " + ((JavascriptExecutor) browser).executeScript(
+                "return document.getElementById('five-servo').checked")).until(b -> b.findElement(By.id("slider-w")).isEnabled());
+        browser.findElement(By.id("slider-w")).sendKeys(Keys.HOME);
+        browser.findElement(By.id("slider-g")).sendKeys(Keys.END);
+        String line = arm.awaitMatch(l -> l.matches("cmd phone-ctl \\(\\d+,\\d+,\\d+,0,180\\)"), 10_000);
+        assertNotNull(line, "the arm got the five-angle line");
+        assertTrue(line.startsWith("cmd phone-ctl (0,180,"), "base and shoulder where the sliders left them: " + line);
+        assertEquals("0°", text(browser, "#out-w"));
+        assertEquals("180°", text(browser, "#out-g"));
+        tap(browser, "five-servo"); // off again: the paper's line, as the rest of the test expects
     }
 
     /** A wrong controller token: the page says so, stops retrying it, and stays a live viewer. */
