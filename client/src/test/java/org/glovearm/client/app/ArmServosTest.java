@@ -7,13 +7,21 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.List;
 import java.util.Optional;
+import org.glovearm.client.base.TrackingStatus;
 import org.glovearm.client.control.ArmController;
 import org.glovearm.client.control.HandSample;
+<<<<<<< HEAD
 import org.glovearm.client.base.TrackingStatus;
 import org.glovearm.client.testing.LinearArmController;
 import org.glovearm.client.testing.RecordingLink;
 import org.glovearm.client.testing.ScriptedDetector;
 import org.glovearm.client.opencv.OpenCv;
+=======
+import org.glovearm.client.opencv.OpenCv;
+import org.glovearm.client.testing.LinearArmController;
+import org.glovearm.client.testing.RecordingLink;
+import org.glovearm.client.testing.ScriptedDetector;
+>>>>>>> five-servo
 import org.glovearm.protocol.ArmCommand;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
@@ -41,14 +49,14 @@ class ArmServosTest {
 
     @Test
     void theConfigSaysThreeUnlessAskedAndRefusesAnythingButThreeOrFive() {
-        assertEquals(3, ArmServos.of(ClientConfig.defaults()));
-        assertEquals(5, ArmServos.of(ClientConfig.defaults().override("arm.servos", 5)));
+        assertEquals(3, ClientConfig.defaults().servos());
+        assertEquals(5, ClientConfig.defaults().override("arm.servos", 5).servos());
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
-                () -> ArmServos.of(ClientConfig.defaults().override("arm.servos", 4)));
-        assertEquals("config arm.servos = 4 (from command line) is not 3 (the paper's (x,y,z)) or 5 ((x,y,z,w,g))",
+                () -> ClientConfig.defaults().override("arm.servos", 4).validate());
+        assertEquals("config arm.servos = '4' (from command line) is not 3 (the paper's (x,y,z)) or 5 ((x,y,z,w,g))",
                 e.getMessage());
         assertThrows(IllegalArgumentException.class,
-                () -> ArmServos.of(ClientConfig.defaults().override("arm.servos", "five")));
+                () -> ClientConfig.defaults().override("arm.servos", "five").servos());
     }
 
     @Test

@@ -136,13 +136,16 @@ class NetCodecLimitsTest {
     }
 
     @Test
-    void aFiveAngleCommandOfTwentyOneCharactersIsTheLongestTaken() throws Exception {
+    void aCommandOfTwentyOneCharactersIsTheLongestTaken() throws Exception {
         assertEquals(new ClientMessage.Publish(new ArmCommand(180, 180, 180)), NetCodec.parseClient("(180,180,180)"));
         assertEquals(new ClientMessage.Publish(new ArmCommand(180, 180, 180, 180, 180)),
                 NetCodec.parseClient("(180,180,180,180,180)"));
         NetProtocolException e = client("(180,180,180,180,180,)");
         assertEquals(NetError.BAD_SYNTAX, e.error());
         assertTrue(e.getMessage().contains("a command is at most 21 characters, found 22"), e.getMessage());
+        NetProtocolException fourteen = client("(180,180,180,)");
+        assertEquals(NetError.BAD_SYNTAX, fourteen.error());
+        assertTrue(fourteen.getMessage().contains("w angle expected at column 14"), fourteen.getMessage());
     }
 
     @Test

@@ -16,8 +16,10 @@ import org.glovearm.protocol.ProtocolException;
 
 /**
  * Recordings of source streams, one text file each under {@code DATA/recordings/NAME.rec}:
- * a header line {@code # glovearm recording v=1 source=S}, then {@code OFFSET_MS (x,y,z)} per
- * command, offsets counted from the first command. Lines are buffered and put on disk when the
+ * a header line {@code # glovearm recording v=1 source=S}, then {@code OFFSET_MS (x,y,z)} or
+ * {@code OFFSET_MS (x,y,z,w,g)} per command, as the source sent it, offsets counted from the
+ * first command. The five-angle line needs no new version: a v=1 file of three-angle lines from
+ * before it is read as it always was. Lines are buffered and put on disk when the
  * {@link RecordingDesk} flushes (whenever its queue runs empty), so a crash loses at most the
  * lines still queued.
  */
@@ -85,7 +87,8 @@ public final class FileRecordingStore implements RecordingStore {
     private static Step parseStep(String name, int lineNo, String line) throws IOException {
         int space = line.indexOf(' ');
         if (space <= 0 || space > 12) {
-            throw new IOException(name + ": line " + lineNo + " is not 'OFFSET_MS (x,y,z)'");
+            throw new IOException(name + ": line " + lineNo
+                    + " is not 'OFFSET_MS (x,y,z)' or 'OFFSET_MS (x,y,z,w,g)'");
         }
         try {
             long offsetMs = Long.parseLong(line.substring(0, space));
