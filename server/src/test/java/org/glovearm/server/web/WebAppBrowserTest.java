@@ -149,7 +149,7 @@ class WebAppBrowserTest {
     private static void aFiveServoSourceIsShownAndDrawnWithItsWristAndClaw(WebDriver browser, WebTestServers servers)
             throws IOException, InterruptedException {
         checkTheClaw((JavascriptExecutor) browser);
-        try (TcpClient glove5 = TcpClient.hello(servers.glove, Role.SOURCE, "glove5", null)) {
+        try (LineClient glove5 = LineClient.hello(servers.glove, Role.SOURCE, "glove5", null)) {
             WebDriverWait wait = new WebDriverWait(browser, WAIT);
             wait.withMessage(() -> "sources: " + text(browser, "#sources"));
             for (int i = 0; i < 100 && !text(browser, "#sources li[data-name=glove5] .angles").equals("(10,20,30,40,50)");
@@ -162,7 +162,7 @@ class WebAppBrowserTest {
     }
 
     /** "Wrist and claw" on: the sliders send the five-angle line; the wrist at 0, the claw at 180. */
-    private static void moveTheWristAndClawSliders(WebDriver browser, TcpClient arm) throws IOException {
+    private static void moveTheWristAndClawSliders(WebDriver browser, LineClient arm) throws IOException {
         assertTrue(!browser.findElement(By.id("slider-w")).isEnabled(), "wrist and claw sliders are off by default");
         tap(browser, "five-servo");
         new WebDriverWait(browser, WAIT).withMessage(() -> "checked: " + ((JavascriptExecutor) browser).executeScript(

@@ -1,4 +1,4 @@
-package org.glovearm.server;
+package org.glovearm.server.auth;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
