@@ -9,6 +9,8 @@ import org.glovearm.client.link.ArmLink;
 import org.glovearm.client.vision.HandDetection;
 import org.glovearm.client.vision.HandDetector;
 import org.glovearm.client.vision.ReferenceTracker;
+import org.glovearm.client.vision.RollAndGrip;
+import org.glovearm.client.vision.RollGripTracker;
 import org.glovearm.protocol.ArmCommand;
 import org.opencv.core.Mat;
 
@@ -23,6 +25,10 @@ public final class ClientPipeline {
     private final List<ArmLink> links;
     private final int servos;
     private final ReferenceTracker reference = new ReferenceTracker();
+    /** Roll and grip, measured only for five servos (the wrist and the claw follow them). */
+    private final RollGripTracker poses;
+    /** The roll and grip {@link #measure} found in the frame being processed, for {@link #result}. */
+    private RollAndGrip lastPose = RollAndGrip.UNKNOWN;
     private long frames;
 
     /** The paper's pipeline: every command is the three-angle line {@code (x,y,z)}. */
@@ -39,6 +45,7 @@ public final class ClientPipeline {
         this.controller = controller;
         this.links = List.copyOf(links);
         this.servos = servos;
+        this.poses = servos == ArmServos.ALL ? new RollGripTracker() : null;
     }
 
     /** Processes one grey frame captured at {@code tMs}: the four stages below in order. */
@@ -59,11 +66,13 @@ public final class ClientPipeline {
      * the first seen hand becomes the reference (displacement zero).
      */
     public HandSample measure(HandDetection d, int heightPx, long tMs) {
+        lastPose = poses == null ? RollAndGrip.UNKNOWN : poses.measure(d);
         if (d.status() == TrackingStatus.LOST) {
             return HandSample.lost(tMs);
         }
         double[] delta = reference.displacement(d.cxPx(), d.cyPx(), d.z());
-        return new HandSample(tMs, d.status(), delta[0] / heightPx, delta[1] / heightPx, delta[2] / heightPx);
+        return new HandSample(tMs, d.status(), delta[0] / heightPx, delta[1] / heightPx, delta[2] / heightPx,
+                lastPose.rollDeg(), lastPose.grip());
     }
 
     /**
@@ -81,7 +90,9 @@ public final class ClientPipeline {
 
     /** Numbers the frame and bundles what was made of it. */
     public FrameResult result(long tMs, HandDetection d, ArmCommand commandOrNull) {
-        return new FrameResult(frames++, tMs, d, commandOrNull);
+        FrameResult r = new FrameResult(frames++, tMs, d, commandOrNull, lastPose);
+        lastPose = RollAndGrip.UNKNOWN;
+        return r;
     }
 
     /** True once a reference hand centre is held. */
@@ -92,6 +103,9 @@ public final class ClientPipeline {
     /** Takes the reference again at the next frame that sees the hand. */
     public void recentre() {
         reference.recentre();
+        if (poses != null) {
+            poses.recentre();
+        }
         controller.recentre();
     }
 

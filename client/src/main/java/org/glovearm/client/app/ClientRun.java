@@ -14,6 +14,8 @@ import org.glovearm.client.capture.FrameSourceFactory;
 import org.glovearm.client.capture.VideoFileSource;
 import org.glovearm.client.capture.WebcamSource;
 import org.glovearm.client.control.ArmController;
+import org.glovearm.client.control.CartesianMapping;
+import org.glovearm.client.control.WristClawController;
 import org.glovearm.client.control.ControllerTuning;
 import org.glovearm.client.control.FuzzyArmController;
 import org.glovearm.client.control.fuzzy.Fcl;
@@ -116,7 +118,8 @@ final class ClientRun {
         boolean ok;
         List<String> unreached = List.of();
         try (FigureWriter figureWriter = new FigureWriter();
-             TraceWriter trace = tracePath == null ? null : new TraceWriter(tracePath, LatencyLog.columns(linkNames));
+             TraceWriter trace = tracePath == null ? null : new TraceWriter(tracePath, LatencyLog.columns(linkNames),
+                     servos == ArmServos.ALL);
              Preview preview = new Preview(config.flag("preview"), config.path("preview.record"), fps, figureWriter)) {
             ClientPipeline pipeline = new ClientPipeline(detector, controller, new ArrayList<>(links.values()), servos);
             LatencyLog latencyLog = new LatencyLog(latency, linkNames, trace, LATENCY_LAG_FRAMES);
@@ -280,9 +283,26 @@ final class ClientRun {
         return unreached;
     }
 
-    /** The fuzzy controller of docs/fuzzy.md, on the user's rule file when one is configured. */
+    /**
+     * The controller of docs/fuzzy.md: the paper's per-joint rules (the user's rule file when one
+     * is configured), or the claw's Cartesian map (docs/cartesian.md); for five servos, the wrist
+     * and the claw from the hand's roll and grip on top.
+     */
     private ArmController controller() throws IOException {
+        ArmController joints = jointController();
+        return servos == ArmServos.ALL ? WristClawController.withDefaults(joints) : joints;
+    }
+
+    private ArmController jointController() throws IOException {
         Path rules = config.path("control.rules");
+        if (config.string("control.mapping").equals("cartesian")) {
+            if (rules != null) {
+                throw new IllegalArgumentException("config control.rules (from " + config.origin("control.rules")
+                        + ") sets the joint mapping's rules; control.mapping = cartesian (from "
+                        + config.origin("control.mapping") + ") has none: leave one of them out");
+            }
+            return FuzzyArmController.cartesian(CartesianMapping.markTwo(), ControllerTuning.defaults());
+        }
         if (rules == null) {
             return FuzzyArmController.withDefaults();
         }

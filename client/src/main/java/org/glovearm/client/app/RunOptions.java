@@ -12,6 +12,9 @@ public final class RunOptions {
     @Option(names = "--rules", paramLabel = "FILE", description = "Fuzzy rules in IEC 61131-7 FCL replacing the built-in default.fcl (docs/fuzzy.md). [control.rules]")
     Path rules;
 
+    @Option(names = "--mapping", paramLabel = "MAP", description = "joint: each hand axis turns one joint, as in the paper; cartesian: the hand moves the claw in the arm's frame, raising the hand raises the claw (docs/cartesian.md). [control.mapping, default joint]")
+    String mapping;
+
     @Option(names = "--trace", paramLabel = "FILE", description = "Write one CSV row per frame, with latencies. [trace]")
     Path trace;
 
@@ -40,6 +43,7 @@ public final class RunOptions {
     ClientConfig apply(ClientConfig c) {
         return links.apply(c).override("trace", trace).override("preview", preview)
                 .override("preview.record", recordPreview).override("control.rules", rules)
+                .override("control.mapping", mapping)
                 .override("realtime.priority", realtimePriority).override("warmup.frames", warmupFrames);
     }
 }

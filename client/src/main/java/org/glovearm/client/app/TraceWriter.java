@@ -19,8 +19,12 @@ import org.glovearm.protocol.ArmCommand;
 public final class TraceWriter implements Closeable {
     public static final String HEADER = "frame,t_ms,leds,cx_px,cy_px,z,x_deg,y_deg,z_deg,status";
 
+    /** Written after every other column when the wrist and the claw follow the hand (five servos). */
+    public static final String POSE_COLUMNS = "roll_deg,grip,w_deg,g_deg";
+
     private final BufferedWriter out;
     private final int extraColumns;
+    private final boolean poseColumns;
 
     public TraceWriter(Path path) throws IOException {
         this(path, List.of());
@@ -28,12 +32,26 @@ public final class TraceWriter implements Closeable {
 
     /** A trace with {@code extraColumns} after the standard ones (e.g. latencies, docs/benchmarks.md). */
     public TraceWriter(Path path, List<String> extraColumns) throws IOException {
+        this(path, extraColumns, false);
+    }
+
+    /**
+     * As {@link #TraceWriter(Path, List)}, with {@link #POSE_COLUMNS} last when {@code poseColumns}:
+     * the hand's roll and grip, empty where not measured, and the wrist and claw angles sent, empty
+     * when nothing was sent (like {@code x_deg}).
+     */
+    public TraceWriter(Path path, List<String> extraColumns, boolean poseColumns) throws IOException {
         this.extraColumns = extraColumns.size();
+        this.poseColumns = poseColumns;
         out = Files.newBufferedWriter(path, StandardCharsets.US_ASCII);
         out.write(HEADER);
         for (String column : extraColumns) {
             out.write(',');
             out.write(column);
+        }
+        if (poseColumns) {
+            out.write(',');
+            out.write(POSE_COLUMNS);
         }
         out.write('\n');
     }
@@ -57,6 +75,14 @@ public final class TraceWriter implements Closeable {
         b.append(',').append(d.status().word());
         for (int i = 0; i < extraColumns; i++) {
             b.append(',').append(i < extras.size() ? extras.get(i) : "");
+        }
+        if (poseColumns) {
+            b.append(',').append(num(r.pose().rollDeg())).append(',').append(num(r.pose().grip())).append(',');
+            if (c != null && c.setsWristAndClaw()) {
+                b.append(c.wDeg()).append(',').append(c.gDeg());
+            } else {
+                b.append(',');
+            }
         }
         b.append('\n');
         out.write(b.toString());
