@@ -5,7 +5,9 @@
  * {@link org.glovearm.client.vision.BlobSearch} (bright regions, {@link org.glovearm.client.vision.Blob}),
  * {@link org.glovearm.client.vision.SubPixelCentre}, {@link org.glovearm.client.vision.FiveCircleChooser}
  * and {@link org.glovearm.client.vision.HandChooser} (with {@link org.glovearm.client.vision.Similarity}),
- * {@link org.glovearm.client.vision.HandGeometry}, {@link org.glovearm.client.vision.ReferenceTracker};
+ * {@link org.glovearm.client.vision.HandGeometry}, {@link org.glovearm.client.vision.ReferenceTracker},
+ * {@link org.glovearm.client.vision.RollGripTracker} (roll and grip, {@link org.glovearm.client.vision.RollAndGrip},
+ * fingers named by {@link org.glovearm.client.vision.FingerNaming});
  * {@link org.glovearm.client.vision.PaperDetector} (literal) and
  * {@link org.glovearm.client.vision.RobustDetector} (default) behind
  * {@link org.glovearm.client.vision.HandDetector}, chosen by name in
