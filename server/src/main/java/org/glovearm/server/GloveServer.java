@@ -7,6 +7,7 @@ import java.nio.file.Path;
 import java.util.List;
 import java.util.concurrent.Executors;
 import java.util.concurrent.ScheduledExecutorService;
+import java.util.concurrent.TimeUnit;
 import javax.net.ssl.SSLContext;
 import org.glovearm.protocol.net.ClientStatus;
 import org.glovearm.server.auth.TokenStore;
@@ -51,7 +52,8 @@ public final class GloveServer implements AutoCloseable {
         this.hub = new Hub(config.hubConfig(), tokens, desk);
         this.timer = Executors.newSingleThreadScheduledExecutor(r -> new Thread(r, "glovearm-timer"));
         this.replayThread = Executors.newSingleThreadScheduledExecutor(r -> new Thread(r, "glovearm-replay"));
-        this.replayer = new Replayer(replayThread, config.nanoClock, hub::deliverToArm);
+        this.replayer = new Replayer((step, delayNanos) -> replayThread.schedule(step, delayNanos, TimeUnit.NANOSECONDS),
+                config.nanoClock, hub::deliverToArm);
         hub.replayer(replayer);
         this.bridge = config.mqtt == null ? null : new MqttBridge(config.mqtt, hub::deliverToArm);
         if (bridge != null) {

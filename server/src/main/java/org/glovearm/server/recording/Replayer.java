@@ -4,7 +4,6 @@ import java.util.Map;
 import java.util.concurrent.ConcurrentHashMap;
 import java.util.concurrent.Future;
 import java.util.concurrent.RejectedExecutionException;
-import java.util.concurrent.ScheduledExecutorService;
 import java.util.concurrent.TimeUnit;
 import java.util.function.LongSupplier;
 import org.glovearm.protocol.ArmCommand;
@@ -12,15 +11,25 @@ import org.glovearm.protocol.ArmCommand;
 /**
  * Plays recordings to arms at their original timing. Each step is scheduled against the replay's
  * start time, not the previous step, so scheduling delays do not add up over a long recording.
- * One replay per arm: a new one cancels the running one.
+ * One replay per arm: a new one cancels the running one. Time is the injected clock and
+ * {@link Pacer}, so tests step both instead of waiting.
  */
 public final class Replayer {
+    /** Runs a step after a delay: a scheduled thread in the server, a stepped clock in tests. */
+    public interface Pacer {
+        /**
+         * Runs {@code step} once {@code delayNanos} have passed on the replayer's clock; the
+         * future cancels it. Throws {@link RejectedExecutionException} once shut down.
+         */
+        Future<?> schedule(Runnable step, long delayNanos);
+    }
+
     /** Where a replayed command goes; false when the arm is not connected (the step is skipped). */
     public interface Target {
         boolean deliver(String arm, String from, ArmCommand command);
     }
 
-    /** One replay in progress; steps run on the scheduler's thread only. */
+    /** One replay in progress; steps run on the pacer's thread only. */
     private final class Run {
         final RecordingStore.Recording recording;
         final String arm;
@@ -38,7 +47,7 @@ public final class Replayer {
             long dueNanos = startNanos + TimeUnit.MILLISECONDS.toNanos(recording.steps().get(index).offsetMs());
             long delayNanos = Math.max(0, dueNanos - nanoClock.getAsLong());
             try {
-                next = scheduler.schedule(() -> step(index), delayNanos, TimeUnit.NANOSECONDS);
+                next = pacer.schedule(() -> step(index), delayNanos);
             } catch (RejectedExecutionException shuttingDown) {
                 running.remove(arm, this);
             }
@@ -65,13 +74,13 @@ public final class Replayer {
         }
     }
 
-    private final ScheduledExecutorService scheduler;
+    private final Pacer pacer;
     private final LongSupplier nanoClock;
     private final Target target;
     private final Map<String, Run> running = new ConcurrentHashMap<>();
 
-    public Replayer(ScheduledExecutorService scheduler, LongSupplier nanoClock, Target target) {
-        this.scheduler = scheduler;
+    public Replayer(Pacer pacer, LongSupplier nanoClock, Target target) {
+        this.pacer = pacer;
         this.nanoClock = nanoClock;
         this.target = target;
     }
