@@ -19,7 +19,12 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
 
-/** The bridge against a real Mosquitto on loopback, started and stopped by the test. */
+/**
+ * The bridge against a real Mosquitto on loopback, started and stopped by the test.
+ *
+ * <p>Real time: the broker and the HiveMQ client run on their own threads and the real clock;
+ * the waits poll for what they do, bounded only to catch a hang.
+ */
 @Timeout(90)
 class MqttBridgeTest {
     @TempDir

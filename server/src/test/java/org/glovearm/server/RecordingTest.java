@@ -7,12 +7,18 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.atomic.AtomicLong;
 import org.glovearm.protocol.net.Role;
 import org.glovearm.server.recording.RecordingStore;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
 
+/**
+ * Recording, listing and replay end to end on loopback sockets. The replay is checked on real
+ * time because the server's replay thread runs on it; waits for the recording thread poll.
+ */
 @Timeout(30)
 class RecordingTest {
     @TempDir
@@ -33,7 +39,12 @@ class RecordingTest {
 
     @Test
     void recordsAsItGoesListsAndReplaysToAnArmAtTheOriginalTiming() throws Exception {
-        try (GloveServer server = ServerTestSupport.start(dir);
+        // The server's clock runs with the wall's but the test moves it on 60 ms between the
+        // glove's lines instead of sleeping; the replay below then runs on real time.
+        AtomicLong aheadNanos = new AtomicLong();
+        ServerConfig config = ServerTestSupport.config(dir)
+                .clocks(() -> System.nanoTime() + aheadNanos.get(), java.time.Clock.systemUTC()).build();
+        try (GloveServer server = GloveServer.start(config);
              LineClient ctl = LineClient.hello(server, Role.CONTROLLER, "panel", null);
              LineClient glove = LineClient.hello(server, Role.SOURCE, "glove-1", null)) {
             ctl.send("record start glove-1 wave");
@@ -42,11 +53,11 @@ class RecordingTest {
             assertTrue(ctl.read().startsWith("error:20 "), "one recording per source");
             for (int i = 0; i < 5; i++) {
                 glove.send("(" + (i * 10) + ",90,90)");
-                // The pong says the server has stamped the line; the next one is sent 60 ms
-                // later, so consecutive arrival stamps are at least 60 ms apart however the
-                // machine is loaded.
+                // The pong says the server has stamped the line; the next one is stamped after
+                // the clock moved on 60 ms, so consecutive stamps are at least 60 ms apart
+                // however the machine is loaded.
                 roundTrip(glove);
-                Thread.sleep(60);
+                aheadNanos.addAndGet(TimeUnit.MILLISECONDS.toNanos(60));
             }
             Path file = dir.resolve("recordings/wave.rec");
             // The recording thread writes behind the routing and flushes when it has caught up:

@@ -31,6 +31,10 @@ import org.junit.jupiter.api.io.TempDir;
  * Abuse on loopback: while hostile or broken clients do their worst, a watched source-to-observer
  * pair must keep receiving every command, and the server must end each test with no connection
  * left open and no thread left behind.
+ *
+ * <p>Real time: the plain transport's selector thread and its deadlines run on the real clock,
+ * so the waits poll for what it does, bounded only to catch a hang (the hub's deadlines on a
+ * stepped clock are in {@code ClientProtocolTest}).
  */
 @Timeout(120)
 class RobustnessTest {

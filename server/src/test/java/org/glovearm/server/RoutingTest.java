@@ -12,6 +12,12 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
 
+/**
+ * Who receives what: sources, arms following them, observers, late joiners, name changes.
+ *
+ * <p>Real time: the server runs on loopback sockets with its own threads on the real clock, so
+ * the waits here poll for what those threads do; their bounds only catch a hang.
+ */
 @Timeout(30)
 class RoutingTest {
     @TempDir

@@ -14,7 +14,12 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
 
-/** {@code stop ARM} / {@code resume ARM}: the arm is detached from every stream until resumed. */
+/**
+ * {@code stop ARM} / {@code resume ARM}: the arm is detached from every stream until resumed.
+ *
+ * <p>Real time: the server runs on loopback sockets with its own threads on the real clock, so
+ * the waits here poll for what those threads do; their bounds only catch a hang.
+ */
 @Timeout(30)
 class StopTest {
     @TempDir

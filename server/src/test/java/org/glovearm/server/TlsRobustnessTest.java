@@ -19,7 +19,12 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
 
-/** The TLS transport (threads per connection) under the same kinds of abuse as plain TCP. */
+/**
+ * The TLS transport (threads per connection) under the same kinds of abuse as plain TCP.
+ *
+ * <p>Real time: the deadlines are the transport's own, enforced by its sweep thread on the real
+ * clock (the hub's deadlines on a stepped clock are in {@code ClientProtocolTest}).
+ */
 @Timeout(value = 90, threadMode = Timeout.ThreadMode.SEPARATE_THREAD)
 class TlsRobustnessTest {
     @TempDir

@@ -86,7 +86,7 @@ class OutboxTest {
         Outbox box = new Outbox(1, 1);
         Thread producer = new Thread(() -> {
             try {
-                Thread.sleep(50);
+                Thread.sleep(50); // real time: take() must be seen waiting on a thread that has not offered yet
             } catch (InterruptedException e) {
                 return;
             }

@@ -43,6 +43,9 @@ import org.openqa.selenium.support.ui.WebDriverWait;
  * source publishes the commands the client produced from a committed video; a TCP arm follows
  * it. The page must show the angles as they flow, and its slider must reach the arm; its Stop
  * must detach the arm from the still publishing source (and cut a replay short) until Resume.
+ *
+ * <p>Real time: a browser, the server and the recorded source all run on the real clock; the
+ * recording must last long enough for the browser's round trips to end before its replay does.
  */
 @Timeout(90)
 class WebAppBrowserTest {

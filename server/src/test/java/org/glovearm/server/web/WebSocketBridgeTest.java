@@ -21,7 +21,12 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
 
-/** The web app's HTTP and WebSocket side against the real server on loopback, no browser. */
+/**
+ * The web app's HTTP and WebSocket side against the real server on loopback, no browser.
+ *
+ * <p>Real time: the server runs on loopback sockets with its own threads on the real clock, so
+ * the waits here poll for what those threads do; their bounds only catch a hang.
+ */
 @Timeout(30)
 class WebSocketBridgeTest {
     @TempDir
