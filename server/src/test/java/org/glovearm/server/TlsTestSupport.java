@@ -53,9 +53,25 @@ public final class TlsTestSupport {
                 server.port()));
     }
 
-    /** Runs keytool -genkeypair as documented; returns the PKCS#12 key store. */
-    static Path selfSigned(Path dir) throws Exception {
+    /** The key store keytool made for the first test of this JVM; each test gets its own copy. */
+    private static byte[] generated;
+
+    /**
+     * A PKCS#12 key store in {@code dir}, made by keytool -genkeypair as documented: once per
+     * test JVM (a keytool run costs seconds on a loaded machine), copied for every later test.
+     */
+    static synchronized Path selfSigned(Path dir) throws Exception {
         Path ks = dir.resolve("server.p12");
+        if (generated == null) {
+            Path fresh = Files.createTempDirectory("glovearm-tls");
+            generated = Files.readAllBytes(runKeytool(fresh.resolve("server.p12")));
+            Files.delete(fresh.resolve("server.p12"));
+            Files.delete(fresh);
+        }
+        return Files.write(ks, generated);
+    }
+
+    private static Path runKeytool(Path ks) throws Exception {
         Path keytool = Path.of(System.getProperty("java.home"), "bin", "keytool");
         Process p = new ProcessBuilder(keytool.toString(), "-genkeypair", "-alias", "glovearm", "-keyalg", "EC",
                 "-groupname", "secp256r1", "-validity", "3650", "-dname", "CN=localhost",
