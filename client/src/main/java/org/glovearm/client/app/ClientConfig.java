@@ -64,8 +64,10 @@ public final class ClientConfig {
         d.put("video.fast", "false");
         d.put("vision.detector", Detectors.DEFAULT);
         d.put("control.rules", "");
+        d.put("control.mapping", "joint");
         d.put("serial.port", "");
         d.put("serial.baud", "9600");
+        d.put("arm.servos", "3");
         d.put("server.host", "");
         d.put("server.port", "7077");
         d.put("server.name", "glove");
@@ -134,6 +136,11 @@ public final class ClientConfig {
             }
         });
         m.put("control.rules", text);
+        m.put("control.mapping", (c, k) -> {
+            if (!c.string(k).equals("joint") && !c.string(k).equals("cartesian")) {
+                throw c.bad(k, "joint (the paper's: each hand axis turns one joint) or cartesian (the hand moves the claw)");
+            }
+        });
         m.put("serial.port", text);
         m.put("serial.baud", (c, k) -> {
             int baud;
@@ -147,6 +154,7 @@ public final class ClientConfig {
                         + BOARD_BAUDS.get(1) + " (firmware built with BAUD_RATE=" + BOARD_BAUDS.get(1) + ")");
             }
         });
+        m.put("arm.servos", (c, k) -> c.servos());
         m.put("server.host", text);
         m.put("server.port", (c, k) -> c.wholeIn(k, 1, 65_535));
         m.put("server.name", name);
@@ -288,6 +296,15 @@ public final class ClientConfig {
         } catch (IllegalArgumentException e) {
             throw new IllegalArgumentException("camera settings: " + e.getMessage(), e);
         }
+    }
+
+    /** How many servos the arm is sent ({@code arm.servos}): 3, the paper's (x,y,z), or 5 (ArmServos). */
+    public int servos() {
+        int servos = integer("arm.servos");
+        if (servos != ArmServos.PAPER && servos != ArmServos.ALL) {
+            throw bad("arm.servos", "3 (the paper's (x,y,z)) or 5 ((x,y,z,w,g))");
+        }
+        return servos;
     }
 
     /**
