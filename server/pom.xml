@@ -53,14 +53,18 @@
             <configuration>
               <reportsDirectory>${project.build.directory}/pit-reports/hub</reportsDirectory>
               <targetClasses>
-              <param>org.glovearm.server.Outbox*</param>
-              <param>org.glovearm.server.StrikeBucket*</param>
-              <param>org.glovearm.server.Tokens</param>
+              <param>org.glovearm.server.hub.Outbox*</param>
+              <param>org.glovearm.server.hub.StrikeBucket*</param>
+              <param>org.glovearm.server.hub.Permissions*</param>
+              <param>org.glovearm.server.recording.Replayer*</param>
+              <param>org.glovearm.server.auth.Tokens</param>
               </targetClasses>
               <targetTests>
-              <param>org.glovearm.server.OutboxTest</param>
-              <param>org.glovearm.server.StrikeBucketTest</param>
-              <param>org.glovearm.server.TokensTest</param>
+              <param>org.glovearm.server.hub.OutboxTest</param>
+              <param>org.glovearm.server.hub.StrikeBucketTest</param>
+              <param>org.glovearm.server.hub.PermissionsTest</param>
+              <param>org.glovearm.server.recording.ReplayerTest</param>
+              <param>org.glovearm.server.auth.TokensTest</param>
               </targetTests>
             </configuration>
           </execution>
