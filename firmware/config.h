@@ -32,7 +32,7 @@
 #define HW_WATCHDOG_TIMEOUT WDTO_500MS
 
 #if F_CPU != 16000000UL
-#error "servo timing assumes a 16 MHz clock (Timer1 at 0.5 us per tick)"
+#error "servo timing assumes a 16 MHz clock (Timer1 at 1/16 us per tick)"
 #endif
 #if BAUD_RATE != 9600UL && BAUD_RATE != 115200UL
 #error "BAUD_RATE must be 9600 or 115200"

@@ -16,9 +16,9 @@
 #define SERVO_PIN_FIRST 0
 #define SERVO_PIN_MASK(ch) (1u << (SERVO_PIN_FIRST + (ch)))
 
-/* Timer1 counts at F_CPU/8 = 2 MHz (SERVO_TICKS_PER_US in servo.h); compare A times every
- * pulse edge. */
-#define SERVO_TIMER_PRESCALE_BITS (1 << CS11)
+/* Timer1 counts at F_CPU = 16 MHz, every CPU cycle (SERVO_TICKS_PER_US in servo.h), so that
+ * servo.c can write each pulse edge on its exact cycle; compare A times every edge. */
+#define SERVO_TIMER_PRESCALE_BITS (1 << CS10)
 
 /* UART0 divider. At 9600 bps the normal mode (UBRR 103, +0.2%) is as exact as double speed;
  * 115200 needs double speed (U2X, UBRR 16, +2.1%; normal mode would be -3.5%). simavr 1.6

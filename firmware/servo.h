@@ -1,18 +1,19 @@
 /*
  * servo.h - five servo signals from Timer1 compare A: within each 20 ms frame the channels are
  * pulsed one after another, each edge timed by one compare interrupt (the Arduino Servo
- * library's technique), so every width is exact to the 0.5 us tick.
+ * library's technique) and written on its exact CPU cycle, so every width is exact to the timer's
+ * tick, 1/16 us.
  */
 #ifndef SERVO_H
 #define SERVO_H
 
 #include <stdint.h>
 
-/* Timer1 runs at F_CPU/8: the unit of servo_set_ticks. */
-#define SERVO_TICKS_PER_US 2
+/* Timer1 runs at F_CPU (one tick a CPU cycle): the unit of servo_set_ticks. */
+#define SERVO_TICKS_PER_US 16
 
 void servo_init(void);
-/* Pulse width of channel `ch` from the next frame on, in 0.5 us ticks. */
+/* Pulse width of channel `ch` from the next frame on, in 1/16 us ticks (at most 65535: 4 ms). */
 void servo_set_ticks(uint8_t ch, uint16_t ticks);
 /* Switches all pulses on or off (off: the pins stay low, the servos go limp). */
 void servo_enable(uint8_t on);

@@ -107,6 +107,44 @@ class EmulatedFirmwareTest {
         awaitPose(10, 20, 30, 0, 180);
     }
 
+    /** Timer1 ticks per microsecond: the firmware counts CPU cycles (16 MHz, clk/1). */
+    static final int TICKS_PER_US = 16;
+
+    /**
+     * The width the firmware computes for a channel at {@code posCdeg} hundredths of a degree with
+     * the default 544..2400 us, in us: motion_pulse_ticks, rounded to the nearest timer tick.
+     */
+    static double exactWidthUs(int posCdeg) {
+        long span = (2400 - 544) * (long) TICKS_PER_US;
+        return (544 * TICKS_PER_US + (span * posCdeg + 9_000) / 18_000) / (double) TICKS_PER_US;
+    }
+
+    /**
+     * docs/protocol.md promises widths exact to the timer tick (each edge timed by the timer, not
+     * by when an interrupt ran). All five channels ramp over 0..180 degrees at the default slew,
+     * 3.6 degrees a frame, so every pulse of the ramp has a new width and is measured: each one
+     * must be, to the CPU cycle, the width the firmware computed for one of the ramp's 51 steps.
+     */
+    @Test
+    void everyMeasuredWidthIsExactToTheTimerTick() throws Exception {
+        assertEquals("ok", console.command("(0,0,0,0,0)"));
+        awaitPose(0, 0, 0, 0, 0);
+        List<Double> steps = new ArrayList<>();
+        for (int k = 0; k <= 50; k++) {
+            steps.add(exactWidthUs(k * 360));
+        }
+        long mark = board.mark();
+        assertEquals("ok", console.command("(180,180,180,180,180)"));
+        awaitPose(180, 180, 180, 180, 180);
+        List<EmulatedBoard.Pulse> ramp = board.pulsesSince(mark);
+        assertTrue(ramp.size() >= 5 * 40, "every channel ramped in many measured steps: " + ramp.size());
+        List<EmulatedBoard.Pulse> off = ramp.stream()
+                .filter(p -> steps.stream().noneMatch(w -> Math.abs(w - p.widthUs()) < 0.001)).toList();
+        assertEquals(List.of(), off, "widths off the exact tick (exact: 544.000, " + steps.get(1) + ", ...)");
+        assertEquals(544.0, exactWidthUs(0));
+        assertEquals(2400.0, exactWidthUs(18_000));
+    }
+
     @Test
     void slewRateLimitsHowFastTheWidthChanges() throws Exception {
         assertEquals("ok", console.command("(0,90,90)"));
