@@ -64,6 +64,7 @@ public final class ClientConfig {
         d.put("video.fast", "false");
         d.put("vision.detector", Detectors.DEFAULT);
         d.put("control.rules", "");
+        d.put("control.mapping", "joint");
         d.put("serial.port", "");
         d.put("serial.baud", "9600");
         d.put("arm.servos", "3");
@@ -135,6 +136,11 @@ public final class ClientConfig {
             }
         });
         m.put("control.rules", text);
+        m.put("control.mapping", (c, k) -> {
+            if (!c.string(k).equals("joint") && !c.string(k).equals("cartesian")) {
+                throw c.bad(k, "joint (the paper's: each hand axis turns one joint) or cartesian (the hand moves the claw)");
+            }
+        });
         m.put("serial.port", text);
         m.put("serial.baud", (c, k) -> {
             int baud;
@@ -148,7 +154,11 @@ public final class ClientConfig {
                         + BOARD_BAUDS.get(1) + " (firmware built with BAUD_RATE=" + BOARD_BAUDS.get(1) + ")");
             }
         });
+<<<<<<< HEAD
+        m.put("arm.servos", (c, k) -> ArmServos.of(c));
+=======
         m.put("arm.servos", (c, k) -> c.servos());
+>>>>>>> five-servo
         m.put("server.host", text);
         m.put("server.port", (c, k) -> c.wholeIn(k, 1, 65_535));
         m.put("server.name", name);

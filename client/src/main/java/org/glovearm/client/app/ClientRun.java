@@ -60,7 +60,11 @@ final class ClientRun {
         this.out = out;
         this.err = err;
         this.warmUpFrames = config.integer("warmup.frames");
+<<<<<<< HEAD
+        this.servos = ArmServos.of(config);
+=======
         this.servos = config.servos();
+>>>>>>> five-servo
     }
 
     /**
@@ -265,10 +269,10 @@ final class ClientRun {
      */
     private List<String> drainAndClose() throws InterruptedException {
         List<String> unreached = new ArrayList<>();
-        long deadlineNs = System.nanoTime() + TimeUnit.MILLISECONDS.toNanos(GracefulStop.DRAIN_MS);
+        long deadlineNs = clock.nowNs() + TimeUnit.MILLISECONDS.toNanos(GracefulStop.DRAIN_MS);
         for (Map.Entry<String, ArmLink> e : links.entrySet()) {
             ArmLink link = e.getValue();
-            link.awaitIdle(deadlineNs);
+            link.awaitIdle(clock, deadlineNs);
             link.close();
             LinkStats s = link.stats();
             out.println("client: " + e.getKey() + ": " + s.summary());
