@@ -154,11 +154,7 @@ public final class ClientConfig {
                         + BOARD_BAUDS.get(1) + " (firmware built with BAUD_RATE=" + BOARD_BAUDS.get(1) + ")");
             }
         });
-<<<<<<< HEAD
-        m.put("arm.servos", (c, k) -> ArmServos.of(c));
-=======
         m.put("arm.servos", (c, k) -> c.servos());
->>>>>>> five-servo
         m.put("server.host", text);
         m.put("server.port", (c, k) -> c.wholeIn(k, 1, 65_535));
         m.put("server.name", name);

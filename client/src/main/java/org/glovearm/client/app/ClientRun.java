@@ -62,11 +62,7 @@ final class ClientRun {
         this.out = out;
         this.err = err;
         this.warmUpFrames = config.integer("warmup.frames");
-<<<<<<< HEAD
-        this.servos = ArmServos.of(config);
-=======
         this.servos = config.servos();
->>>>>>> five-servo
     }
 
     /**

@@ -48,11 +48,7 @@ final class FollowRun {
         ServerEndpoint endpoint = ServerEndpoint.plain(host, config.integer("server.port"),
                 config.string("follow.name"), token);
         int baud = config.integer("serial.baud");
-<<<<<<< HEAD
-        int servos = ArmServos.of(config);
-=======
         int servos = config.servos();
->>>>>>> five-servo
         try (GracefulStop onSigterm = GracefulStop.install(this::requestStop, true);
              SerialArmLink arm = new SerialArmLink(new SerialPortOpener(port, baud), SerialArmLink.Timing.DEFAULT)) {
             ServerFeed feed = ServerFeed.arm(endpoint, source, ArmServos.follower(arm, servos), ClientTiming.DEFAULT);

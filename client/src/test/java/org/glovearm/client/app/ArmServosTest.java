@@ -10,18 +10,10 @@ import java.util.Optional;
 import org.glovearm.client.base.TrackingStatus;
 import org.glovearm.client.control.ArmController;
 import org.glovearm.client.control.HandSample;
-<<<<<<< HEAD
-import org.glovearm.client.base.TrackingStatus;
-import org.glovearm.client.testing.LinearArmController;
-import org.glovearm.client.testing.RecordingLink;
-import org.glovearm.client.testing.ScriptedDetector;
-import org.glovearm.client.opencv.OpenCv;
-=======
 import org.glovearm.client.opencv.OpenCv;
 import org.glovearm.client.testing.LinearArmController;
 import org.glovearm.client.testing.RecordingLink;
 import org.glovearm.client.testing.ScriptedDetector;
->>>>>>> five-servo
 import org.glovearm.protocol.ArmCommand;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
