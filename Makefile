@@ -3,7 +3,7 @@ MVN ?= mvn -B --no-transfer-progress
 JAVA_LIB_PATH := /usr/lib/jni
 
 .PHONY: all deps build test demo videos benchmark vision-accuracy clean firmware firmware-check benchmark-serial \
-  mutation mutation-protocol mutation-control mutation-vision mutation-hub
+  mutation mutation-protocol mutation-control mutation-vision mutation-hub mutation-firmware
 
 all: build
 
@@ -32,7 +32,7 @@ benchmark-serial: firmware
 # Mutation testing (docs/testing.md), not part of `make test`: PIT on the pure Java modules, each
 # target's report in its module's target/pit-reports/<target>/index.html.
 PIT := org.pitest:pitest-maven:mutationCoverage
-mutation: mutation-protocol mutation-control mutation-vision mutation-hub
+mutation: mutation-protocol mutation-control mutation-vision mutation-hub mutation-firmware
 
 mutation-protocol: build
 	$(MVN) -pl common-protocol test-compile $(PIT)@protocol
@@ -45,6 +45,10 @@ mutation-vision: build
 
 mutation-hub: build
 	$(MVN) -pl server test-compile $(PIT)@hub
+
+# The firmware's host-side logic: a scripted source mutator over firmware/test's host tests.
+mutation-firmware:
+	scripts/mutate-firmware.py
 
 demo: build firmware
 	scripts/demo.sh

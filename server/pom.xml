@@ -56,6 +56,7 @@
               <param>org.glovearm.server.hub.Outbox*</param>
               <param>org.glovearm.server.hub.StrikeBucket*</param>
               <param>org.glovearm.server.hub.Permissions*</param>
+              <param>org.glovearm.server.hub.ClientProtocol*</param>
               <param>org.glovearm.server.recording.Replayer*</param>
               <param>org.glovearm.server.auth.Tokens</param>
               </targetClasses>
@@ -63,6 +64,7 @@
               <param>org.glovearm.server.hub.OutboxTest</param>
               <param>org.glovearm.server.hub.StrikeBucketTest</param>
               <param>org.glovearm.server.hub.PermissionsTest</param>
+              <param>org.glovearm.server.hub.ClientProtocolTest</param>
               <param>org.glovearm.server.recording.ReplayerTest</param>
               <param>org.glovearm.server.auth.TokensTest</param>
               </targetTests>

@@ -55,6 +55,23 @@ class EndToEndReplayTest {
     private static final int TOLERANCE_DEG = 1;
     private static final String VIDEO = "circle_640x480_stray";
 
+    /**
+     * The shipped rules (default.fcl) read off by hand where exactly one set of an input fires
+     * fully, so the output is that one triangle's centre: dx <= -0.4 only farLeft (base hardLeft,
+     * 0 deg); dx = -0.2 only left (45); |dx| <= 0.03 only centre (90); and the mirror images.
+     * Between two such points the two neighbouring sets share the firing and the centroid lies
+     * between their centres. The shoulder's table is the same with dy's sign turned (a hand
+     * raised, dy < 0, raises it). {input, angle} pairs, input rising.
+     */
+    private static final double[][] BASE_TABLE = {{-0.4, 0}, {-0.2, 45}, {-0.03, 90}, {0.03, 90}, {0.2, 135}, {0.4, 180}};
+    private static final double[][] SHOULDER_TABLE = {{-0.4, 180}, {-0.2, 135}, {-0.03, 90}, {0.03, 90}, {0.2, 45}, {0.4, 0}};
+    /**
+     * How far behind the hand the arm may be, frames: the tremor FIR delays a ramp by 0.6 frames
+     * and the One Euro stage, opened by the motion, adds about as much; the hand here moves the
+     * base at most 2 deg a frame, well under the rate limit (10 deg a frame), which never binds.
+     */
+    private static final int LAG_FRAMES = 4;
+
     @TempDir
     Path dir;
 
@@ -73,6 +90,7 @@ class EndToEndReplayTest {
         SimulatedArmTwin remoteDevice = new SimulatedArmTwin();
         Tokens tokens = Tokens.generate(new SecureRandom());
         List<ArmCommand[]> poses = new ArrayList<>(); // per frame: {expected, local arm, remote arm}
+        List<double[]> motion = new ArrayList<>(); // per frame: the truth's {dxNorm, dyNorm}
         SerialArmLink.Timing timing = new SerialArmLink.Timing(1_000, 10, 100);
         ClientTiming netTiming = new ClientTiming(2_000, 20, 200);
         try (GloveServer server = GloveServer.start(ServerConfig.builder(dir).port(0).tokens(tokens)
@@ -109,6 +127,7 @@ class EndToEndReplayTest {
                             awaitPose(remoteDevice, r.command());
                         }
                         poses.add(new ArmCommand[] {expected[0], device.arm().pose(), remoteDevice.arm().pose()});
+                        motion.add(new double[] {(t.handCxPx() - t0.handCxPx()) / h, (t.handCyPx() - t0.handCyPx()) / h});
                     });
             assertTrue(client.run(), client.failure());
             assertEquals(truth.size(), frames[0]);
@@ -122,6 +141,7 @@ class EndToEndReplayTest {
             }
         }
         assertTrue(worst <= TOLERANCE_DEG, "the arms were up to " + worst + " deg off the truth's pose");
+        assertPosesFollowTheTable(poses, motion);
         for (SimulatedArm arm : List.of(device.arm(), remoteDevice.arm())) {
             assertEquals(0, arm.errors());
             // The motion is real: the circle sweeps the base over tens of degrees, and the stray
@@ -130,6 +150,56 @@ class EndToEndReplayTest {
             int maxX = arm.received().stream().mapToInt(r -> r.command().xDeg()).max().orElseThrow();
             assertTrue(maxX - minX > 40, "base swept only " + (maxX - minX) + " deg");
         }
+    }
+
+    /**
+     * The check that does not use the controller: each pose the arms hold lies within what the
+     * hand-read table gives for where the truth's hand was over the last LAG_FRAMES frames. The
+     * truth moves the hand 0.4 frame heights left, so the base must travel from 90 toward 0.
+     */
+    private static void assertPosesFollowTheTable(List<ArmCommand[]> poses, List<double[]> motion) {
+        double[] worst = new double[2];
+        for (int k = 0; k < poses.size(); k++) {
+            if (poses.get(k)[1] == null) {
+                continue;
+            }
+            double[] lo = {Double.MAX_VALUE, Double.MAX_VALUE};
+            double[] hi = {-Double.MAX_VALUE, -Double.MAX_VALUE};
+            for (int j = Math.max(0, k - LAG_FRAMES); j <= k; j++) {
+                for (int axis = 0; axis < 2; axis++) {
+                    double[] bounds = bracket(axis == 0 ? BASE_TABLE : SHOULDER_TABLE, motion.get(j)[axis]);
+                    lo[axis] = Math.min(lo[axis], bounds[0]);
+                    hi[axis] = Math.max(hi[axis], bounds[1]);
+                }
+            }
+            for (ArmCommand pose : new ArmCommand[] {poses.get(k)[1], poses.get(k)[2]}) {
+                int[] angles = {pose.xDeg(), pose.yDeg()};
+                for (int axis = 0; axis < 2; axis++) {
+                    double outside = Math.max(lo[axis] - angles[axis], angles[axis] - hi[axis]);
+                    worst[axis] = Math.max(worst[axis], outside);
+                    assertTrue(outside <= TOLERANCE_DEG, "frame " + (k + 1) + ": " + (axis == 0 ? "base " : "shoulder ")
+                            + angles[axis] + " outside the table's " + lo[axis] + ".." + hi[axis]);
+                }
+                assertEquals(90, pose.zDeg(), TOLERANCE_DEG, "the truth's hand keeps its distance: z stays centred");
+            }
+        }
+        ArmCommand last = poses.get(poses.size() - 1)[1];
+        double lastDx = motion.get(motion.size() - 1)[0];
+        assertTrue(lastDx < -0.35 && last.xDeg() < 20, "the hand ended at dx " + lastDx + ", the base at " + last.xDeg());
+    }
+
+    /** The least and the most the table allows at input x: the values at the points around it. */
+    private static double[] bracket(double[][] table, double x) {
+        if (x <= table[0][0]) {
+            return new double[] {table[0][1], table[0][1]};
+        }
+        for (int i = 1; i < table.length; i++) {
+            if (x <= table[i][0]) {
+                return new double[] {Math.min(table[i - 1][1], table[i][1]), Math.max(table[i - 1][1], table[i][1])};
+            }
+        }
+        double end = table[table.length - 1][1];
+        return new double[] {end, end};
     }
 
     private static int differenceDeg(ArmCommand a, ArmCommand b) {

@@ -5,6 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.util.concurrent.atomic.AtomicReference;
 import org.junit.jupiter.api.Test;
 
 /** The one-slot mailbox the server link parks commands in. */
@@ -31,19 +32,35 @@ class LatestValueTest {
         assertTrue(slot.isEmpty());
     }
 
+    /**
+     * The taker is woken by the put, not by its own timeout: it waits up to a minute and must be
+     * done within seconds. It is already waiting when the value comes (its thread state says so),
+     * so the value cannot simply be found on entry.
+     */
     @Test
-    void aTakerWaitingOnAnotherThreadGetsTheValue() throws InterruptedException {
-        LatestValue<String> slot = new LatestValue<>();
-        Thread producer = new Thread(() -> {
-            try {
-                Thread.sleep(50);
-            } catch (InterruptedException e) {
-                Thread.currentThread().interrupt();
+    void aWaitingTakerIsWokenByPutAndByPutIfEmpty() throws InterruptedException {
+        for (boolean ifEmpty : new boolean[] {false, true}) {
+            LatestValue<String> slot = new LatestValue<>();
+            AtomicReference<String> got = new AtomicReference<>();
+            Thread taker = new Thread(() -> {
+                try {
+                    got.set(slot.take(60_000));
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                }
+            }, "test-taker");
+            taker.start();
+            while (taker.getState() != Thread.State.TIMED_WAITING) {
+                Thread.onSpinWait();
             }
-            slot.put("late");
-        }, "test-producer");
-        producer.start();
-        assertEquals("late", slot.take(5_000));
-        producer.join();
+            if (ifEmpty) {
+                assertTrue(slot.putIfEmpty("late"));
+            } else {
+                assertFalse(slot.put("late"));
+            }
+            taker.join(20_000);
+            assertFalse(taker.isAlive(), "the taker still sleeps out its minute (ifEmpty=" + ifEmpty + ")");
+            assertEquals("late", got.get());
+        }
     }
 }
