@@ -234,6 +234,8 @@ def main():
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
         for result in pool.map(run_one, jobs):
             results.append(result)
+            if result[3] == "survived":
+                print(f"  survived: firmware/{result[0]}:{result[1]}: {result[2]}", flush=True)
             if len(results) % 50 == 0:
                 print(f"  {len(results)}/{len(jobs)}", flush=True)
 

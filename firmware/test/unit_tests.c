@@ -430,6 +430,7 @@ static void test_rx_overflow_keeps_one_reply_per_line(void)
     for (int i = 0; i < 3; i++) {
         rx_put_text(&r, "(100,100,100)\n"); /* the ring is full: all but one byte dropped */
     }
+    CHECK_EQ(serial_rx_has_data(&r), 1);
     int lines = 0, lost = 0, bytes = 0;
     uint16_t v;
     while ((v = serial_rx_get(&r)) != SERIAL_NO_DATA) {
@@ -444,6 +445,7 @@ static void test_rx_overflow_keeps_one_reply_per_line(void)
     CHECK_EQ(bytes, 127 + 3);
     CHECK_EQ(serial_rx_has_data(&r), 0);
     rx_put_text(&r, "(1,2,3)\n"); /* back to normal */
+    CHECK_EQ(serial_rx_has_data(&r), 1); /* bytes waiting and no line lost: there is data */
     int again = 0;
     while ((v = serial_rx_get(&r)) != SERIAL_NO_DATA) {
         CHECK_EQ(v & SERIAL_LOST_BEFORE, 0);
