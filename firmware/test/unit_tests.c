@@ -80,6 +80,22 @@ static void test_parser_accepts_five_angle_moves(void)
     CHECK_EQ(parse("(180,180,180,180,1800)", &cmd), ERROR_LINE_TOO_LONG);
 }
 
+/* The parser reads len bytes and never the one after them: the receive buffer holds whatever the
+ * previous line left there, so every proper prefix of a good line, cut out of the whole line, is
+ * still refused as the host codec refuses it. */
+static void test_parser_reads_only_its_length(void)
+{
+    command_t cmd;
+    static const char *const lines[] = { "(90,45,180)", "(1,2,3,4,5)" };
+    for (unsigned i = 0; i < sizeof(lines) / sizeof(lines[0]); i++) {
+        uint8_t full = (uint8_t)strlen(lines[i]);
+        for (uint8_t len = 0; len < full; len++) {
+            CHECK_EQ(parser_parse_line(lines[i], len, &cmd), ERROR_BAD_SYNTAX);
+        }
+        CHECK_EQ(parser_parse_line(lines[i], full, &cmd), STATUS_OK);
+    }
+}
+
 static void test_parser_rejects_like_the_host_codec(void)
 {
     command_t cmd;
@@ -506,6 +522,7 @@ int main(void)
 {
     test_parser_accepts_moves();
     test_parser_accepts_five_angle_moves();
+    test_parser_reads_only_its_length();
     test_parser_rejects_like_the_host_codec();
     test_parser_system_commands();
     test_settings_defaults_and_persistence();
