@@ -12,7 +12,7 @@ C) to code tokens only, never to comments, strings, #-lines or declarations' typ
   logical     && to ||, || to &&; ! removed
   bitwise     | to &, & to |;  increments ++ to --, -- to ++
   constants   an integer literal n to n+1 (0 to 1)
-  returns     'return EXPR;' to 'return 0;' (and 'return 0;' to 'return 1;')
+  returns     'return EXPR;' to 'return 0;' (and a return of 0, or of a macro defined as 0, to 1)
   calls       a statement that is only a call, removed
 
 Each mutant is one change in one of the files in FILES. It is compiled into the host unit tests
@@ -92,6 +92,20 @@ def is_binary(toks, i):
     return prev[0] in ("number", "word") and prev[3] not in ("return", "case", "sizeof") or prev[3] in (")", "]")
 
 
+def zero_macros():
+    """Names the firmware's headers #define as 0, e.g. STATUS_OK: 'return STATUS_OK' is 'return 0'."""
+    names = {"false"}
+    for header in os.listdir(FIRMWARE):
+        if header.endswith(".h"):
+            with open(os.path.join(FIRMWARE, header)) as f:
+                for m in re.finditer(r"^#define\s+(\w+)\s+\(?0[uUlL]*\)?\s*(?://.*|/\*.*)?$", f.read(), re.M):
+                    names.add(m.group(1))
+    return names
+
+
+ZERO = zero_macros()
+
+
 def mutants(text):
     """(start, end, replacement, description) for every mutant of one file."""
     toks = code_tokens(text)
@@ -134,7 +148,7 @@ def mutants(text):
                 j += 1
             expr_start, expr_end = toks[i + 1][1], toks[j - 1][2]
             expr = text[expr_start:expr_end]
-            replacement = "1" if expr.strip() in ("0", "false") else "0"
+            replacement = "1" if expr.strip() == "0" or expr.strip() in ZERO else "0"
             out.append((expr_start, expr_end, replacement, f"return {expr} to return {replacement}"))
         elif kind == "word" and i + 1 < len(toks) and toks[i + 1][3] == "(" and i > 0 \
                 and toks[i - 1][3] in (";", "{", "}", ")") and tok not in ("if", "while", "for", "switch", "return", "sizeof"):
