@@ -84,6 +84,46 @@ class OutboxTest {
     }
 
     @Test
+    void aReplyAloneWakesTheSelector() {
+        int[] signals = new int[1];
+        Outbox box = new Outbox(4, 1, () -> signals[0]++);
+        assertTrue(box.offerReply("pong\n"));
+        assertEquals(1, signals[0], "a reply on an empty box must be written without waiting for a stream line");
+    }
+
+    @Test
+    void holdAndReleaseSayWhetherTheirReplyWasQueued() {
+        Outbox box = new Outbox(1, 1);
+        assertFalse(box.held());
+        assertTrue(box.offerReply("r"));
+        Outbox.Held held = box.hold("ok stop\n");
+        assertFalse(held.replied(), "the reply queue was full: the client does not read");
+        assertTrue(box.held());
+        assertFalse(box.release("ok resume\n"), "still full: the client does not read");
+        assertFalse(box.held());
+        assertFalse(box.offerList("status", "begin status 0\nend status\n"), "a list is refused like any reply");
+        box.poll();
+        assertTrue(box.offerList("status", "begin status 0\nend status\n"));
+    }
+
+    @Test
+    void repliesFillTheByteBoundExactly() {
+        Outbox box = new Outbox(64, 1);
+        String half = "x".repeat(Outbox.MAX_REPLY_BYTES / 2);
+        assertTrue(box.offerReply(half));
+        assertTrue(box.offerReply(half), "exactly MAX_REPLY_BYTES unsent is still within the bound");
+        assertFalse(box.offerReply("x"), "one byte more is not");
+    }
+
+    @Test
+    void afterFinishRepliesAreSwallowedNotCountedAsAClientThatDoesNotRead() {
+        Outbox box = new Outbox(1, 1);
+        box.finish("error:19 server shutting down\n");
+        assertTrue(box.offerReply("pong\n"), "the connection is closing anyway: no second kick");
+        assertEquals(List.of("error:19 server shutting down\n"), texts(box.poll()));
+    }
+
+    @Test
     void aStreamDepthBelowOneIsRefused() {
         assertThrows(IllegalArgumentException.class, () -> new Outbox(4, 0));
         new Outbox(4, 1).streamDepth(1);
