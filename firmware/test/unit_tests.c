@@ -91,6 +91,11 @@ static void test_parser_reads_only_its_length(void)
         uint8_t full = (uint8_t)strlen(lines[i]);
         for (uint8_t len = 0; len < full; len++) {
             CHECK_EQ(parser_parse_line(lines[i], len, &cmd), ERROR_BAD_SYNTAX);
+            /* In a buffer of exactly len bytes the sanitizer catches a read one byte past it. */
+            char *exact = malloc(len > 0 ? len : 1);
+            memcpy(exact, lines[i], len);
+            CHECK_EQ(parser_parse_line(exact, len, &cmd), ERROR_BAD_SYNTAX);
+            free(exact);
         }
         CHECK_EQ(parser_parse_line(lines[i], full, &cmd), STATUS_OK);
     }
