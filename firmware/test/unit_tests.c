@@ -152,6 +152,8 @@ static void test_parser_system_commands(void)
     CHECK_EQ(cmd.arg[0], 4);
     CHECK_EQ(cmd.arg[1], 30);
     CHECK_EQ(parse("$P5=30", &cmd), ERROR_UNKNOWN_COMMAND);
+    CHECK_EQ(parse("$P4=180", &cmd), STATUS_OK); /* the range ends at 180 inclusive, as for moves */
+    CHECK_EQ(cmd.arg[1], 180);
     CHECK_EQ(parse("$P4=181", &cmd), ERROR_ANGLE_OUT_OF_RANGE);
     CHECK_EQ(parse("$P9=181", &cmd), ERROR_ANGLE_OUT_OF_RANGE); /* the angle before the channel */
     CHECK_EQ(parse("$P9=181x", &cmd), ERROR_BAD_SYNTAX);        /* the grammar before the angle */
