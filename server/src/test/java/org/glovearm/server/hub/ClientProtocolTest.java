@@ -140,6 +140,50 @@ class ClientProtocolTest {
     }
 
     @Test
+    void beforeTheWelcomeABadOrOverlongLineEndsTheConnectionWithItsCode() {
+        Client garbled = connect();
+        garbled.protocol.onLine("(1,2");
+        assertEquals(List.of("error:1"), codes(garbled.peer.lastLines));
+        Client overlong = connect();
+        overlong.protocol.onOverflow(1000);
+        assertEquals(List.of("error:3 1000 bytes, at most 256"), overlong.peer.lastLines);
+        Client early = connect();
+        early.protocol.onLine("ping");
+        assertEquals(List.of("error:11"), codes(early.peer.lastLines));
+        assertNull(early.protocol.session());
+        Client wrongToken = connect();
+        wrongToken.protocol.onLine("hello v=1 role=arm name=a token=" + tokens.of(Role.SOURCE));
+        assertEquals(List.of("error:12"), codes(wrongToken.peer.lastLines));
+        assertNull(wrongToken.protocol.session());
+    }
+
+    @Test
+    void afterTheWelcomeAnOverlongLineIsAnsweredAndTheConnectionStays() {
+        Client c = welcomed(Role.OBSERVER, "phone");
+        assertEquals("phone", c.protocol.session().name);
+        c.protocol.onOverflow(300);
+        assertEquals(List.of("error:3 300 bytes, at most 256"), c.queued());
+        assertTrue(c.peer.lastLines.isEmpty());
+    }
+
+    @Test
+    void aClosingConnectionIgnoresWhatStillArrives() {
+        Client c = welcomed(Role.OBSERVER, "phone");
+        c.peer.lastLines.add("closed by the transport");
+        c.protocol.onLine("ping");
+        c.protocol.onOverflow(300);
+        assertEquals(List.of(), c.queued(), "nothing answered once closing");
+    }
+
+    private static List<String> codes(List<String> lines) {
+        List<String> out = new ArrayList<>();
+        for (String line : lines) {
+            out.add(line.split(" ", 2)[0]);
+        }
+        return out;
+    }
+
+    @Test
     void aLeftClientIsForgotten() {
         Client c = welcomed(Role.SOURCE, "glove-1");
         c.protocol.ended();
