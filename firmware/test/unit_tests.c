@@ -435,6 +435,21 @@ static void test_realtime_bytes_keep_their_order(void)
     CHECK_EQ(serial_rx_realtime(SERIAL_RT_STOP, 'x'), 0); /* not a real-time byte */
 }
 
+/* motion_init is the whole reset (power-up and soft reset alike): whatever the struct held before,
+ * every channel and the quiet time start from zero. */
+static void test_motion_init_resets_every_field(void)
+{
+    motion_t m;
+    memset(&m, 0xa5, sizeof(m));
+    motion_init(&m);
+    CHECK_EQ(m.state, MOTION_OFF);
+    for (uint8_t ch = 0; ch < SERVO_COUNT; ch++) {
+        CHECK_EQ(m.pos_cdeg[ch], 0);
+        CHECK_EQ(m.target_cdeg[ch], 0);
+    }
+    CHECK_EQ(m.quiet_ms, 0);
+}
+
 static void rx_put_text(serial_rx_ring_t *r, const char *text)
 {
     while (*text != '\0') {
@@ -530,6 +545,7 @@ int main(void)
     test_parser_accepts_moves();
     test_parser_accepts_five_angle_moves();
     test_parser_reads_only_its_length();
+    test_motion_init_resets_every_field();
     test_parser_rejects_like_the_host_codec();
     test_parser_system_commands();
     test_settings_defaults_and_persistence();
