@@ -14,6 +14,8 @@
   <properties>
     <glovearm.main.class>org.glovearm.server.cli.ServerMain</glovearm.main.class>
     <deb.name>glovearm-server</deb.name>
+    <!-- The version the HiveMQ MQTT client is built on: one Netty in the jar set. -->
+    <netty.version>4.1.140.Final</netty.version>
   </properties>
   <dependencies>
     <dependency><groupId>org.glovearm</groupId><artifactId>common-protocol</artifactId></dependency>
@@ -29,11 +31,16 @@
          clients, so the benchmark's load generator can hold a thousand subscribers in one JVM.
          Writing MQTT framing, keep-alive and reconnect by hand would be worse at all of it. -->
     <dependency><groupId>com.hivemq</groupId><artifactId>hivemq-mqtt-client</artifactId><version>1.4.2</version></dependency>
-    <!-- Web app (org.glovearm.server.web): Jetty 12 serves the page and its WebSocket on one port
-         (a phone needs one address), with an RFC 6455 implementation checked against the Autobahn
-         suite, frame/message size caps and idle timeouts; the JDK has no WebSocket server and a
-         hand-written one would be the riskiest code in the server. Java 17, SLF4J only. -->
-    <dependency><groupId>org.eclipse.jetty.websocket</groupId><artifactId>jetty-websocket-jetty-server</artifactId><version>12.1.15</version></dependency>
+    <!-- Netty: every client connection (plain TCP, TLS, the web app's HTTP and WebSocket) on one
+         small, fixed group of event-loop threads, one pipeline per transport, as Moquette does:
+         SslHandler (the JDK's SSLEngine, driven through partial records, close_notify and buffer
+         sizing, which a hand-driven SSLEngine on our own selector would have to get right anew),
+         the HTTP codec and WebSocketServerProtocolHandler (RFC 6455 framing, masking, UTF-8 and
+         size checks; the JDK has no WebSocket server). The HiveMQ client below is built on this
+         same Netty 4.1, so it adds no second network stack; it replaced Jetty 12 and its thread
+         pool for the web app. -->
+    <dependency><groupId>io.netty</groupId><artifactId>netty-handler</artifactId><version>${netty.version}</version></dependency>
+    <dependency><groupId>io.netty</groupId><artifactId>netty-codec-http</artifactId><version>${netty.version}</version></dependency>
     <!-- The web app's real-browser test drives Debian's headless Chromium through its chromedriver,
          both named by path so that Selenium Manager never downloads anything. Test scope only. -->
     <dependency><groupId>org.seleniumhq.selenium</groupId><artifactId>selenium-chrome-driver</artifactId><version>4.53.0</version><scope>test</scope></dependency>

@@ -1,13 +1,10 @@
 package org.glovearm.server;
 
 import java.io.IOException;
-import java.net.InetSocketAddress;
-import java.net.ServerSocket;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.concurrent.Executors;
 import java.util.concurrent.ScheduledExecutorService;
-import javax.net.ssl.SSLContext;
 import org.glovearm.protocol.net.ClientStatus;
 import org.glovearm.server.auth.TokenStore;
 import org.glovearm.server.auth.Tokens;
@@ -15,17 +12,15 @@ import org.glovearm.server.bridge.MqttBridge;
 import org.glovearm.server.hub.Hub;
 import org.glovearm.server.recording.RecordingStore;
 import org.glovearm.server.recording.Replayer;
-import org.glovearm.server.transport.NioTransport;
-import org.glovearm.server.transport.ThreadedTransport;
-import org.glovearm.server.transport.Transport;
 import org.glovearm.server.transport.TransportGate;
+import org.glovearm.server.transport.Transports;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 
 /**
- * The multi-client server on plain Java SE sockets (optionally TLS). {@link #start} binds and
- * returns at once; clients are served by a {@link Transport} (a selector loop for plain TCP,
- * threads per connection for TLS) in front of the transport-independent {@link Hub}. The lead's
+ * The multi-client server (plain TCP or TLS, and the web app through {@link #gate}). {@link #start}
+ * binds and returns at once; clients are served by the {@link Transports} (a few event-loop
+ * threads for every connection) in front of the transport-independent {@link Hub}. The lead's
  * end-to-end test and the demo call it in-process; {@link ServerMain} runs it from the command line.
  */
 public final class GloveServer implements AutoCloseable {
@@ -35,17 +30,15 @@ public final class GloveServer implements AutoCloseable {
     private final Tokens tokens;
     private final Hub hub;
     private final Replayer replayer;
-    private final ScheduledExecutorService timer;
     private final ScheduledExecutorService replayThread;
     private final MqttBridge bridge;
-    private Transport transport;
+    private Transports transports;
     private volatile boolean closing;
 
     private GloveServer(ServerConfig config, Tokens tokens, Hub hub) {
         this.config = config;
         this.tokens = tokens;
         this.hub = hub;
-        this.timer = Executors.newSingleThreadScheduledExecutor(r -> new Thread(r, "glovearm-timer"));
         this.replayThread = Executors.newSingleThreadScheduledExecutor(r -> new Thread(r, "glovearm-replay"));
         this.replayer = new Replayer(replayThread, config.nanoClock, hub::deliverToArm);
         hub.replayer(replayer);
@@ -61,12 +54,7 @@ public final class GloveServer implements AutoCloseable {
         RecordingStore recordings = new RecordingStore(config.dataDir);
         GloveServer server = new GloveServer(config, tokens, new Hub(config.hubConfig(), tokens, recordings));
         try {
-            if (config.tls != null) {
-                SSLContext context = config.tls.serverContext(); // fails on a bad key store before binding
-                server.transport = new ThreadedTransport(bindPlain(config), context, server.hub, config.transportConfig(), server.timer);
-            } else {
-                server.transport = new NioTransport(config.transportConfig(), server.hub);
-            }
+            server.transports = new Transports(config.transportConfig(), server.hub);
         } catch (IOException | RuntimeException e) {
             server.stopThreads();
             throw e;
@@ -79,22 +67,8 @@ public final class GloveServer implements AutoCloseable {
         return server;
     }
 
-    /** The TLS listener accepts plain TCP; {@link ThreadedTransport} layers TLS over each socket. */
-    private static ServerSocket bindPlain(ServerConfig config) throws IOException {
-        ServerSocket s = new ServerSocket();
-        try {
-            s.setReuseAddress(true);
-            s.bind(new InetSocketAddress(config.bindAddress, config.port), 512);
-            return s;
-        } catch (IOException e) {
-            s.close();
-            throw new IOException("cannot listen on " + config.bindAddress.getHostAddress() + ":" + config.port
-                    + ": " + e.getMessage(), e);
-        }
-    }
-
     public int port() {
-        return transport.port();
+        return transports.tcp().port();
     }
 
     /** The role tokens in force (from the config, or the data directory's token file). */
@@ -113,12 +87,12 @@ public final class GloveServer implements AutoCloseable {
 
     /** Connections open right now, admitted or not. */
     public int openConnections() {
-        return transport.openConnections();
+        return transports.tcp().openConnections();
     }
 
     /** Connections refused because the cap was reached. */
     public long refusedConnections() {
-        return transport.refusedConnections();
+        return transports.tcp().refusedConnections();
     }
 
     /** The MQTT bridge, or null when none is configured. */
@@ -127,11 +101,11 @@ public final class GloveServer implements AutoCloseable {
     }
 
     /**
-     * The doorway for transports other than TCP (the web app's WebSocket endpoint): they route
-     * through this server's hub with its limits and clocks.
+     * The doorway for listeners other than TCP (the web app): they are served on this server's
+     * event loops and route through its hub with its limits, clocks and TLS.
      */
     public TransportGate gate() {
-        return new TransportGate(hub, config.transportConfig());
+        return transports.gate();
     }
 
     /** For tests in this package that look inside a session. */
@@ -141,7 +115,7 @@ public final class GloveServer implements AutoCloseable {
 
     /**
      * Stops accepting, tells every client {@code error:19}, gives them the grace period to drain,
-     * then cuts what is left and stops the timer, replay and MQTT threads.
+     * then cuts what is left and stops the event-loop, replay and MQTT threads.
      */
     @Override
     public void close() {
@@ -151,13 +125,12 @@ public final class GloveServer implements AutoCloseable {
         closing = true;
         replayer.cancelAll();
         hub.shutdown();
-        transport.close();
+        transports.close();
         stopThreads();
         LOG.info("glovearm server stopped");
     }
 
     private void stopThreads() {
-        timer.shutdownNow();
         replayThread.shutdownNow();
         if (bridge != null) {
             bridge.close();

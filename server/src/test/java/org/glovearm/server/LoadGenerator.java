@@ -1,33 +1,52 @@
 package org.glovearm.server;
 
 import com.hivemq.client.mqtt.MqttClient;
+import com.hivemq.client.mqtt.MqttClientSslConfig;
 import com.hivemq.client.mqtt.datatypes.MqttQos;
 import com.hivemq.client.mqtt.mqtt3.Mqtt3AsyncClient;
+import io.netty.bootstrap.Bootstrap;
+import io.netty.buffer.ByteBuf;
+import io.netty.buffer.Unpooled;
+import io.netty.channel.Channel;
+import io.netty.channel.ChannelFuture;
+import io.netty.channel.ChannelHandlerContext;
+import io.netty.channel.ChannelInitializer;
+import io.netty.channel.ChannelOption;
+import io.netty.channel.EventLoopGroup;
+import io.netty.channel.SimpleChannelInboundHandler;
+import io.netty.channel.nio.NioEventLoopGroup;
+import io.netty.channel.socket.SocketChannel;
+import io.netty.channel.socket.nio.NioSocketChannel;
+import io.netty.handler.codec.LineBasedFrameDecoder;
+import io.netty.handler.ssl.SslContext;
+import io.netty.handler.ssl.SslContextBuilder;
+import io.netty.handler.ssl.SslProvider;
+import io.netty.util.concurrent.DefaultThreadFactory;
 import java.io.IOException;
 import java.io.InputStream;
 import java.io.OutputStream;
 import java.net.InetAddress;
-import java.net.InetSocketAddress;
 import java.net.Socket;
-import java.nio.ByteBuffer;
-import java.nio.channels.SelectionKey;
-import java.nio.channels.Selector;
-import java.nio.channels.SocketChannel;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Properties;
+import java.security.KeyStore;
+import java.security.cert.CertificateFactory;
 import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.Semaphore;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.LongAdder;
 import java.util.concurrent.locks.LockSupport;
+import javax.net.ssl.SSLContext;
+import javax.net.ssl.TrustManagerFactory;
 import org.HdrHistogram.ConcurrentHistogram;
 import org.HdrHistogram.Histogram;
 import org.glovearm.protocol.ArmCommand;
 import org.glovearm.protocol.ArmCommandCodec;
-import org.glovearm.protocol.LineFramer;
 import org.glovearm.protocol.ProtocolException;
 import org.glovearm.protocol.net.NetCodec;
 import org.glovearm.protocol.net.NetProtocolException;
@@ -41,11 +60,17 @@ import org.glovearm.server.cli.ServerMain;
  * with the same topology: S sources publishing at a fixed rate and M observers receiving all of
  * them. Each command's angles encode its sequence number, so a receiver knows the intended send
  * time of every message and latency is measured against it (no coordinated omission). Reports
- * delivered/expected, latency p50/p99/max (HdrHistogram) and the server's CPU time per wall
- * second. Not a unit test: run it with scripts/bench-server.sh.
+ * delivered/expected, latency p50/p99/max (HdrHistogram), the server's CPU time per wall
+ * second, its thread count and RSS at the end of the point, and how long the observers took to
+ * connect (TCP, TLS handshake, hello or CONNECT+SUBSCRIBE, all answered). Each target runs in
+ * turn at each point, so a machine shared with other work loads every target alike. Not a
+ * unit test: run it with scripts/bench-server.sh.
  *
- * <p>Arguments: {@code [--sources 1,10,100] [--observers 1,100,1000] [--seconds 8] [--warmup-seconds 2]
- * [--rate-hz 30] [--targets glovearm,mosquitto]}.
+ * <p>Arguments: {@code [--sources 1,10] [--observers 1,100,1000] | [--points 1x500,10x100]
+ * [--seconds 8] [--warmup-seconds 2] [--rate-hz 30]
+ * [--targets glovearm,glovearm-tls,mosquitto,mosquitto-tls] [--tls-dir DIR]}; the TLS targets
+ * need {@code DIR} with {@code cert.pem}, {@code key.pem} (EC P-256, self-signed),
+ * {@code server.p12} and {@code password} (its password), which the script makes with openssl.
  */
 public final class LoadGenerator {
     private static final int SEQ_RANGE = 181 * 181 * 181;
@@ -53,8 +78,38 @@ public final class LoadGenerator {
 
     /** One measured run of one target at one point. */
     record Result(String target, int sources, int observers, long expected, long delivered, Histogram latencyUs,
-            double serverCpuPercent, int connected) {
+            double serverCpuPercent, int connected, long setupMs, int serverThreads, long serverRssMb) {
     }
+
+    /** The benchmark's certificate, made by scripts/bench-server.sh; both servers and all clients use it. */
+    record TlsFiles(Path certPem, Path keyPem, Path keyStore, Path passwordFile) {
+        static TlsFiles in(Path dir) {
+            return new TlsFiles(dir.resolve("cert.pem"), dir.resolve("key.pem"), dir.resolve("server.p12"),
+                    dir.resolve("password"));
+        }
+
+        /** Trusts exactly the benchmark's certificate. */
+        TrustManagerFactory trust() throws Exception {
+            KeyStore ks = KeyStore.getInstance(KeyStore.getDefaultType());
+            ks.load(null, null);
+            try (InputStream in = Files.newInputStream(certPem)) {
+                ks.setCertificateEntry("bench", CertificateFactory.getInstance("X.509").generateCertificate(in));
+            }
+            TrustManagerFactory tmf = TrustManagerFactory.getInstance(TrustManagerFactory.getDefaultAlgorithm());
+            tmf.init(ks);
+            return tmf;
+        }
+
+        /** A TLS 1.3 client context for blocking sockets. */
+        SSLContext clientContext() throws Exception {
+            SSLContext ctx = SSLContext.getInstance("TLSv1.3");
+            ctx.init(null, trust().getTrustManagers(), null);
+            return ctx;
+        }
+    }
+
+    /** Connections the generator keeps in flight while it connects observers, below both servers' listen backlogs. */
+    static final int CONNECT_WINDOW = 100;
 
     /** What the generator needs of a server: connect observers and sources, tell its pid. */
     interface Target extends AutoCloseable {
@@ -122,7 +177,9 @@ public final class LoadGenerator {
             latencyUs.recordValue(Math.max(0, Math.min(latencyUs.getHighestTrackableValue(), (now - intended) / 1000)));
             delivered.increment();
         };
+        long setupStart = System.nanoTime();
         int connected = target.connectObservers(observers, sink);
+        long setupMs = TimeUnit.NANOSECONDS.toMillis(System.nanoTime() - setupStart);
         List<Publisher> publishers = target.connectSources(sources);
         Thread.sleep(500);
         startNanos[0] = System.nanoTime() + TimeUnit.MILLISECONDS.toNanos(100);
@@ -152,7 +209,18 @@ public final class LoadGenerator {
         }
         double cpuPercent = 100.0 * (cpuAfter - cpuBefore) / CLK_TCK / wallSeconds;
         return new Result(target.name(), sources, observers, (long) sources * observers * seconds * rateHz,
-                delivered.sum(), latencyUs, cpuPercent, connected);
+                delivered.sum(), latencyUs, cpuPercent, connected, setupMs, procStatus(target.pid(), "Threads:"),
+                procStatus(target.pid(), "VmRSS:") / 1024);
+    }
+
+    /** A number from /proc/PID/status ({@code Threads:}, {@code VmRSS:} in kB). */
+    static int procStatus(long pid, String field) throws IOException {
+        for (String line : Files.readAllLines(Path.of("/proc/" + pid + "/status"))) {
+            if (line.startsWith(field)) {
+                return Integer.parseInt(line.substring(field.length()).trim().split("\\s+")[0]);
+            }
+        }
+        throw new IOException(field + " missing from /proc/" + pid + "/status");
     }
 
     /** utime + stime of a process, in clock ticks, from /proc. */
@@ -164,23 +232,33 @@ public final class LoadGenerator {
 
     // ---------------------------------------------------------------- glovearm
 
-    /** This server as users run it: {@code ServerMain} in its own JVM on 127.0.0.1. */
+    /**
+     * This server as users run it: {@code ServerMain} in its own JVM on 127.0.0.1, plain or with
+     * the benchmark's key store. Observers are Netty clients on two event-loop threads (TLS by
+     * the JDK's engine under Netty's SslHandler), sources blocking sockets.
+     */
     static final class GloveTarget implements Target {
         private final Process process;
         private final int port;
         private final Properties tokens = new Properties();
         private final List<Socket> sockets = new ArrayList<>();
-        private Selector selector;
-        private Thread reader;
-        private volatile boolean closed;
+        private final TlsFiles tls;
+        private final EventLoopGroup clientLoops = new NioEventLoopGroup(2, new DefaultThreadFactory("bench-observers", true));
+        private final List<Channel> observers = new ArrayList<>();
 
-        GloveTarget(Path dir) throws Exception {
+        GloveTarget(Path dir, TlsFiles tls) throws Exception {
+            this.tls = tls;
             port = MosquittoProcess.freePort();
             Files.createDirectories(dir);
-            process = new ProcessBuilder(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
+            List<String> command = new ArrayList<>(List.of(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
                     "-Xss256k", "-cp", System.getProperty("java.class.path"), ServerMain.class.getName(),
                     "--bind", "127.0.0.1", "--port", Integer.toString(port), "--data-dir", dir.toString(),
-                    "--max-connections", "3000", "--idle-timeout-ms", "600000")
+                    "--max-connections", "3000", "--idle-timeout-ms", "600000"));
+            if (tls != null) {
+                command.addAll(List.of("--tls-keystore", tls.keyStore().toString(),
+                        "--tls-password-file", tls.passwordFile().toString()));
+            }
+            process = new ProcessBuilder(command)
                     .redirectErrorStream(true).redirectOutput(dir.resolve("server.log").toFile()).start();
             long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(20);
             while (true) {
@@ -200,7 +278,7 @@ public final class LoadGenerator {
 
         @Override
         public String name() {
-            return "glovearm";
+            return tls == null ? "glovearm" : "glovearm TLS";
         }
 
         @Override
@@ -208,8 +286,9 @@ public final class LoadGenerator {
             return process.pid();
         }
 
-        private Socket greet(String role, String name) throws IOException {
-            Socket s = new Socket(InetAddress.getLoopbackAddress(), port);
+        private Socket greet(String role, String name) throws Exception {
+            Socket s = tls == null ? new Socket(InetAddress.getLoopbackAddress(), port)
+                    : tls.clientContext().getSocketFactory().createSocket(InetAddress.getLoopbackAddress(), port);
             s.setTcpNoDelay(true);
             s.setSoTimeout(10_000);
             OutputStream out = s.getOutputStream();
@@ -231,62 +310,61 @@ public final class LoadGenerator {
             return s;
         }
 
+        /** Connects {@link #CONNECT_WINDOW} observers at a time; returns once every one is welcomed. */
         @Override
         public int connectObservers(int count, Sink sink) throws Exception {
-            selector = Selector.open();
+            SslContext ssl = tls == null ? null : SslContextBuilder.forClient().sslProvider(SslProvider.JDK)
+                    .trustManager(tls.trust()).protocols("TLSv1.3").build();
+            Semaphore window = new Semaphore(CONNECT_WINDOW);
+            CountDownLatch welcomed = new CountDownLatch(count);
+            Bootstrap b = new Bootstrap().group(clientLoops).channel(NioSocketChannel.class)
+                    .option(ChannelOption.TCP_NODELAY, true);
             for (int i = 0; i < count; i++) {
-                SocketChannel ch = SocketChannel.open(new InetSocketAddress(InetAddress.getLoopbackAddress(), port));
-                ch.socket().setTcpNoDelay(true);
-                ch.write(ByteBuffer.wrap(("hello v=1 role=observer name=o" + i + " token="
-                        + tokens.getProperty("observer") + "\n").getBytes(StandardCharsets.US_ASCII)));
-                ch.configureBlocking(false);
-                ch.register(selector, SelectionKey.OP_READ, new LineFramer(NetCodec.MAX_SERVER_LINE_BYTES));
+                window.acquire();
+                String hello = "hello v=1 role=observer name=o" + i + " token=" + tokens.getProperty("observer") + "\n";
+                b.handler(new ChannelInitializer<SocketChannel>() {
+                    @Override
+                    protected void initChannel(SocketChannel ch) {
+                        if (ssl != null) {
+                            ch.pipeline().addLast(ssl.newHandler(ch.alloc(), "127.0.0.1", port));
+                        }
+                        ch.pipeline().addLast(new LineBasedFrameDecoder(64 * 1024), new ObserverHandler(sink, () -> {
+                            welcomed.countDown();
+                            window.release();
+                        }));
+                    }
+                });
+                ChannelFuture f = b.connect(InetAddress.getLoopbackAddress(), port).sync();
+                f.channel().writeAndFlush(Unpooled.copiedBuffer(hello, StandardCharsets.US_ASCII));
+                observers.add(f.channel());
             }
-            LineFramer.Sink lines = new LineFramer.Sink() {
-                @Override
-                public void onLine(String line) {
-                    if (!line.startsWith("cmd ")) {
-                        return;
-                    }
-                    try {
-                        ServerMessage.Deliver d = (ServerMessage.Deliver) NetCodec.parseServer(line);
-                        sink.onMessage(sourceIndex(d.from()), decode(d.command()), System.nanoTime());
-                    } catch (NetProtocolException e) {
-                        throw new IllegalStateException(line, e);
-                    }
-                }
-
-                @Override
-                public void onOverflow(long droppedBytes) {
-                    throw new IllegalStateException("overflow");
-                }
-            };
-            reader = new Thread(() -> readAll(lines), "bench-glovearm-observers");
-            reader.setDaemon(true);
-            reader.start();
+            if (!welcomed.await(60, TimeUnit.SECONDS)) {
+                throw new IOException((count - welcomed.getCount()) + " of " + count + " observers welcomed in 60 s");
+            }
             return count;
         }
 
-        private void readAll(LineFramer.Sink lines) {
-            ByteBuffer buf = ByteBuffer.allocate(64 * 1024);
-            try {
-                while (!closed) {
-                    selector.select(200);
-                    for (SelectionKey key : selector.selectedKeys()) {
-                        SocketChannel ch = (SocketChannel) key.channel();
-                        buf.clear();
-                        int n = ch.read(buf);
-                        if (n < 0) {
-                            key.cancel();
-                            continue;
-                        }
-                        ((LineFramer) key.attachment()).feed(buf.array(), 0, n, lines);
-                    }
-                    selector.selectedKeys().clear();
-                }
-            } catch (IOException e) {
-                if (!closed) {
-                    throw new IllegalStateException(e);
+        /** One observer: counts its welcome, then hands every {@code cmd} line to the sink. */
+        private static final class ObserverHandler extends SimpleChannelInboundHandler<ByteBuf> {
+            private final Sink sink;
+            private final Runnable onWelcome;
+
+            ObserverHandler(Sink sink, Runnable onWelcome) {
+                this.sink = sink;
+                this.onWelcome = onWelcome;
+            }
+
+            @Override
+            protected void channelRead0(ChannelHandlerContext ctx, ByteBuf msg) throws NetProtocolException {
+                long now = System.nanoTime();
+                String line = msg.toString(StandardCharsets.US_ASCII);
+                if (line.startsWith("cmd ")) {
+                    ServerMessage.Deliver d = (ServerMessage.Deliver) NetCodec.parseServer(line);
+                    sink.onMessage(sourceIndex(d.from()), decode(d.command()), now);
+                } else if (line.startsWith("welcome")) {
+                    onWelcome.run();
+                } else {
+                    throw new IllegalStateException("observer got " + line);
                 }
             }
         }
@@ -296,23 +374,20 @@ public final class LoadGenerator {
             List<Publisher> list = new ArrayList<>();
             for (int i = 0; i < count; i++) {
                 OutputStream out = greet("source", "s" + i).getOutputStream();
-                list.add(c -> out.write(ArmCommandCodec.encodeLine(c)));
+                list.add(c -> {
+                    out.write(ArmCommandCodec.encodeLine(c));
+                    out.flush();
+                });
             }
             return list;
         }
 
         @Override
         public void close() throws Exception {
-            closed = true;
-            if (reader != null) {
-                reader.join(2000);
+            for (Channel c : observers) {
+                c.close();
             }
-            if (selector != null) {
-                for (SelectionKey k : selector.keys()) {
-                    k.channel().close();
-                }
-                selector.close();
-            }
+            clientLoops.shutdownGracefully(0, 1, TimeUnit.SECONDS).await(5, TimeUnit.SECONDS);
             for (Socket s : sockets) {
                 s.close();
             }
@@ -325,18 +400,24 @@ public final class LoadGenerator {
 
     // ---------------------------------------------------------------- mosquitto
 
-    /** Debian's Mosquitto with HiveMQ clients: topic {@code bench/source/sN}, QoS 0. */
+    /** Debian's Mosquitto with HiveMQ clients: topic {@code bench/source/sN}, QoS 0; plain or TLS 1.3. */
     static final class MosquittoTarget implements Target {
         private final MosquittoProcess broker;
+        private final TlsFiles tls;
+        private final MqttClientSslConfig ssl;
         private final List<Mqtt3AsyncClient> clients = new ArrayList<>();
 
-        MosquittoTarget(Path dir) throws Exception {
-            broker = MosquittoProcess.start(dir, 3600);
+        MosquittoTarget(Path dir, TlsFiles tls) throws Exception {
+            this.tls = tls;
+            this.broker = tls == null ? MosquittoProcess.start(dir, 3600)
+                    : MosquittoProcess.startTls(dir, tls.certPem(), tls.keyPem(), 3600);
+            this.ssl = tls == null ? null
+                    : MqttClientSslConfig.builder().trustManagerFactory(tls.trust()).protocols(List.of("TLSv1.3")).build();
         }
 
         @Override
         public String name() {
-            return "mosquitto";
+            return tls == null ? "mosquitto" : "mosquitto TLS";
         }
 
         @Override
@@ -346,7 +427,7 @@ public final class LoadGenerator {
 
         private Mqtt3AsyncClient client(String id) {
             Mqtt3AsyncClient c = MqttClient.builder().useMqttVersion3().identifier(id)
-                    .serverHost("127.0.0.1").serverPort(broker.port()).buildAsync();
+                    .serverHost("127.0.0.1").serverPort(broker.port()).sslConfig(ssl).buildAsync();
             clients.add(c);
             return c;
         }
@@ -354,9 +435,9 @@ public final class LoadGenerator {
         @Override
         public int connectObservers(int count, Sink sink) throws Exception {
             int connected = 0;
-            for (int batch = 0; batch < count; batch += 100) {
+            for (int batch = 0; batch < count; batch += CONNECT_WINDOW) {
                 List<CompletableFuture<?>> pending = new ArrayList<>();
-                for (int i = batch; i < Math.min(count, batch + 100); i++) {
+                for (int i = batch; i < Math.min(count, batch + CONNECT_WINDOW); i++) {
                     Mqtt3AsyncClient c = client("o" + i);
                     pending.add(c.connectWith().cleanSession(true).keepAlive(600).send()
                             .thenCompose(ack -> c.subscribeWith().topicFilter("bench/source/+").qos(MqttQos.AT_MOST_ONCE)
@@ -424,41 +505,65 @@ public final class LoadGenerator {
     static String row(Result r) {
         Histogram h = r.latencyUs();
         double ratio = r.expected() == 0 ? 0 : (double) r.delivered() / r.expected();
-        return String.format("| %d | %d | %s | %d/%d | %.4f | %.2f | %.2f | %.2f | %.0f%% |", r.sources(), r.observers(),
-                r.target(), r.delivered(), r.expected(), ratio, h.getValueAtPercentile(50) / 1000.0,
-                h.getValueAtPercentile(99) / 1000.0, h.getMaxValue() / 1000.0, r.serverCpuPercent());
+        return String.format("| %d | %d | %s | %d/%d | %.4f | %.2f | %.2f | %.2f | %.0f%% | %d | %d | %d |", r.sources(),
+                r.observers(), r.target(), r.delivered(), r.expected(), ratio, h.getValueAtPercentile(50) / 1000.0,
+                h.getValueAtPercentile(99) / 1000.0, h.getMaxValue() / 1000.0, r.serverCpuPercent(), r.serverThreads(),
+                r.serverRssMb(), r.setupMs());
     }
 
     public static void main(String[] args) throws Exception {
         int[] sources = {1, 10, 100};
         int[] observers = {1, 100, 1000};
+        List<int[]> points = null;
         int seconds = 8;
         int warmup = 2;
         int rate = 30;
         String[] targets = {"glovearm", "mosquitto"};
+        Path tlsDir = null;
         for (int i = 0; i + 1 < args.length; i += 2) {
             switch (args[i]) {
                 case "--sources": sources = ints(args[i + 1]); break;
                 case "--observers": observers = ints(args[i + 1]); break;
+                case "--points":
+                    points = new ArrayList<>();
+                    for (String p : args[i + 1].split(",")) {
+                        String[] sm = p.trim().split("x");
+                        points.add(new int[] {Integer.parseInt(sm[0]), Integer.parseInt(sm[1])});
+                    }
+                    break;
                 case "--seconds": seconds = Integer.parseInt(args[i + 1]); break;
                 case "--warmup-seconds": warmup = Integer.parseInt(args[i + 1]); break;
                 case "--rate-hz": rate = Integer.parseInt(args[i + 1]); break;
                 case "--targets": targets = args[i + 1].split(","); break;
+                case "--tls-dir": tlsDir = Path.of(args[i + 1]); break;
                 default: throw new IllegalArgumentException("unknown option " + args[i]);
             }
         }
+        if (points == null) {
+            points = new ArrayList<>();
+            for (int s : sources) {
+                for (int m : observers) {
+                    points.add(new int[] {s, m});
+                }
+            }
+        }
+        TlsFiles tls = tlsDir == null ? null : TlsFiles.in(tlsDir);
         Path work = Files.createTempDirectory("glovearm-bench");
         LoadGenerator gen = new LoadGenerator(rate, seconds, warmup, work);
-        System.out.println("| S | M | server | delivered/expected | ratio | p50 ms | p99 ms | max ms | server CPU |");
-        System.out.println("|---|---|---|---|---|---|---|---|---|");
+        System.out.println("| S | M | server | delivered/expected | ratio | p50 ms | p99 ms | max ms | server CPU"
+                + " | threads | RSS MB | connect M ms |");
+        System.out.println("|---|---|---|---|---|---|---|---|---|---|---|---|");
         int run = 0;
-        for (int s : sources) {
-            for (int m : observers) {
-                for (String t : targets) {
-                    Path dir = work.resolve("run-" + run++);
-                    try (Target target = t.equals("glovearm") ? new GloveTarget(dir) : new MosquittoTarget(dir)) {
-                        System.out.println(row(gen.run(target, s, m)));
-                    }
+        for (int[] point : points) {
+            for (String t : targets) {
+                Path dir = work.resolve("run-" + run++);
+                boolean secure = t.endsWith("-tls");
+                if (secure && tls == null) {
+                    throw new IllegalArgumentException(t + " needs --tls-dir (scripts/bench-server.sh makes one)");
+                }
+                try (Target target = t.startsWith("glovearm") ? new GloveTarget(dir, secure ? tls : null)
+                        : new MosquittoTarget(dir, secure ? tls : null)) {
+                    System.out.println(row(gen.run(target, point[0], point[1])));
                 }
             }
         }

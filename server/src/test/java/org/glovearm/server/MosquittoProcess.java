@@ -7,6 +7,8 @@ import java.net.ServerSocket;
 import java.net.Socket;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
 import java.util.concurrent.TimeUnit;
 
 /**
@@ -34,10 +36,28 @@ final class MosquittoProcess implements AutoCloseable {
 
     /** Starts on {@code port} (a restart on the same port); waits until it accepts connections. */
     static MosquittoProcess start(Path dir, int port, long maxLifetimeSeconds) throws IOException, InterruptedException {
+        return start(dir, port, maxLifetimeSeconds, List.of());
+    }
+
+    /**
+     * Starts a TLS listener on a free port: TLS 1.3 only, with the PEM certificate and key
+     * that {@code scripts/bench-server.sh} makes (EC P-256, self-signed).
+     */
+    static MosquittoProcess startTls(Path dir, Path certPem, Path keyPem, long maxLifetimeSeconds)
+            throws IOException, InterruptedException {
+        return start(dir, freePort(), maxLifetimeSeconds, List.of("certfile " + certPem.toAbsolutePath(),
+                "keyfile " + keyPem.toAbsolutePath(), "tls_version tlsv1.3"));
+    }
+
+    /** {@code listenerLines} follow the listener line, so they configure it (TLS). */
+    private static MosquittoProcess start(Path dir, int port, long maxLifetimeSeconds, List<String> listenerLines)
+            throws IOException, InterruptedException {
         Files.createDirectories(dir);
         Path conf = dir.resolve("mosquitto-" + port + ".conf");
-        Files.writeString(conf, String.join("\n",
-                "listener " + port + " 127.0.0.1",
+        List<String> lines = new ArrayList<>();
+        lines.add("listener " + port + " 127.0.0.1");
+        lines.addAll(listenerLines);
+        Files.writeString(conf, String.join("\n", lines) + "\n" + String.join("\n",
                 "allow_anonymous true",
                 "persistence false",
                 "max_queued_messages 1000",

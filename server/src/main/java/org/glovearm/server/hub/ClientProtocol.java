@@ -112,8 +112,11 @@ public final class ClientProtocol implements LineFramer.Sink {
         }
     }
 
-    /** Before the welcome a bad line ends the connection; after it the hub answers and counts it. */
-    private void bad(NetError error, String detail) {
+    /**
+     * Before the welcome a bad line ends the connection; after it the hub answers and counts it.
+     * Transports call it too, for input refused before it became a line (a binary WebSocket message).
+     */
+    public void bad(NetError error, String detail) {
         if (session == null) {
             kick(error, detail);
         } else {

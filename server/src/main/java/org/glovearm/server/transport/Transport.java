@@ -1,12 +1,7 @@
 package org.glovearm.server.transport;
 
-/**
- * How clients reach the {@link Hub}. Plain TCP runs on {@link NioTransport} (one selector thread
- * for every connection, so a thousand observers cost no thousand threads); TLS runs on
- * {@link ThreadedTransport} (the JDK's {@code SSLSocket}, two threads per connection), which
- * keeps TLS the JDK's own code instead of a hand-driven {@code SSLEngine}.
- */
-public interface Transport extends AutoCloseable {
+/** A listening port of the {@link Transports}, as the server reports it. */
+public interface Transport {
     int port();
 
     /** Connections open right now, greeted or not. */
@@ -14,8 +9,4 @@ public interface Transport extends AutoCloseable {
 
     /** Connections refused at the cap. */
     long refusedConnections();
-
-    /** Stops accepting, lets every connection drain its last line within the grace period, cuts the rest. */
-    @Override
-    void close();
 }
