@@ -16,6 +16,8 @@
     <deb.name>glovearm-server</deb.name>
     <!-- The version the HiveMQ MQTT client is built on: one Netty in the jar set. -->
     <netty.version>4.1.140.Final</netty.version>
+    <!-- The netty-tcnative release that Netty version is built against. -->
+    <tcnative.version>2.0.85.Final</tcnative.version>
   </properties>
   <dependencies>
     <dependency><groupId>org.glovearm</groupId><artifactId>common-protocol</artifactId></dependency>
@@ -41,6 +43,13 @@
          pool for the web app. -->
     <dependency><groupId>io.netty</groupId><artifactId>netty-handler</artifactId><version>${netty.version}</version></dependency>
     <dependency><groupId>io.netty</groupId><artifactId>netty-codec-http</artifactId><version>${netty.version}</version></dependency>
+    <!-- BoringSSL for that SslHandler (Netty's netty-tcnative, the native TLS that HiveMQ and
+         Vert.x brokers run on): on JDK 17 a TLS 1.3 handshake with an EC P-256 key costs the
+         server a few milliseconds of Java signing and key agreement and each record more than
+         OpenSSL's, where Mosquitto is measured against (docs/benchmarks.md). Linux x86-64 and
+         ARM64 builds; elsewhere the transport falls back to the JDK's provider (Tls.provider). -->
+    <dependency><groupId>io.netty</groupId><artifactId>netty-tcnative-boringssl-static</artifactId><version>${tcnative.version}</version><classifier>linux-x86_64</classifier></dependency>
+    <dependency><groupId>io.netty</groupId><artifactId>netty-tcnative-boringssl-static</artifactId><version>${tcnative.version}</version><classifier>linux-aarch_64</classifier></dependency>
     <!-- The web app's real-browser test drives Debian's headless Chromium through its chromedriver,
          both named by path so that Selenium Manager never downloads anything. Test scope only. -->
     <dependency><groupId>org.seleniumhq.selenium</groupId><artifactId>selenium-chrome-driver</artifactId><version>4.53.0</version><scope>test</scope></dependency>

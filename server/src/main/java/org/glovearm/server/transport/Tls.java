@@ -1,20 +1,47 @@
 package org.glovearm.server.transport;
 
 import io.netty.channel.Channel;
-import io.netty.handler.ssl.ClientAuth;
-import io.netty.handler.ssl.JdkSslContext;
+import io.netty.handler.ssl.OpenSsl;
 import io.netty.handler.ssl.SslContext;
+import io.netty.handler.ssl.SslContextBuilder;
 import io.netty.handler.ssl.SslHandler;
+import io.netty.handler.ssl.SslProvider;
 import java.io.IOException;
+import javax.net.ssl.SSLException;
 
-/** TLS for the event-loop listeners: the JDK's own TLS ({@link TlsConfig}) driven by Netty's {@code SslHandler}. */
+/**
+ * TLS for the event-loop listeners, under Netty's {@code SslHandler}: BoringSSL (netty-tcnative)
+ * where its native library loads, whose handshakes and records cost a fraction of the JDK's
+ * (the JDK 17 provider signs and derives EC P-256 keys in Java), else the JDK's own provider.
+ * Either way TLS 1.3 and 1.2 only, with the key and certificate of the {@link TlsConfig}.
+ */
 final class Tls {
+    private static final String[] PROTOCOLS = {"TLSv1.3", "TLSv1.2"};
+
     private Tls() {
+    }
+
+    /** The provider the server's TLS runs on here. */
+    static SslProvider provider() {
+        return OpenSsl.isAvailable() ? SslProvider.OPENSSL : SslProvider.JDK;
+    }
+
+    /** For the start-up log. */
+    static String providerName() {
+        return provider() == SslProvider.OPENSSL ? OpenSsl.versionString() + " (netty-tcnative)" : "the JDK";
     }
 
     /** The server's context from its key store, or null when the server is plain; fails naming the key store. */
     static SslContext context(TransportConfig config) throws IOException {
-        return config.tls() == null ? null : new JdkSslContext(config.tls().serverContext(), false, ClientAuth.NONE);
+        if (config.tls() == null) {
+            return null;
+        }
+        try {
+            return SslContextBuilder.forServer(config.tls().keyManagers()).sslProvider(provider())
+                    .protocols(PROTOCOLS).build();
+        } catch (SSLException e) {
+            throw new IOException("TLS key store " + config.tls().keyStore() + ": " + e.getMessage(), e);
+        }
     }
 
     /**

@@ -7,23 +7,20 @@ import java.nio.file.Path;
 import java.security.GeneralSecurityException;
 import java.security.KeyStore;
 import javax.net.ssl.KeyManagerFactory;
-import javax.net.ssl.SSLContext;
 
 /**
- * TLS with the JDK's own implementation: a PKCS#12 key store holding the server's key and
- * certificate (docs/protocol.md shows how to make a self-signed one with keytool).
+ * The server's TLS identity: a PKCS#12 key store holding its key and certificate
+ * (docs/protocol.md shows how to make a self-signed one with keytool).
  */
 public record TlsConfig(Path keyStore, char[] password) {
-    /** The server-side context; fails with the key store's path in the message. */
-    public SSLContext serverContext() throws IOException {
+    /** The key store's key managers; fails with the key store's path in the message. */
+    public KeyManagerFactory keyManagers() throws IOException {
         try (InputStream in = Files.newInputStream(keyStore)) {
             KeyStore ks = KeyStore.getInstance("PKCS12");
             ks.load(in, password);
             KeyManagerFactory kmf = KeyManagerFactory.getInstance(KeyManagerFactory.getDefaultAlgorithm());
             kmf.init(ks, password);
-            SSLContext context = SSLContext.getInstance("TLS");
-            context.init(kmf.getKeyManagers(), null, null);
-            return context;
+            return kmf;
         } catch (GeneralSecurityException | IOException e) {
             throw new IOException("TLS key store " + keyStore + ": " + e.getMessage(), e);
         }

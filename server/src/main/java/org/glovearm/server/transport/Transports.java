@@ -5,6 +5,8 @@ import java.io.IOException;
 import java.net.InetAddress;
 import java.util.Map;
 import org.glovearm.server.hub.Hub;
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
 
 /**
  * Every way clients reach the {@link Hub}, on one set of {@link EventLoops}: the TCP listener
@@ -12,6 +14,8 @@ import org.glovearm.server.hub.Hub;
  * {@code SSLEngine} on a selector: see {@code docs/architecture.md}, "Transport".
  */
 public final class Transports implements AutoCloseable {
+    private static final Logger LOG = LoggerFactory.getLogger(Transports.class);
+
     private final TransportConfig config;
     private final Hub hub;
     private final SslContext tls;
@@ -23,6 +27,9 @@ public final class Transports implements AutoCloseable {
         this.config = config;
         this.hub = hub;
         this.tls = Tls.context(config);
+        if (tls != null) {
+            LOG.info("TLS by {}", Tls.providerName());
+        }
         this.loops = new EventLoops();
         try {
             this.tcp = new Listener(loops, config.bindAddress(), config.port(), config.maxConnections(),
