@@ -260,12 +260,14 @@ public final class LoadGenerator {
             }
             process = new ProcessBuilder(command)
                     .redirectErrorStream(true).redirectOutput(dir.resolve("server.log").toFile()).start();
-            long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(20);
+            // A JVM starting on a machine loaded by other builds can take tens of seconds.
+            long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(90);
             while (true) {
                 try (Socket s = new Socket(InetAddress.getLoopbackAddress(), port)) {
                     break;
                 } catch (IOException notYet) {
                     if (System.nanoTime() > deadline || !process.isAlive()) {
+                        process.destroyForcibly();
                         throw new IOException("server did not start; see " + dir.resolve("server.log"));
                     }
                     Thread.sleep(50);

@@ -9,6 +9,8 @@ import io.netty.handler.ssl.SslHandshakeCompletionEvent;
 import java.util.List;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicBoolean;
+import org.glovearm.protocol.net.NetError;
+import org.glovearm.protocol.net.ServerMessage;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 import org.glovearm.server.hub.Hub;
@@ -41,6 +43,7 @@ abstract class ClientChannel extends ChannelInboundHandlerAdapter implements Pee
     /** False while a TLS handshake is under way: no line can reach the client, so a late one is cut without one. */
     private volatile boolean secured;
     private boolean lastWriteQueued;
+    private boolean welcomeNoted;
     private boolean ended;
 
     /** @param secured false when TLS still has to complete its handshake */
@@ -53,6 +56,28 @@ abstract class ClientChannel extends ChannelInboundHandlerAdapter implements Pee
         this.outbox = new Outbox(config.replyQueueCapacity(), 1, this::markReady);
         this.protocol = new ClientProtocol(hub, outbox, this, this::isClosing, config.hub());
         listener.track(this);
+        Admission.Ticket ticket = channel.attr(Admission.TICKET).get();
+        if (ticket != null) {
+            ticket.onDisplaced = this::displaced;
+        }
+    }
+
+    /** Called after each line: once the hello is accepted the connection's slot is its own. */
+    final void noteWelcome() {
+        if (!welcomeNoted && protocol.session() != null) {
+            welcomeNoted = true;
+            listener.welcomed(channel);
+        }
+    }
+
+    /** Its slot went to a newcomer before it said hello: it is told so, if a line can reach it. */
+    private void displaced() {
+        if (secured) {
+            closeAfter(new ServerMessage.Error(NetError.SERVER_FULL,
+                    "server full; a connection that has not said hello gives way to other addresses").line() + "\n");
+        } else {
+            cut();
+        }
     }
 
     /** Writes the taken items, unflushed; counts the stream lines' time in the server. */

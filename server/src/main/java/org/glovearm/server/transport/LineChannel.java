@@ -51,6 +51,7 @@ final class LineChannel extends ClientChannel {
                 }
             }
             protocol.checkDeadline();
+            noteWelcome();
         } finally {
             buf.release();
         }

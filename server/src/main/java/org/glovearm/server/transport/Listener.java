@@ -3,6 +3,8 @@ package org.glovearm.server.transport;
 import io.netty.bootstrap.ServerBootstrap;
 import io.netty.channel.Channel;
 import io.netty.channel.ChannelFuture;
+import io.netty.channel.ChannelHandlerContext;
+import io.netty.channel.ChannelInboundHandlerAdapter;
 import io.netty.channel.ChannelInitializer;
 import io.netty.channel.ChannelOption;
 import io.netty.channel.WriteBufferWaterMark;
@@ -17,13 +19,12 @@ import java.util.List;
 import java.util.Set;
 import java.util.concurrent.ConcurrentHashMap;
 import java.util.concurrent.TimeUnit;
-import java.util.concurrent.atomic.AtomicInteger;
 import java.util.concurrent.atomic.AtomicLong;
 import java.util.function.LongSupplier;
 
 /**
- * One listening port on the {@link EventLoops}: counts its connections against a cap, gives each
- * admitted one its pipeline, and sweeps the deadlines of everything it serves every 50 ms (a
+ * One listening port on the {@link EventLoops}: gives each connection a slot under the cap
+ * ({@link Admission}: one that has not said hello yet may give way to a newcomer) and its pipeline, and sweeps the deadlines of everything it serves every 50 ms (a
  * deadline is counted on complete lines, so a peer trickling bytes is cut like a silent one).
  */
 final class Listener implements Transport {
@@ -57,14 +58,16 @@ final class Listener implements Transport {
     private final Channel server;
     private final LongSupplier nanoClock;
     private final Set<Swept> swept = ConcurrentHashMap.newKeySet();
-    private final AtomicInteger open = new AtomicInteger();
+    private final Admission admission;
     private final AtomicLong refused = new AtomicLong();
+    private final AtomicLong displaced = new AtomicLong();
     private final ScheduledFuture<?> sweeper;
 
     Listener(EventLoops loops, InetAddress bind, int port, int maxConnections, LongSupplier nanoClock,
             Pipelines pipelines) throws IOException {
         this.loops = loops;
         this.nanoClock = nanoClock;
+        this.admission = new Admission(maxConnections);
         ServerBootstrap b = new ServerBootstrap()
                 .group(loops.group())
                 .channel(NioServerSocketChannel.class)
@@ -76,14 +79,7 @@ final class Listener implements Transport {
                 .childHandler(new ChannelInitializer<SocketChannel>() {
                     @Override
                     protected void initChannel(SocketChannel ch) {
-                        if (open.incrementAndGet() > maxConnections) {
-                            open.decrementAndGet();
-                            refused.incrementAndGet();
-                            pipelines.refused(ch);
-                            return;
-                        }
-                        ch.closeFuture().addListener(f -> open.decrementAndGet());
-                        pipelines.admitted(ch, Listener.this);
+                        admit(ch, pipelines);
                     }
                 });
         ChannelFuture bound = b.bind(new InetSocketAddress(bind, port)).awaitUninterruptibly();
@@ -94,6 +90,47 @@ final class Listener implements Transport {
         this.server = bound.channel();
         this.sweeper = server.eventLoop().scheduleWithFixedDelay(this::sweep, SWEEP_MS, SWEEP_MS, TimeUnit.MILLISECONDS);
         loops.add(this);
+    }
+
+    /** Gives the connection a slot (perhaps another's, see {@link Admission}) and its pipeline, or refuses it. */
+    private void admit(SocketChannel ch, Pipelines pipelines) {
+        Admission.Entry entry = admission.enter(ch.remoteAddress().getAddress(), ch);
+        Admission.Ticket ticket = entry.ticket();
+        if (ticket == null) {
+            refused.incrementAndGet();
+            pipelines.refused(ch);
+            return;
+        }
+        if (entry.displaced() != null) {
+            displaced.incrementAndGet();
+            Admission.Ticket d = entry.displaced();
+            Runnable tell = d.onDisplaced;
+            d.channel.eventLoop().execute(tell != null ? tell : d.channel::close);
+        }
+        ch.attr(Admission.TICKET).set(ticket);
+        ch.closeFuture().addListener(f -> admission.release(ticket));
+        ch.pipeline().addLast("heard", new ChannelInboundHandlerAdapter() {
+            @Override
+            public void channelRead(ChannelHandlerContext ctx, Object msg) {
+                ticket.heard = true;
+                ctx.pipeline().remove(this);
+                ctx.fireChannelRead(msg);
+            }
+        });
+        pipelines.admitted(ch, this);
+    }
+
+    /** The connection finished its hello: its slot can no longer be taken by a newcomer. */
+    void welcomed(Channel ch) {
+        Admission.Ticket t = ch.attr(Admission.TICKET).get();
+        if (t != null) {
+            admission.welcomed(t);
+        }
+    }
+
+    /** Unwelcomed connections that gave their slot to a newcomer from another address. */
+    long displacedConnections() {
+        return displaced.get();
     }
 
     void track(Swept s) {
@@ -118,7 +155,7 @@ final class Listener implements Transport {
 
     @Override
     public int openConnections() {
-        return open.get();
+        return admission.used();
     }
 
     @Override
@@ -138,7 +175,7 @@ final class Listener implements Transport {
      * past their own close grace meanwhile), then cuts what is left.
      */
     void drainUntil(long deadlineNanos) {
-        while (open.get() > 0 && System.nanoTime() < deadlineNanos) {
+        while (admission.used() > 0 && System.nanoTime() < deadlineNanos) {
             try {
                 Thread.sleep(5);
             } catch (InterruptedException e) {

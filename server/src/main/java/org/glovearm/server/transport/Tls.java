@@ -2,11 +2,13 @@ package org.glovearm.server.transport;
 
 import io.netty.channel.Channel;
 import io.netty.handler.ssl.OpenSsl;
+import io.netty.handler.ssl.OpenSslCachingX509KeyManagerFactory;
 import io.netty.handler.ssl.SslContext;
 import io.netty.handler.ssl.SslContextBuilder;
 import io.netty.handler.ssl.SslHandler;
 import io.netty.handler.ssl.SslProvider;
 import java.io.IOException;
+import javax.net.ssl.KeyManagerFactory;
 import javax.net.ssl.SSLException;
 
 /**
@@ -37,8 +39,12 @@ final class Tls {
             return null;
         }
         try {
-            return SslContextBuilder.forServer(config.tls().keyManagers()).sslProvider(provider())
-                    .protocols(PROTOCOLS).build();
+            KeyManagerFactory keys = config.tls().keyManagers();
+            if (provider() == SslProvider.OPENSSL) {
+                // Converts the key and chain to BoringSSL's form once, not on every handshake.
+                keys = new OpenSslCachingX509KeyManagerFactory(keys);
+            }
+            return SslContextBuilder.forServer(keys).sslProvider(provider()).protocols(PROTOCOLS).build();
         } catch (SSLException e) {
             throw new IOException("TLS key store " + config.tls().keyStore() + ": " + e.getMessage(), e);
         }

@@ -40,6 +40,7 @@ final class WebClient extends ClientChannel {
                     protocol.bad(NetError.BAD_SYNTAX, "one line per message, without CR or LF");
                 } else {
                     protocol.onLine(line);
+                    noteWelcome();
                 }
             } else if (msg instanceof BinaryWebSocketFrame) {
                 protocol.bad(NetError.BAD_SYNTAX, "binary messages are not part of the protocol; send text lines");
