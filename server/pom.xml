@@ -21,6 +21,7 @@
   </properties>
   <dependencies>
     <dependency><groupId>org.glovearm</groupId><artifactId>common-protocol</artifactId></dependency>
+    <dependency><groupId>org.glovearm</groupId><artifactId>common-cli</artifactId></dependency>
     <dependency><groupId>org.slf4j</groupId><artifactId>slf4j-api</artifactId></dependency>
     <dependency><groupId>info.picocli</groupId><artifactId>picocli</artifactId></dependency>
     <dependency><groupId>org.slf4j</groupId><artifactId>slf4j-simple</artifactId><scope>runtime</scope></dependency>
@@ -59,6 +60,30 @@
   </dependencies>
   <build>
     <plugins>
+      <plugin>
+        <!-- make mutation: the hub logic that runs without sockets (docs/testing.md). -->
+        <groupId>org.pitest</groupId>
+        <artifactId>pitest-maven</artifactId>
+        <executions>
+          <execution>
+            <id>hub</id>
+            <phase>none</phase>
+            <configuration>
+              <reportsDirectory>${project.build.directory}/pit-reports/hub</reportsDirectory>
+              <targetClasses>
+              <param>org.glovearm.server.Outbox*</param>
+              <param>org.glovearm.server.StrikeBucket*</param>
+              <param>org.glovearm.server.Tokens</param>
+              </targetClasses>
+              <targetTests>
+              <param>org.glovearm.server.OutboxTest</param>
+              <param>org.glovearm.server.StrikeBucketTest</param>
+              <param>org.glovearm.server.TokensTest</param>
+              </targetTests>
+            </configuration>
+          </execution>
+        </executions>
+      </plugin>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-enforcer-plugin</artifactId>

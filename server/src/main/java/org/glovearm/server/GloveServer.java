@@ -10,6 +10,8 @@ import org.glovearm.server.auth.TokenStore;
 import org.glovearm.server.auth.Tokens;
 import org.glovearm.server.bridge.MqttBridge;
 import org.glovearm.server.hub.Hub;
+import org.glovearm.server.recording.FileRecordingStore;
+import org.glovearm.server.recording.RecordingDesk;
 import org.glovearm.server.recording.RecordingStore;
 import org.glovearm.server.recording.Replayer;
 import org.glovearm.server.transport.TransportGate;
@@ -29,16 +31,18 @@ public final class GloveServer implements AutoCloseable {
     private final ServerConfig config;
     private final Tokens tokens;
     private final Hub hub;
+    private final RecordingDesk desk;
     private final Replayer replayer;
     private final ScheduledExecutorService replayThread;
     private final MqttBridge bridge;
     private Transports transports;
     private volatile boolean closing;
 
-    private GloveServer(ServerConfig config, Tokens tokens, Hub hub) {
+    private GloveServer(ServerConfig config, Tokens tokens, RecordingDesk desk) {
         this.config = config;
         this.tokens = tokens;
-        this.hub = hub;
+        this.desk = desk;
+        this.hub = new Hub(config.hubConfig(), tokens, desk);
         this.replayThread = Executors.newSingleThreadScheduledExecutor(r -> new Thread(r, "glovearm-replay"));
         this.replayer = new Replayer(replayThread, config.nanoClock, hub::deliverToArm);
         hub.replayer(replayer);
@@ -51,8 +55,9 @@ public final class GloveServer implements AutoCloseable {
     /** Loads or creates the tokens, binds, and starts accepting. */
     public static GloveServer start(ServerConfig config) throws IOException {
         Tokens tokens = config.tokens != null ? config.tokens : TokenStore.loadOrCreate(config.dataDir, config.announce);
-        RecordingStore recordings = new RecordingStore(config.dataDir);
-        GloveServer server = new GloveServer(config, tokens, new Hub(config.hubConfig(), tokens, recordings));
+        RecordingStore store = config.recordings != null ? config.recordings : new FileRecordingStore(config.dataDir);
+        GloveServer server = new GloveServer(config, tokens,
+                new RecordingDesk(store, RecordingDesk.DEFAULT_APPEND_CAPACITY));
         try {
             server.transports = new Transports(config.transportConfig(), server.hub);
         } catch (IOException | RuntimeException e) {
@@ -115,7 +120,8 @@ public final class GloveServer implements AutoCloseable {
 
     /**
      * Stops accepting, tells every client {@code error:19}, gives them the grace period to drain,
-     * then cuts what is left and stops the event-loop, replay and MQTT threads.
+     * then cuts what is left, closes the recordings and stops the event-loop, replay, recording and
+     * MQTT threads.
      */
     @Override
     public void close() {
@@ -132,6 +138,7 @@ public final class GloveServer implements AutoCloseable {
 
     private void stopThreads() {
         replayThread.shutdownNow();
+        desk.close();
         if (bridge != null) {
             bridge.close();
         }

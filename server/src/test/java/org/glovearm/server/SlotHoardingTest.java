@@ -28,7 +28,6 @@ import java.util.concurrent.CompletionStage;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicLong;
 import javax.net.SocketFactory;
-import javax.net.ssl.SSLContext;
 import org.glovearm.protocol.net.Role;
 import org.glovearm.server.transport.TlsConfig;
 import org.glovearm.server.web.WebConfig;
@@ -216,9 +215,8 @@ class SlotHoardingTest {
 
     @Test
     void tls() throws Exception {
-        Path ks = TlsTest.selfSigned(dir);
-        SSLContext ctx = TlsTest.trusting(ks);
-        tcp("tls", new TlsConfig(ks, TlsTest.PASSWORD), ctx.getSocketFactory());
+        TlsTestSupport.Keys keys = TlsTestSupport.keys(dir);
+        tcp("tls", keys.serverTls(), keys.trusting().getSocketFactory());
     }
 
     @Test

@@ -4,16 +4,14 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.io.BufferedReader;
 import java.io.IOException;
 import java.io.InputStream;
-import java.io.InputStreamReader;
 import java.io.OutputStream;
 import java.net.InetAddress;
+import java.net.InetSocketAddress;
 import java.net.Socket;
 import java.net.SocketTimeoutException;
 import java.nio.ByteBuffer;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Arrays;
@@ -22,12 +20,9 @@ import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
 import java.util.concurrent.TimeUnit;
-import javax.net.ssl.SSLContext;
 import javax.net.ssl.SSLEngine;
-import javax.net.ssl.SSLSocket;
 import org.glovearm.protocol.net.ClientStatus;
 import org.glovearm.protocol.net.Role;
-import org.glovearm.server.transport.TlsConfig;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
@@ -47,52 +42,28 @@ class TlsTransportTest {
     @TempDir
     Path dir;
 
-    private SSLContext ctx;
+    private TlsTestSupport.Keys keys;
     private GloveServer server;
-    private TlsLine glove;
-    private TlsLine watcher;
+    private LineClient glove;
+    private LineClient watcher;
 
-    /** A greeted TLS client whose reads are bounded by a timeout. */
-    static final class TlsLine implements AutoCloseable {
-        final SSLSocket socket;
-        final BufferedReader in;
-        final OutputStream out;
-
-        TlsLine(SSLContext ctx, GloveServer server, Role role, String name, int receiveBufferBytes) throws IOException {
-            socket = (SSLSocket) ctx.getSocketFactory().createSocket();
-            if (receiveBufferBytes > 0) {
-                socket.setReceiveBufferSize(receiveBufferBytes);
-            }
-            socket.connect(new java.net.InetSocketAddress(InetAddress.getLoopbackAddress(), server.port()), 5_000);
-            socket.setSoTimeout(10_000);
-            in = new BufferedReader(new InputStreamReader(socket.getInputStream(), StandardCharsets.US_ASCII));
-            out = socket.getOutputStream();
-            send("hello v=1 role=" + role.wireName() + " name=" + name + " token=" + server.tokens().of(role));
-            String welcome = in.readLine();
-            if (welcome == null || !welcome.startsWith("welcome")) {
-                throw new IOException("not welcomed: " + welcome);
-            }
+    /** A greeted TLS client; {@code receiveBufferBytes} > 0 shrinks its socket's receive buffer before it connects. */
+    private LineClient tls(Role role, String name, int receiveBufferBytes) throws IOException {
+        Socket s = keys.trusting().getSocketFactory().createSocket();
+        if (receiveBufferBytes > 0) {
+            s.setReceiveBufferSize(receiveBufferBytes);
         }
-
-        void send(String line) throws IOException {
-            out.write((line + "\n").getBytes(StandardCharsets.US_ASCII));
-            out.flush();
-        }
-
-        @Override
-        public void close() throws IOException {
-            socket.close();
-        }
+        s.connect(new InetSocketAddress(InetAddress.getLoopbackAddress(), server.port()), 5_000);
+        return LineClient.hello(new LineClient(s), server, role, name, null);
     }
 
     @BeforeEach
     void start() throws Exception {
-        Path ks = TlsTest.selfSigned(dir);
-        ctx = TlsTest.trusting(ks);
-        server = GloveServer.start(ServerTestSupport.config(dir).tls(new TlsConfig(ks, TlsTest.PASSWORD))
+        keys = TlsTestSupport.keys(dir);
+        server = GloveServer.start(TlsTestSupport.config(dir, keys)
                 .handshakeTimeoutMs(HANDSHAKE_MS).idleTimeoutMs(120_000).maxConnections(1_100).build());
-        glove = new TlsLine(ctx, server, Role.SOURCE, "glove-1", 0);
-        watcher = new TlsLine(ctx, server, Role.OBSERVER, "watcher", 0);
+        glove = tls(Role.SOURCE, "glove-1", 0);
+        watcher = tls(Role.OBSERVER, "watcher", 0);
     }
 
     @AfterEach
@@ -109,7 +80,7 @@ class TlsTransportTest {
         glove.send(cmd);
         String line;
         do {
-            line = watcher.in.readLine();
+            line = watcher.read();
             assertNotNull(line, "the watcher is still connected");
         } while (!line.equals("cmd glove-1 " + cmd));
     }
@@ -136,7 +107,7 @@ class TlsTransportTest {
 
     /** A real TLS 1.3 ClientHello for this server, from a client engine's first flight. */
     private byte[] clientHello() throws Exception {
-        SSLEngine engine = ctx.createSSLEngine("127.0.0.1", server.port());
+        SSLEngine engine = keys.trusting().createSSLEngine("127.0.0.1", server.port());
         engine.setUseClientMode(true);
         ByteBuffer out = ByteBuffer.allocate(engine.getSession().getPacketBufferSize());
         engine.beginHandshake();
@@ -269,14 +240,14 @@ class TlsTransportTest {
      */
     @Test
     void aTlsReaderThatNeverReadsGetsLatestValueWinsAndBlocksNobody() throws Exception {
-        try (TlsLine stuck = new TlsLine(ctx, server, Role.OBSERVER, "stuck", 4096)) {
+        try (LineClient stuck = tls(Role.OBSERVER, "stuck", 4096)) {
             for (int i = 0; i < 20_000; i++) {
                 glove.send("(" + (i % 181) + ",2,3)");
             }
             glove.send("(180,180,180)");
             String line;
             do {
-                line = watcher.in.readLine();
+                line = watcher.read();
                 assertNotNull(line);
             } while (!line.equals("cmd glove-1 (180,180,180)"));
             ClientStatus row = server.status().stream().filter(r -> r.name().equals("stuck")).findFirst().orElseThrow();
@@ -290,19 +261,19 @@ class TlsTransportTest {
     @Test
     void theThreadCountDoesNotFollowTheNumberOfTlsConnections() throws Exception {
         int before = serverThreads().size();
-        List<TlsLine> many = new ArrayList<>();
+        List<LineClient> many = new ArrayList<>();
         try {
             for (int i = 0; i < 300; i++) {
-                many.add(new TlsLine(ctx, server, Role.OBSERVER, "o" + i, 0));
+                many.add(tls(Role.OBSERVER, "o" + i, 0));
             }
             List<String> with302 = serverThreads();
             assertTrue(with302.size() <= before + 4, "threads with 2 clients " + before + ", with 302 " + with302);
             glove.send("(1,2,3)");
-            for (TlsLine o : many) {
-                assertEquals("cmd glove-1 (1,2,3)", o.in.readLine());
+            for (LineClient o : many) {
+                assertEquals("cmd glove-1 (1,2,3)", o.read());
             }
         } finally {
-            for (TlsLine o : many) {
+            for (LineClient o : many) {
                 o.close();
             }
         }

@@ -9,17 +9,19 @@ import java.util.List;
 import java.util.Map;
 import java.util.concurrent.TimeUnit;
 import org.glovearm.client.capture.CameraSettings;
-import org.glovearm.client.capture.Clock;
+import org.glovearm.client.base.Clock;
 import org.glovearm.client.capture.FrameSourceFactory;
 import org.glovearm.client.capture.VideoFileSource;
 import org.glovearm.client.capture.WebcamSource;
 import org.glovearm.client.control.ArmController;
+import org.glovearm.client.control.CartesianMapping;
+import org.glovearm.client.control.WristClawController;
 import org.glovearm.client.control.ControllerTuning;
 import org.glovearm.client.control.FuzzyArmController;
 import org.glovearm.client.control.fuzzy.Fcl;
 import org.glovearm.client.control.fuzzy.FclException;
 import org.glovearm.client.link.ArmLink;
-import org.glovearm.client.link.Backoff;
+import org.glovearm.client.base.Backoff;
 import org.glovearm.client.link.LinkStats;
 import org.glovearm.client.link.SerialArmLink;
 import org.glovearm.client.link.SerialPortOpener;
@@ -28,7 +30,7 @@ import org.glovearm.client.link.server.ServerEndpoint;
 import org.glovearm.client.link.server.ServerLink;
 import org.glovearm.client.vision.Detectors;
 import org.glovearm.client.vision.HandDetector;
-import org.glovearm.client.vision.OpenCv;
+import org.glovearm.client.opencv.OpenCv;
 
 /**
  * The {@code run} command: builds the links, the frame source and the pipeline from the config,
@@ -48,19 +50,19 @@ final class ClientRun {
     private final Map<String, ArmLink> links = new LinkedHashMap<>();
     private final LatencyRecorder latency = new LatencyRecorder(clock);
     private final int warmUpFrames;
+    /** 3 or 5: the line every link is sent (arm.servos). */
+    private final int servos;
     /** Set by the shutdown hook (SIGTERM): the machine is asked to stop as soon as it exists. */
     private volatile boolean stopping;
     private volatile ClientStateMachine running;
 
     ClientRun(ClientConfig config, RunOptions options, PrintStream out, PrintStream err) {
-        this.config = config;
+        this.config = config.validate();
         this.options = options;
         this.out = out;
         this.err = err;
         this.warmUpFrames = config.integer("warmup.frames");
-        if (warmUpFrames < 0) {
-            throw new IllegalArgumentException("warmup.frames must be 0 or more, not " + warmUpFrames);
-        }
+        this.servos = config.servos();
     }
 
     /**
@@ -85,7 +87,7 @@ final class ClientRun {
 
     private int execute(FrameSourceFactory sources, SourceInfo info, ArmController controller, HandDetector detector,
             ServerEndpoint endpoint, int priority) throws IOException, InterruptedException {
-        try (GracefulStop onSigterm = GracefulStop.install(this::requestStop)) {
+        try (GracefulStop onSigterm = GracefulStop.install(this::requestStop, config.isSet("serial.port"))) {
             try {
                 openLinks(endpoint, priority);
                 return runAndReport(sources, info, controller, detector, priority);
@@ -116,9 +118,10 @@ final class ClientRun {
         boolean ok;
         List<String> unreached = List.of();
         try (FigureWriter figureWriter = new FigureWriter();
-             TraceWriter trace = tracePath == null ? null : new TraceWriter(tracePath, LatencyLog.columns(linkNames));
+             TraceWriter trace = tracePath == null ? null : new TraceWriter(tracePath, LatencyLog.columns(linkNames),
+                     servos == ArmServos.ALL);
              Preview preview = new Preview(config.flag("preview"), config.path("preview.record"), fps, figureWriter)) {
-            ClientPipeline pipeline = new ClientPipeline(detector, controller, new ArrayList<>(links.values()));
+            ClientPipeline pipeline = new ClientPipeline(detector, controller, new ArrayList<>(links.values()), servos);
             LatencyLog latencyLog = new LatencyLog(latency, linkNames, trace, LATENCY_LAG_FRAMES);
             ProgressBar progress = video && options.quiet ? new ProgressBar(err, totalFrames, 200) : null;
             ClientStateMachine machine = new ClientStateMachine(sources, pipeline, clock, new Backoff(200, 5_000),
@@ -265,10 +268,10 @@ final class ClientRun {
      */
     private List<String> drainAndClose() throws InterruptedException {
         List<String> unreached = new ArrayList<>();
-        long deadlineNs = System.nanoTime() + TimeUnit.MILLISECONDS.toNanos(GracefulStop.DRAIN_MS);
+        long deadlineNs = clock.nowNs() + TimeUnit.MILLISECONDS.toNanos(GracefulStop.DRAIN_MS);
         for (Map.Entry<String, ArmLink> e : links.entrySet()) {
             ArmLink link = e.getValue();
-            link.awaitIdle(deadlineNs);
+            link.awaitIdle(clock, deadlineNs);
             link.close();
             LinkStats s = link.stats();
             out.println("client: " + e.getKey() + ": " + s.summary());
@@ -280,9 +283,26 @@ final class ClientRun {
         return unreached;
     }
 
-    /** The fuzzy controller of docs/fuzzy.md, on the user's rule file when one is configured. */
+    /**
+     * The controller of docs/fuzzy.md: the paper's per-joint rules (the user's rule file when one
+     * is configured), or the claw's Cartesian map (docs/cartesian.md); for five servos, the wrist
+     * and the claw from the hand's roll and grip on top.
+     */
     private ArmController controller() throws IOException {
+        ArmController joints = jointController();
+        return servos == ArmServos.ALL ? WristClawController.withDefaults(joints) : joints;
+    }
+
+    private ArmController jointController() throws IOException {
         Path rules = config.path("control.rules");
+        if (config.string("control.mapping").equals("cartesian")) {
+            if (rules != null) {
+                throw new IllegalArgumentException("config control.rules (from " + config.origin("control.rules")
+                        + ") sets the joint mapping's rules; control.mapping = cartesian (from "
+                        + config.origin("control.mapping") + ") has none: leave one of them out");
+            }
+            return FuzzyArmController.cartesian(CartesianMapping.markTwo(), ControllerTuning.defaults());
+        }
         if (rules == null) {
             return FuzzyArmController.withDefaults();
         }

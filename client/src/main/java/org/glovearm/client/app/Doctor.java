@@ -19,12 +19,13 @@ import java.util.concurrent.BlockingQueue;
 import java.util.concurrent.LinkedBlockingQueue;
 import java.util.concurrent.TimeUnit;
 import org.glovearm.client.capture.CameraSettings;
-import org.glovearm.client.capture.Clock;
+import org.glovearm.client.base.Clock;
 import org.glovearm.client.capture.VideoFileSource;
 import org.glovearm.client.capture.WebcamSource;
 import org.glovearm.client.link.DeviceConnection;
 import org.glovearm.client.link.SerialPortOpener;
-import org.glovearm.client.vision.OpenCv;
+import org.glovearm.client.opencv.OpenCv;
+import org.glovearm.protocol.BoardReply;
 import org.glovearm.protocol.LineFramer;
 import org.glovearm.protocol.net.ClientMessage;
 import org.glovearm.protocol.net.NetCodec;
@@ -64,12 +65,18 @@ public final class Doctor {
 
     /** The firmware's soft-reset byte (ctrl-x, docs/protocol.md): the board answers with its banner. */
     static final int SOFT_RESET = 0x18;
-    private static final String BANNER_PREFIX = "glovearm ";
 
     private final Timeouts timeouts;
+    private final Clock clock;
 
     public Doctor(Timeouts timeouts) {
+        this(timeouts, Clock.SYSTEM);
+    }
+
+    /** As above; the banner's wait is measured on {@code clock}. */
+    public Doctor(Timeouts timeouts, Clock clock) {
         this.timeouts = timeouts;
+        this.clock = clock;
     }
 
     /** Every check {@code run} calls for, in the order a user would fix them. */
@@ -129,7 +136,7 @@ public final class Doctor {
         List<Finding> found = new ArrayList<>();
         OpenCv.load();
         Mat frame = new Mat();
-        try (WebcamSource cam = new WebcamSource(settings, Clock.SYSTEM)) {
+        try (WebcamSource cam = new WebcamSource(settings, clock)) {
             cam.read(frame);
             found.add(new Finding(Verdict.OK, String.format(Locale.ROOT, "camera %s opens and delivers %dx%d frames",
                     settings.device(), frame.cols(), frame.rows())));
@@ -272,13 +279,13 @@ public final class Doctor {
     }
 
     private String awaitBanner(BlockingQueue<String> lines) throws InterruptedException {
-        long deadlineNs = System.nanoTime() + TimeUnit.MILLISECONDS.toNanos(timeouts.bannerMs());
+        long deadlineNs = clock.nowNs() + TimeUnit.MILLISECONDS.toNanos(timeouts.bannerMs());
         while (true) {
-            String line = lines.poll(Math.max(0, deadlineNs - System.nanoTime()), TimeUnit.NANOSECONDS);
+            String line = lines.poll(Math.max(0, deadlineNs - clock.nowNs()), TimeUnit.NANOSECONDS);
             if (line == null) {
                 return null;
             }
-            if (line.startsWith(BANNER_PREFIX)) {
+            if (BoardReply.parse(line) instanceof BoardReply.Banner) {
                 return line;
             }
         }
