@@ -20,7 +20,6 @@ import io.netty.channel.socket.nio.NioSocketChannel;
 import io.netty.handler.codec.LineBasedFrameDecoder;
 import io.netty.handler.ssl.SslContext;
 import io.netty.handler.ssl.SslContextBuilder;
-import io.netty.handler.ssl.SslProvider;
 import io.netty.util.concurrent.DefaultThreadFactory;
 import java.io.IOException;
 import java.io.InputStream;
@@ -235,7 +234,7 @@ public final class LoadGenerator {
     /**
      * This server as users run it: {@code ServerMain} in its own JVM on 127.0.0.1, plain or with
      * the benchmark's key store. Observers are Netty clients on two event-loop threads (TLS by
-     * the JDK's engine under Netty's SslHandler), sources blocking sockets.
+     * Netty's default provider, as for the HiveMQ clients), sources blocking JDK sockets.
      */
     static final class GloveTarget implements Target {
         private final Process process;
@@ -315,7 +314,9 @@ public final class LoadGenerator {
         /** Connects {@link #CONNECT_WINDOW} observers at a time; returns once every one is welcomed. */
         @Override
         public int connectObservers(int count, Sink sink) throws Exception {
-            SslContext ssl = tls == null ? null : SslContextBuilder.forClient().sslProvider(SslProvider.JDK)
+            // Netty's default provider, as the HiveMQ clients of the Mosquitto target get it:
+            // BoringSSL where netty-tcnative loads, so both servers face the same client TLS.
+            SslContext ssl = tls == null ? null : SslContextBuilder.forClient()
                     .trustManager(tls.trust()).protocols("TLSv1.3").build();
             Semaphore window = new Semaphore(CONNECT_WINDOW);
             CountDownLatch welcomed = new CountDownLatch(count);

@@ -94,7 +94,12 @@ final class Listener implements Transport {
 
     /** Gives the connection a slot (perhaps another's, see {@link Admission}) and its pipeline, or refuses it. */
     private void admit(SocketChannel ch, Pipelines pipelines) {
-        Admission.Entry entry = admission.enter(ch.remoteAddress().getAddress(), ch);
+        InetSocketAddress remote = ch.remoteAddress();
+        if (remote == null) {
+            ch.close(); // reset before it reached the pipeline
+            return;
+        }
+        Admission.Entry entry = admission.enter(remote.getAddress(), ch);
         Admission.Ticket ticket = entry.ticket();
         if (ticket == null) {
             refused.incrementAndGet();

@@ -20,6 +20,17 @@ import javax.net.ssl.SSLException;
 final class Tls {
     private static final String[] PROTOCOLS = {"TLSv1.3", "TLSv1.2"};
 
+    static {
+        // Netty's OpenSSL server reads the JDK's switch for session tickets and, unlike the JDK
+        // (on by default since 13) or Mosquitto, defaults it to off. On, a reconnecting client
+        // resumes (TLS 1.3 PSK with a fresh ECDHE, no 0-RTT) without the certificate check and
+        // the server's signature; the ticket keys live as long as the process. Set before any
+        // OpenSSL context exists, and only when the operator has not chosen.
+        if (System.getProperty("jdk.tls.server.enableSessionTicketExtension") == null) {
+            System.setProperty("jdk.tls.server.enableSessionTicketExtension", "true");
+        }
+    }
+
     private Tls() {
     }
 
