@@ -189,7 +189,9 @@ class ServerLinkTest {
                 ServerLinkInlineTest.await(() -> hellos.size() >= 8, "eight attempts");
             }
         }
-        assertTrue(hellos.stream().allMatch(l -> l.startsWith("hello ")), hellos.toString());
+        // Only the first eight were read before close(): an attempt under way when the link closes
+        // may connect and hang up before its hello (a null line), which is the close, not a retry.
+        assertTrue(hellos.subList(0, 8).stream().allMatch(l -> l.startsWith("hello ")), hellos.toString());
         List<Long> sleeps = clock.sleepsMs();
         assertTrue(sleeps.size() >= 7, sleeps.toString());
         return sleeps.subList(0, 7);
