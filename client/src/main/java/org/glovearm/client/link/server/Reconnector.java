@@ -177,6 +177,11 @@ final class Reconnector {
         return closed;
     }
 
+    /** True once the loop ended by itself, not closed: it stays off for good (a name taken twice). */
+    boolean gaveUp() {
+        return !closed && thread != null && !thread.isAlive();
+    }
+
     /** Sessions after the first one. */
     long reconnects() {
         return Math.max(0, sessions.get() - 1);

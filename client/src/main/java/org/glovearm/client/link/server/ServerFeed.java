@@ -108,6 +108,11 @@ public final class ServerFeed implements AutoCloseable {
         return reconnector.reconnects();
     }
 
+    /** True once the feed stopped reconnecting for good (another client kept taking its name). */
+    boolean gaveUp() {
+        return reconnector.gaveUp();
+    }
+
     @Override
     public void close() {
         reconnector.close();

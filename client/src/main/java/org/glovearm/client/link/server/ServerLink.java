@@ -163,6 +163,11 @@ public final class ServerLink implements ArmLink {
         return ready != null;
     }
 
+    /** True once the link stopped reconnecting for good (another client kept taking its name). */
+    boolean gaveUp() {
+        return reconnector.gaveUp();
+    }
+
     /** Bytes this link holds beyond the kernel's buffer: the rest of one partial line at most. */
     int backlogBytes() {
         ServerConnection c = ready;

@@ -50,12 +50,13 @@ class NameTakenOverTest {
                     await(() -> !log.linesContaining("not reconnecting").isEmpty(), "one arm says why it stays off");
                     assertStaysOff(log.linesContaining("not reconnecting"), "arm");
                     await(() -> first.isConnected() != second.isConnected(), "one arm on, the other off");
-                    long[] reconnects = {first.reconnects(), second.reconnects()};
-                    // Many back-off periods (20..200 ms): the two would have taken turns by now.
-                    Thread.sleep(1_000);
-                    assertTrue(first.isConnected() != second.isConnected(), "still one on, one off");
-                    assertEquals(reconnects[0], first.reconnects());
-                    assertEquals(reconnects[1], second.reconnects());
+                    // No waiting to see whether they take turns: the one off has ended its loop for
+                    // good, so it cannot throw the other off again.
+                    await(() -> first.gaveUp() || second.gaveUp(), "the one off stopped reconnecting");
+                    assertTrue(first.gaveUp() != second.gaveUp(), "only one gave up");
+                    // The other took the name just now; its link may be a moment from taking the connection up.
+                    await(() -> first.isConnected() == second.gaveUp(), "the one that did not give up is on");
+                    assertFalse(first.gaveUp() ? first.isConnected() : second.isConnected(), "the one that gave up is off");
                 }
             }
         }
@@ -71,11 +72,11 @@ class NameTakenOverTest {
                     await(() -> !log.linesContaining("not reconnecting").isEmpty(), "one glove says why it stays off");
                     assertStaysOff(log.linesContaining("not reconnecting"), "source");
                     await(() -> first.isConnected() != second.isConnected(), "one glove on, the other off");
-                    long[] reconnects = {first.stats().reconnects(), second.stats().reconnects()};
-                    Thread.sleep(1_000);
-                    assertTrue(first.isConnected() != second.isConnected(), "still one on, one off");
-                    assertEquals(reconnects[0], first.stats().reconnects());
-                    assertEquals(reconnects[1], second.stats().reconnects());
+                    await(() -> first.gaveUp() || second.gaveUp(), "the one off stopped reconnecting");
+                    assertTrue(first.gaveUp() != second.gaveUp(), "only one gave up");
+                    // The other took the name just now; its link may be a moment from taking the connection up.
+                    await(() -> first.isConnected() == second.gaveUp(), "the one that did not give up is on");
+                    assertFalse(first.gaveUp() ? first.isConnected() : second.isConnected(), "the one that gave up is off");
                 }
             }
         }
