@@ -38,6 +38,8 @@ import org.junit.jupiter.api.io.TempDir;
  * The client's {@link SerialArmLink} (jSerialComm) driving the real firmware in simavr: pulse
  * widths measured in emulated time, the board resetting under the link, the emulator killed and
  * started again, and a reply timeout resynchronising.
+ *
+ * <p>Real time on purpose: the firmware runs in simavr, a process of its own, behind a real pty.
  */
 class EmulatedArmLinkTest {
     private static final SerialArmLink.Timing FAST = new SerialArmLink.Timing(500, 10, 80);

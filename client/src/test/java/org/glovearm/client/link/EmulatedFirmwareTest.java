@@ -20,6 +20,8 @@ import org.junit.jupiter.api.io.TempDir;
  * The real firmware in simavr, driven line by line over its pty: replies, pulse widths measured in
  * emulated time, check mode, stop, settings and the command timeout. The emulator runs ten times
  * faster than real time, so a second of board time costs 0.1 s here.
+ *
+ * <p>Real time on purpose: the firmware runs in simavr, a process of its own, behind a real pty.
  */
 class EmulatedFirmwareTest {
     static final double TOLERANCE_US = 3.0;

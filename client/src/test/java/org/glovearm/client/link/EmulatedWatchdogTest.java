@@ -20,6 +20,8 @@ import org.junit.jupiter.api.io.TempDir;
  * The AVR hardware watchdog on the emulated chip: a main loop that stops (the fault-injection
  * build's {@code $HANG}) is reset within the watchdog period, and the board comes back as after
  * any reset: banner, no pulses until told.
+ *
+ * <p>Real time on purpose: the firmware runs in simavr, a process of its own, behind a real pty.
  */
 class EmulatedWatchdogTest {
     @TempDir

@@ -9,7 +9,14 @@ import java.util.List;
 import org.glovearm.protocol.ArmCommand;
 import org.junit.jupiter.api.Test;
 
-/** The link against a board that talks nonsense: junk, oversized and split lines, a vanishing cable. */
+/**
+ * The link against a board that talks nonsense: junk, oversized and split lines, a vanishing
+ * cable.
+ *
+ * <p>Real time on purpose: this is the shell (its threads, a device, the reply timeout as the io
+ * thread waits it); the window, FIFO and resynchronisation logic is tested on stepped time in
+ * SerialStreamerTest and ResyncTest.
+ */
 class SerialArmLinkHostileBoardTest {
     /** A reply timeout of 1 s: the test thread plays the board, and a stall of the shared machine must not read as a silent board. */
     private static final SerialArmLink.Timing FAST = new SerialArmLink.Timing(1_000, 10, 80, 1_000);

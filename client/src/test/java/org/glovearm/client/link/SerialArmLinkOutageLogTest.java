@@ -15,6 +15,10 @@ import org.junit.jupiter.api.Timeout;
  * the wrong device): every attempt opens the port, times out and gives up. The log must say so
  * once, as for an unplugged board ({@link Outage}), not "open again", "no reply" and "no status"
  * on every attempt; and once it answers, that it is back.
+ *
+ * <p>Real time on purpose: this is the shell (its threads, a device, the reply timeout as the io
+ * thread waits it); the window, FIFO and resynchronisation logic is tested on stepped time in
+ * SerialStreamerTest and ResyncTest.
  */
 @Timeout(60)
 class SerialArmLinkOutageLogTest {

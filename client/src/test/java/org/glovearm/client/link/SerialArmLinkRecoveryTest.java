@@ -9,7 +9,13 @@ import java.io.IOException;
 import org.glovearm.protocol.ArmCommand;
 import org.junit.jupiter.api.Test;
 
-/** How the link recovers, against the firmware's twin: banner, resynchronisation, missing port. */
+/**
+ * How the link recovers, against the firmware's twin: banner, resynchronisation, missing port.
+ *
+ * <p>Real time on purpose: this is the shell (its threads, a device, the reply timeout as the io
+ * thread waits it); the window, FIFO and resynchronisation logic is tested on stepped time in
+ * SerialStreamerTest and ResyncTest.
+ */
 class SerialArmLinkRecoveryTest {
     private static final SerialArmLink.Timing FAST = new SerialArmLink.Timing(200, 10, 80, 200);
 

@@ -15,6 +15,10 @@ import org.junit.jupiter.api.Test;
  * any reply is the board starting (info); a reset in mid-session is a warning, and a brown-out says
  * what usually causes it: servos powered from the board. slf4j-simple writes to System.err as it is
  * at the time, so the log is captured.
+ *
+ * <p>Real time on purpose: this is the shell (its threads, a device, the reply timeout as the io
+ * thread waits it); the window, FIFO and resynchronisation logic is tested on stepped time in
+ * SerialStreamerTest and ResyncTest.
  */
 class SerialArmLinkResetLogTest {
     private static final SerialArmLink.Timing FAST = new SerialArmLink.Timing(200, 10, 80, 200);

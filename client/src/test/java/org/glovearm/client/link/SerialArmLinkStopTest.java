@@ -19,7 +19,14 @@ import org.glovearm.sim.arm.SimulatedArm;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 
-/** {@link SerialArmLink#stop} and {@link SerialArmLink#resume}: the real-time bytes {@code !} and {@code ~}. */
+/**
+ * {@link SerialArmLink#stop} and {@link SerialArmLink#resume}: the real-time bytes {@code !} and
+ * {@code ~}.
+ *
+ * <p>Real time on purpose: this is the shell (its threads, a device, the reply timeout as the io
+ * thread waits it); the window, FIFO and resynchronisation logic is tested on stepped time in
+ * SerialStreamerTest and ResyncTest.
+ */
 @Timeout(30)
 class SerialArmLinkStopTest {
     private static final SerialArmLink.Timing FAST = new SerialArmLink.Timing(200, 10, 80);

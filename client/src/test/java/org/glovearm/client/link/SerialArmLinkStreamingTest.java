@@ -15,6 +15,10 @@ import org.junit.jupiter.api.Timeout;
  * Character counting: up to {@link SerialArmLink#MAX_LINES_IN_FLIGHT} lines in flight, written by
  * {@code submit} itself while the window has room, each reply answering the oldest line, and
  * every recovery with two lines in flight. The board is scripted by the test.
+ *
+ * <p>Real time on purpose: this is the shell (its threads, a device, the reply timeout as the io
+ * thread waits it); the window, FIFO and resynchronisation logic is tested on stepped time in
+ * SerialStreamerTest and ResyncTest.
  */
 @Timeout(30)
 class SerialArmLinkStreamingTest {

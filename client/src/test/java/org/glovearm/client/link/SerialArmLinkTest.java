@@ -8,6 +8,11 @@ import java.util.function.BooleanSupplier;
 import org.glovearm.protocol.ArmCommand;
 import org.junit.jupiter.api.Test;
 
+/**
+ * Real time on purpose: this is the shell (its threads, a device, the reply timeout as the io
+ * thread waits it); the window, FIFO and resynchronisation logic is tested on stepped time in
+ * SerialStreamerTest and ResyncTest.
+ */
 class SerialArmLinkTest {
     private static final SerialArmLink.Timing FAST = new SerialArmLink.Timing(200, 10, 80);
 

@@ -27,6 +27,9 @@ import org.junit.jupiter.api.io.TempDir;
  * one saying why it stays off, not take turns throwing each other off for ever (each arm then
  * without commands half the time, going to its safe pose), with lines per turn. A client replaced
  * once by a passing hello (doctor's check) comes back.
+ *
+ * <p>Real time on purpose: real sockets on loopback and the link's own threads, whose reads wait
+ * in the kernel; the reconnect policy itself is tested on stepped time in ReconnectLoopTest.
  */
 @Timeout(60)
 class NameTakenOverTest {

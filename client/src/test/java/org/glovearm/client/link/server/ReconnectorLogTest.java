@@ -27,6 +27,9 @@ import org.junit.jupiter.api.io.TempDir;
  * What a user reads when the server link cannot get through: a wrong port or a wrong token must be
  * a plain warning saying what to check (once per outage and reason, {@code Outage}), not silence
  * (a camera run never ends to show its summary). slf4j-simple writes to whatever System.err is at the time, so the log is captured.
+ *
+ * <p>Real time on purpose: real sockets on loopback and the link's own threads, whose reads wait
+ * in the kernel; the reconnect policy itself is tested on stepped time in ReconnectLoopTest.
  */
 @Timeout(30)
 class ReconnectorLogTest {

@@ -20,6 +20,9 @@ import org.junit.jupiter.api.Timeout;
  * The arm client's reading of {@code stop} / {@code resume} from a scripted server on loopback:
  * malformed halt lines move nothing and are counted, and a server vanishing right after a stop
  * leaves the arm stopped (a lost connection is no resume).
+ *
+ * <p>Real time on purpose: real sockets on loopback and the link's own threads, whose reads wait
+ * in the kernel; the reconnect policy itself is tested on stepped time in ReconnectLoopTest.
  */
 @Timeout(30)
 class ServerFeedHaltLinesTest {

@@ -14,6 +14,9 @@ import org.junit.jupiter.api.Timeout;
  * The arm client on its non-blocking channel against a scripted hostile server: overlong,
  * non-ASCII and malformed lines are counted and skipped, a line split over reads still arrives,
  * and a server vanishing mid-line delivers nothing of that line.
+ *
+ * <p>Real time on purpose: real sockets on loopback and the link's own threads, whose reads wait
+ * in the kernel; the reconnect policy itself is tested on stepped time in ReconnectLoopTest.
  */
 @Timeout(30)
 class ServerFeedHostileLinesTest {

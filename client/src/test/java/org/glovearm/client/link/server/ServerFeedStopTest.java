@@ -26,6 +26,9 @@ import org.junit.jupiter.api.io.TempDir;
  * A controller's {@code stop ARM} end to end on the arm side: the real server, an arm client
  * ({@link ServerFeed}) driving a {@link SerialArmLink} to the Java twin of the firmware, and a
  * glove that keeps publishing throughout.
+ *
+ * <p>Real time on purpose: real sockets on loopback and the link's own threads, whose reads wait
+ * in the kernel; the reconnect policy itself is tested on stepped time in ReconnectLoopTest.
  */
 @Timeout(60)
 class ServerFeedStopTest {

@@ -34,6 +34,9 @@ import org.junit.jupiter.api.Timeout;
  * test controls): writing on the caller's thread, a server that stops reading, partial lines,
  * a server vanishing mid-stream and hostile server lines; and, on the blocking socket TLS uses,
  * when the link counts as idle.
+ *
+ * <p>Real time on purpose: real sockets on loopback and the link's own threads, whose reads wait
+ * in the kernel; the reconnect policy itself is tested on stepped time in ReconnectLoopTest.
  */
 @Timeout(60)
 class ServerLinkInlineTest {

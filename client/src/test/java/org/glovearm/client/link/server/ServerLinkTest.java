@@ -30,7 +30,12 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
 
-/** The client side against the real server on 127.0.0.1. */
+/**
+ * The client side against the real server on 127.0.0.1.
+ *
+ * <p>Real time on purpose: real sockets on loopback and the link's own threads, whose reads wait
+ * in the kernel; the reconnect policy itself is tested on stepped time in ReconnectLoopTest.
+ */
 @Timeout(60)
 class ServerLinkTest {
     private static final ClientTiming FAST = new ClientTiming(2_000, 20, 200);

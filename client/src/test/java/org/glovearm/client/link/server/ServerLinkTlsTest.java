@@ -32,7 +32,12 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
 
-/** The client classes over TLS, trusting the server's self-signed certificate (docs/protocol.md). */
+/**
+ * The client classes over TLS, trusting the server's self-signed certificate (docs/protocol.md).
+ *
+ * <p>Real time on purpose: real sockets on loopback and the link's own threads, whose reads wait
+ * in the kernel; the reconnect policy itself is tested on stepped time in ReconnectLoopTest.
+ */
 @Timeout(60)
 class ServerLinkTlsTest {
     private static final char[] PASSWORD = "changeit-test".toCharArray();

@@ -28,6 +28,9 @@ import org.junit.jupiter.api.io.TempDir;
  * {@link ServerLink} and the arm's {@link ServerFeed} each say once that the connection was lost
  * (and once more when the reason changes, here to a refused connect), and once that it is back;
  * not a line per reconnection attempt, and not nothing at all.
+ *
+ * <p>Real time on purpose: real sockets on loopback and the link's own threads, whose reads wait
+ * in the kernel; the reconnect policy itself is tested on stepped time in ReconnectLoopTest.
  */
 @Timeout(60)
 class ServerOutageLogTest {
