@@ -36,6 +36,7 @@ class SlowDiskTest {
             ctl.send("record start glove-1 stalled");
             assertEquals("ok record stalled", ctl.read());
             ctl.send("recordings"); // a listing waits for the stalled disk too, and holds up nobody
+            ServerTestSupport.await(() -> disk.stalledCalls() > 0, "the recording thread stuck on the disk");
 
             int commands = 50;
             long maxDelayNanos = 0;
@@ -47,7 +48,6 @@ class SlowDiskTest {
             }
             ctl.send("ping");
             assertEquals("pong", ctl.read(), "the controller's other requests are answered meanwhile");
-            assertTrue(disk.stalledCalls() > 0, "the disk was stalled during the deliveries");
             long maxDelayMs = TimeUnit.NANOSECONDS.toMillis(maxDelayNanos);
             assertTrue(maxDelayMs < MAX_DELAY_MS, "slowest delivery " + maxDelayMs + " ms");
 

@@ -170,8 +170,13 @@ class WebAppBrowserTest {
         tap(browser, "five-servo");
         new WebDriverWait(browser, WAIT).withMessage(() -> "checked: " + ((JavascriptExecutor) browser).executeScript(
                 "return document.getElementById('five-servo').checked")).until(b -> b.findElement(By.id("slider-w")).isEnabled());
-        browser.findElement(By.id("slider-w")).sendKeys(Keys.HOME);
-        browser.findElement(By.id("slider-g")).sendKeys(Keys.END);
+        // All four sliders in one script, so in one tick of the page: after SLIDER_IDLE_MS (1.5 s)
+        // untouched the page's sliders follow the arm again (here the glove's stream), and the
+        // separate key presses this step made before took longer than that at a load average
+        // near 30 (the line then carried the glove's base and shoulder).
+        ((JavascriptExecutor) browser).executeScript("for (const [id, v] of"
+                + " [['slider-x', 0], ['slider-y', 180], ['slider-w', 0], ['slider-g', 180]]) {"
+                + " const s = document.getElementById(id); s.value = v; s.dispatchEvent(new Event('input')); }");
         String line = arm.awaitMatch(l -> l.matches("cmd phone-ctl \\(\\d+,\\d+,\\d+,0,180\\)"), 10_000);
         assertNotNull(line, "the arm got the five-angle line");
         assertTrue(line.startsWith("cmd phone-ctl (0,180,"), "base and shoulder where the sliders left them: " + line);
