@@ -36,6 +36,11 @@ public final class ClientPipeline {
         this(detector, controller, links, ArmServos.PAPER);
     }
 
+    /** Five servos and no link: the wrist and the claw follow the hand (benchmarks, tests). */
+    public static ClientPipeline fiveServos(HandDetector detector, ArmController controller) {
+        return new ClientPipeline(detector, controller, List.of(), ArmServos.ALL);
+    }
+
     /** @param servos 3, the paper's {@code (x,y,z)}, or 5, {@code (x,y,z,w,g)} ({@link ArmServos#toSend}) */
     public ClientPipeline(HandDetector detector, ArmController controller, List<ArmLink> links, int servos) {
         if (servos != ArmServos.PAPER && servos != ArmServos.ALL) {
