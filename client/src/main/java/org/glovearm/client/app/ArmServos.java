@@ -18,16 +18,6 @@ final class ArmServos {
     private ArmServos() {
     }
 
-    /** The config's {@code arm.servos}, refused unless 3 or 5. */
-    static int of(ClientConfig config) {
-        int servos = config.integer("arm.servos");
-        if (servos != PAPER && servos != ALL) {
-            throw new IllegalArgumentException("config arm.servos = " + servos + " (from " + config.origin("arm.servos")
-                    + ") is not 3 (the paper's (x,y,z)) or 5 ((x,y,z,w,g))");
-        }
-        return servos;
-    }
-
     /**
      * What the glove client sends for the controller's {@code command}: the paper's three angles
      * for 3; for 5 the five-angle line, with the wrist and the claw at mid travel when the

@@ -154,7 +154,7 @@ public final class ClientConfig {
                         + BOARD_BAUDS.get(1) + " (firmware built with BAUD_RATE=" + BOARD_BAUDS.get(1) + ")");
             }
         });
-        m.put("arm.servos", (c, k) -> ArmServos.of(c));
+        m.put("arm.servos", (c, k) -> c.servos());
         m.put("server.host", text);
         m.put("server.port", (c, k) -> c.wholeIn(k, 1, 65_535));
         m.put("server.name", name);
@@ -296,6 +296,15 @@ public final class ClientConfig {
         } catch (IllegalArgumentException e) {
             throw new IllegalArgumentException("camera settings: " + e.getMessage(), e);
         }
+    }
+
+    /** How many servos the arm is sent ({@code arm.servos}): 3, the paper's (x,y,z), or 5 (ArmServos). */
+    public int servos() {
+        int servos = integer("arm.servos");
+        if (servos != ArmServos.PAPER && servos != ArmServos.ALL) {
+            throw bad("arm.servos", "3 (the paper's (x,y,z)) or 5 ((x,y,z,w,g))");
+        }
+        return servos;
     }
 
     /**

@@ -8,8 +8,9 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.concurrent.TimeUnit;
-import org.glovearm.client.capture.CameraSettings;
+import org.glovearm.client.base.Backoff;
 import org.glovearm.client.base.Clock;
+import org.glovearm.client.capture.CameraSettings;
 import org.glovearm.client.capture.FrameSourceFactory;
 import org.glovearm.client.capture.VideoFileSource;
 import org.glovearm.client.capture.WebcamSource;
@@ -21,16 +22,15 @@ import org.glovearm.client.control.FuzzyArmController;
 import org.glovearm.client.control.fuzzy.Fcl;
 import org.glovearm.client.control.fuzzy.FclException;
 import org.glovearm.client.link.ArmLink;
-import org.glovearm.client.base.Backoff;
 import org.glovearm.client.link.LinkStats;
 import org.glovearm.client.link.SerialArmLink;
 import org.glovearm.client.link.SerialPortOpener;
 import org.glovearm.client.link.server.ClientTiming;
 import org.glovearm.client.link.server.ServerEndpoint;
 import org.glovearm.client.link.server.ServerLink;
+import org.glovearm.client.opencv.OpenCv;
 import org.glovearm.client.vision.Detectors;
 import org.glovearm.client.vision.HandDetector;
-import org.glovearm.client.opencv.OpenCv;
 
 /**
  * The {@code run} command: builds the links, the frame source and the pipeline from the config,
@@ -62,7 +62,7 @@ final class ClientRun {
         this.out = out;
         this.err = err;
         this.warmUpFrames = config.integer("warmup.frames");
-        this.servos = ArmServos.of(config);
+        this.servos = config.servos();
     }
 
     /**
@@ -268,10 +268,10 @@ final class ClientRun {
      */
     private List<String> drainAndClose() throws InterruptedException {
         List<String> unreached = new ArrayList<>();
-        long deadlineNs = System.nanoTime() + TimeUnit.MILLISECONDS.toNanos(GracefulStop.DRAIN_MS);
+        long deadlineNs = clock.nowNs() + TimeUnit.MILLISECONDS.toNanos(GracefulStop.DRAIN_MS);
         for (Map.Entry<String, ArmLink> e : links.entrySet()) {
             ArmLink link = e.getValue();
-            link.awaitIdle(deadlineNs);
+            link.awaitIdle(clock, deadlineNs);
             link.close();
             LinkStats s = link.stats();
             out.println("client: " + e.getKey() + ": " + s.summary());

@@ -146,7 +146,7 @@ class ClientMainTest {
         Outcome four = run("run", "--video", ROOT.resolve("test-videos/rest_640x480.avi").toString(), "--fast",
                 "--warmup-frames", "0", "--quiet", "--servos", "4");
         assertEquals(2, four.status(), four.err());
-        assertTrue(four.err().contains("config arm.servos = 4 (from command line) is not 3"), four.err());
+        assertTrue(four.err().contains("config arm.servos = '4' (from command line) is not 3"), four.err());
     }
 
     @Test
