@@ -11,6 +11,7 @@ import org.glovearm.client.control.FuzzyArmController;
 import org.glovearm.client.control.WristClawController;
 import org.glovearm.client.opencv.OpenCv;
 import org.glovearm.client.vision.Detectors;
+import org.glovearm.client.vision.HandDetection;
 import org.glovearm.client.vision.HandDetector;
 import org.opencv.core.Core;
 import org.opencv.core.Mat;
@@ -30,7 +31,7 @@ import org.openjdk.jmh.annotations.Threads;
 import org.openjdk.jmh.annotations.Warmup;
 
 /**
- * Issue 15's speed goal: vision plus control, one 640x480 frame through {@link ClientPipeline}
+ * Issue 15's speed goal: vision plus control, one 640x480 frame through the stages of {@link ClientPipeline}
  * (default detector, reference, controller; no link), within 0.15 ms. {@code paper} is today's
  * three-servo path, {@code wholeArm} adds roll, grip and the wrist and claw rules ({@code --servos
  * 5}), {@code cartesian} the claw's inverse kinematics instead of the joint rules, and
@@ -72,7 +73,10 @@ public class WholeArmBenchmark {
     @Benchmark
     public FrameResult visionAndControl() {
         tMs += 33;
-        FrameResult r = pipeline.process(frames.get(next), tMs);
+        // The stages as the state machine runs them (DETECT ... FUZZY), without a link to send to.
+        Mat gray = frames.get(next);
+        HandDetection d = pipeline.detect(gray);
+        FrameResult r = pipeline.result(tMs, d, pipeline.control(pipeline.measure(d, gray.rows(), tMs)).orElse(null));
         next = (next + 1) % frames.size();
         return r;
     }
