@@ -128,12 +128,12 @@ class RecordingTest {
                 ctl.send("replay mixed arm-1");
                 assertTrue(ctl.read().startsWith("ok replay mixed arm-1 lines=4 "));
                 assertEquals("cmd mixed (12,20,30,0,180)", lastStep(arm, "cmd mixed (12,20,30,0,180)"));
+                Files.writeString(dir.resolve("recordings/four.rec"),
+                        "# glovearm recording v=1 source=g\n0 (1,2,3,4,5)\n10 (1,2,3,4)\n");
+                ctl.send("replay four arm-1");
+                String reply = ctl.read();
+                assertTrue(reply.startsWith("error:15 four: line 3"), reply);
             }
-            Files.writeString(dir.resolve("recordings/four.rec"),
-                    "# glovearm recording v=1 source=g\n0 (1,2,3,4,5)\n10 (1,2,3,4)\n");
-            ctl.send("replay four arm-1");
-            String reply = ctl.read();
-            assertTrue(reply.startsWith("error:15 four: line 3"), reply);
         }
     }
 

@@ -171,7 +171,8 @@ class WebAppBrowserTest {
         browser.findElement(By.id("slider-g")).sendKeys(Keys.END);
         String line = arm.awaitMatch(l -> l.matches("cmd phone-ctl \\(\\d+,\\d+,\\d+,0,180\\)"), 10_000);
         assertNotNull(line, "the arm got the five-angle line");
-        assertTrue(line.startsWith("cmd phone-ctl (0,180,"), "base and shoulder where the sliders left them: " + line);
+        // Base, shoulder and elbow are wherever the sliders stand: idle for 1.5 s they follow the
+        // arm's source again, so on a loaded machine no longer where the last step left them.
         assertEquals("0°", text(browser, "#out-w"));
         assertEquals("180°", text(browser, "#out-g"));
         tap(browser, "five-servo"); // off again: the paper's line, as the rest of the test expects
