@@ -6,7 +6,7 @@ import java.util.concurrent.Callable;
 import org.glovearm.client.capture.Clock;
 import org.glovearm.client.capture.FrameSourceFactory;
 import org.glovearm.client.capture.VideoFileSource;
-import org.glovearm.client.capture.WebcamSource;
+import org.glovearm.client.capture.Cameras;
 import org.glovearm.client.vision.OpenCv;
 import org.glovearm.client.vision.Detectors;
 import org.glovearm.client.vision.HandDetector;
@@ -43,7 +43,7 @@ final class CalibrateCommand implements Callable<Integer> {
         OpenCv.load();
         Path video = config.path("video");
         FrameSourceFactory frames = video != null ? VideoFileSource.factory(video, !config.flag("video.fast"), Clock.SYSTEM)
-                : WebcamSource.factory(config.camera(), Clock.SYSTEM);
+                : Cameras.factory(config.camera(), Clock.SYSTEM);
         Optional<Calibration.Observation> result;
         try (HandDetector detector = Detectors.create(config.string("vision.detector"))) {
             result = new Calibrator(detector, Clock.SYSTEM, System.out, steadyFrames, 1_000).run(frames,

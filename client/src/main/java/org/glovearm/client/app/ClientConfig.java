@@ -43,6 +43,7 @@ public final class ClientConfig {
         d.put("camera.fps", "30");
         d.put("camera.fourcc", "MJPG");
         d.put("camera.exposure", "");
+        d.put("camera.gain", "");
         d.put("video", "");
         d.put("video.fast", "false");
         d.put("vision.detector", Detectors.DEFAULT);
@@ -176,7 +177,8 @@ public final class ClientConfig {
         try {
             return new CameraSettings(string("camera.device"), integer("camera.width"), integer("camera.height"),
                     number("camera.fps"), string("camera.fourcc"),
-                    isSet("camera.exposure") ? number("camera.exposure") : Double.NaN);
+                    isSet("camera.exposure") ? number("camera.exposure") : Double.NaN,
+                    isSet("camera.gain") ? number("camera.gain") : Double.NaN);
         } catch (IllegalArgumentException e) {
             throw new IllegalArgumentException("camera settings: " + e.getMessage(), e);
         }

@@ -9,10 +9,10 @@ import java.util.List;
 import java.util.Map;
 import java.util.concurrent.TimeUnit;
 import org.glovearm.client.capture.CameraSettings;
+import org.glovearm.client.capture.Cameras;
 import org.glovearm.client.capture.Clock;
 import org.glovearm.client.capture.FrameSourceFactory;
 import org.glovearm.client.capture.VideoFileSource;
-import org.glovearm.client.capture.WebcamSource;
 import org.glovearm.client.control.ArmController;
 import org.glovearm.client.control.ControllerTuning;
 import org.glovearm.client.control.FuzzyArmController;
@@ -73,7 +73,7 @@ final class ClientRun {
         Path video = config.path("video");
         FrameSourceFactory sources = video != null
                 ? VideoFileSource.factory(video, !config.flag("video.fast"), clock)
-                : WebcamSource.factory(config.camera(), clock);
+                : Cameras.factory(config.camera(), clock);
         SourceInfo info = video != null ? SourceInfo.of(video) : SourceInfo.of(config.camera());
         ArmController controller = controller();
         ServerEndpoint endpoint = serverEndpoint();

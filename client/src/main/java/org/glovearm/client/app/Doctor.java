@@ -14,12 +14,18 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
+import java.util.Optional;
 import java.util.Set;
 import java.util.concurrent.BlockingQueue;
 import java.util.concurrent.LinkedBlockingQueue;
 import java.util.concurrent.TimeUnit;
 import org.glovearm.client.capture.CameraSettings;
+import org.glovearm.client.capture.Cameras;
 import org.glovearm.client.capture.Clock;
+import org.glovearm.client.capture.FrameSource;
+import org.glovearm.client.capture.FrameSourceFactory;
+import org.glovearm.client.capture.PiCameraNodes;
+import org.glovearm.client.capture.RpicamSource;
 import org.glovearm.client.capture.VideoFileSource;
 import org.glovearm.client.capture.WebcamSource;
 import org.glovearm.client.link.DeviceConnection;
@@ -126,16 +132,51 @@ public final class Doctor {
     }
 
     List<Finding> camera(CameraSettings settings) {
+        return camera(settings, System.getenv("PATH"), PiCameraNodes.SYSFS);
+    }
+
+    /**
+     * Opens the configured camera and reads one frame. For the Pi's camera module, first that
+     * rpicam-vid is installed; for a V4L2 device, whether it is one of a camera module's nodes
+     * (which OpenCV cannot read: the advice is {@code --camera rpicam}).
+     */
+    List<Finding> camera(CameraSettings settings, String pathEnv, Path sysfs) {
         List<Finding> found = new ArrayList<>();
         OpenCv.load();
+        List<PiCameraNodes.Node> piNodes = PiCameraNodes.find(sysfs);
+        if (settings.rpicam()) {
+            Optional<Path> tool = RpicamSource.findTool(pathEnv);
+            if (tool.isEmpty()) {
+                found.add(new Finding(Verdict.FAIL, "camera rpicam: neither rpicam-vid nor libcamera-vid is installed"
+                        + " (Raspberry Pi OS: apt install rpicam-apps)"));
+                return found;
+            }
+            found.add(new Finding(Verdict.OK, "camera rpicam: " + tool.get() + " is installed"));
+        } else if (!settings.gstreamer()) {
+            String node = PiCameraNodes.nodeOf(settings);
+            piNodes.stream().filter(n -> n.node().equals(node)).findFirst().ifPresent(n -> found.add(new Finding(
+                    Verdict.FAIL, "camera " + settings.device() + " is a Raspberry Pi camera module's node (" + n.name()
+                            + "): it gives raw sensor data through libcamera, not frames; use --camera rpicam")));
+            if (!found.isEmpty()) {
+                return found;
+            }
+        }
         Mat frame = new Mat();
-        try (WebcamSource cam = new WebcamSource(settings, Clock.SYSTEM)) {
+        FrameSourceFactory factory = Cameras.factory(settings, Clock.SYSTEM);
+        try (FrameSource cam = factory.open()) {
             cam.read(frame);
-            found.add(new Finding(Verdict.OK, String.format(Locale.ROOT, "camera %s opens and delivers %dx%d frames",
-                    settings.device(), frame.cols(), frame.rows())));
-            cam.mismatches().forEach(m -> found.add(new Finding(Verdict.WARN, m)));
+            found.add(new Finding(Verdict.OK, String.format(Locale.ROOT, "%s opens and delivers %dx%d frames",
+                    factory.describe(), frame.cols(), frame.rows())));
+            if (cam instanceof WebcamSource webcam) {
+                webcam.mismatches().forEach(m -> found.add(new Finding(Verdict.WARN, m)));
+            }
         } catch (IOException e) {
-            found.add(new Finding(Verdict.FAIL, e.getMessage() + videoDevicesHint()));
+            String hint = settings.rpicam() || settings.gstreamer() ? "" : videoDevicesHint();
+            if (!settings.rpicam() && !piNodes.isEmpty()) {
+                hint += "; a Raspberry Pi camera module is attached (" + piNodes.get(0).name()
+                        + "): use --camera rpicam";
+            }
+            found.add(new Finding(Verdict.FAIL, e.getMessage() + hint));
         } finally {
             frame.release();
         }

@@ -13,7 +13,9 @@ public final class SourceOptions {
     @Mixin
     ConfigOptions file;
 
-    @Option(names = "--camera", paramLabel = "DEVICE", description = "V4L2 camera: index (0) or path (/dev/video0). [camera.device, default 0]")
+    @Option(names = "--camera", paramLabel = "DEVICE", description = "V4L2 camera: index (0) or path (/dev/video0);"
+            + " rpicam for a Raspberry Pi camera module (through rpicam-vid; rpicam:N for camera N);"
+            + " gst:PIPELINE for a GStreamer pipeline ending in appsink. [camera.device, default 0]")
     String camera;
 
     @Option(names = "--width", description = "Camera frame width, px. [camera.width, default 640]")
@@ -28,8 +30,12 @@ public final class SourceOptions {
     @Option(names = "--fourcc", description = "Camera pixel format, e.g. MJPG or YUYV; empty keeps the camera's. [camera.fourcc, default MJPG]")
     String fourcc;
 
-    @Option(names = "--exposure", description = "Manual exposure in the driver's units; unset keeps auto exposure. [camera.exposure]")
+    @Option(names = "--exposure", description = "Manual exposure: V4L2 driver's units, or shutter microseconds for rpicam;"
+            + " unset keeps auto exposure. [camera.exposure]")
     Double exposure;
+
+    @Option(names = "--gain", description = "Manual analogue gain (V4L2 gain, rpicam-vid --gain); unset keeps it automatic. [camera.gain]")
+    Double gain;
 
     @Option(names = "--video", paramLabel = "FILE", description = "Replay a recorded glove video instead of the camera. [video]")
     Path video;
@@ -63,6 +69,7 @@ public final class SourceOptions {
 
     private ClientConfig withCamera(ClientConfig c) {
         return c.override("camera.device", camera).override("camera.width", widthPx).override("camera.height", heightPx)
-                .override("camera.fps", fps).override("camera.fourcc", fourcc).override("camera.exposure", exposure);
+                .override("camera.fps", fps).override("camera.fourcc", fourcc).override("camera.exposure", exposure)
+                .override("camera.gain", gain);
     }
 }

@@ -9,7 +9,12 @@ import org.opencv.imgproc.Imgproc;
 import org.opencv.videoio.VideoCapture;
 import org.opencv.videoio.Videoio;
 
-/** A recorded video read with OpenCV (MJPEG AVI and whatever Debian's FFmpeg backend decodes). */
+/**
+ * A recorded video read with OpenCV (MJPEG AVI and whatever Debian's FFmpeg backend decodes). A
+ * recording that stops before the frames its header announces (truncated, or damaged so that
+ * decoding fails), or that gives no frame at all, is an error, not an end: a replay of a third of
+ * a file must not pass for a whole one.
+ */
 public final class VideoFileSource implements FrameSource {
     private final VideoCapture capture;
     private final Mat colour;
@@ -17,9 +22,12 @@ public final class VideoFileSource implements FrameSource {
     private final int heightPx;
     private final double fps;
     private final long frameCount;
+    private final Path path;
+    private long framesRead;
 
     public VideoFileSource(Path path) throws IOException {
         OpenCv.load();
+        this.path = path;
         if (!Files.isReadable(path)) {
             throw new IOException("video " + path + " does not exist or is not readable");
         }
@@ -36,11 +44,23 @@ public final class VideoFileSource implements FrameSource {
         frameCount = (long) capture.get(Videoio.CAP_PROP_FRAME_COUNT);
     }
 
+    /**
+     * @return false at the end of a recording read whole
+     * @throws IOException when it ends before the frames it announces, or gives none
+     */
     @Override
-    public boolean read(Mat gray) {
+    public boolean read(Mat gray) throws IOException {
         if (!capture.read(colour) || colour.empty()) {
+            if (framesRead < frameCount) {
+                throw new IOException(String.format("video %s ends after %d of the %d frames it announces:"
+                        + " truncated or damaged", path, framesRead, frameCount));
+            }
+            if (framesRead == 0) {
+                throw new IOException("video " + path + " has no frame that can be decoded");
+            }
             return false;
         }
+        framesRead++;
         if (colour.channels() == 1) {
             colour.copyTo(gray);
         } else {

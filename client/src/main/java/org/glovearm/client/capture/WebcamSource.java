@@ -70,6 +70,9 @@ public final class WebcamSource implements FrameSource {
             capture.set(Videoio.CAP_PROP_AUTO_EXPOSURE, V4L2_MANUAL_EXPOSURE);
             capture.set(Videoio.CAP_PROP_EXPOSURE, s.exposure());
         }
+        if (s.manualGain()) {
+            capture.set(Videoio.CAP_PROP_GAIN, s.gain());
+        }
     }
 
     /** What the camera did not honour, in plain words; empty when it took every setting. */
