@@ -172,9 +172,10 @@ public final class Doctor {
             }
         } catch (IOException e) {
             String hint = settings.rpicam() || settings.gstreamer() ? "" : videoDevicesHint();
-            if (!settings.rpicam() && !piNodes.isEmpty()) {
-                hint += "; a Raspberry Pi camera module is attached (" + piNodes.get(0).name()
-                        + "): use --camera rpicam";
+            if (!settings.rpicam()) {
+                hint += piNodes.stream().filter(PiCameraNodes.Node::receiver).findFirst()
+                        .map(n -> "; a Raspberry Pi camera module is attached (" + n.name() + "): use --camera rpicam")
+                        .orElse("");
             }
             found.add(new Finding(Verdict.FAIL, e.getMessage() + hint));
         } finally {

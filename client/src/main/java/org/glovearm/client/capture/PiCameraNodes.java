@@ -22,7 +22,16 @@ public final class PiCameraNodes {
 
     /** A V4L2 node ({@code video0}) and its name in sysfs. */
     public record Node(String node, String name) {
+        /**
+         * True for the CSI receiver's node, which exists only with a camera module connected; the
+         * ISPs' nodes are there on every Pi 4 or 5, camera or not.
+         */
+        public boolean receiver() {
+            return RECEIVER_PREFIXES.stream().anyMatch(name::startsWith);
+        }
     }
+
+    private static final Set<String> RECEIVER_PREFIXES = Set.of("unicam", "rp1-cfe");
 
     private PiCameraNodes() {
     }
