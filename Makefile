@@ -2,7 +2,7 @@
 MVN ?= mvn -B --no-transfer-progress
 JAVA_LIB_PATH := /usr/lib/jni
 
-.PHONY: all deps build test demo videos benchmark vision-accuracy clean firmware firmware-check benchmark-serial
+.PHONY: all deps build test demo videos benchmark vision-accuracy clean firmware firmware-check benchmark-serial pi-check
 
 all: build
 
@@ -23,6 +23,12 @@ firmware:
 
 firmware-check: firmware
 	$(MAKE) -C firmware test
+
+# The built client package on an arm64 Debian 12 root under qemu (scripts/pi-check.sh; .ci/run calls
+# it after `make test`, whose install step built the package). The root is cached outside the repository.
+pi-check: deps
+	@ls client/target/glovearm-client_*.deb sim/target/sim-*.jar >/dev/null 2>&1 || $(MVN) -DskipTests install
+	scripts/pi-check.sh
 
 # Commands/s and reply latency over the emulated 9600-bps link (docs/benchmarks.md).
 benchmark-serial: firmware
