@@ -1,5 +1,7 @@
 package org.glovearm.client.capture;
 
+import org.glovearm.client.base.Clock;
+
 /**
  * The one place a camera setting becomes a frame source: {@code rpicam} for the Pi's camera
  * module, {@code gst:PIPELINE} for a GStreamer pipeline, anything else a V4L2 device.

@@ -11,7 +11,7 @@ import java.util.Arrays;
 import java.util.Random;
 import org.glovearm.client.TestVideos;
 import org.glovearm.client.capture.VideoFileSource;
-import org.glovearm.client.vision.OpenCv;
+import org.glovearm.client.opencv.OpenCv;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;

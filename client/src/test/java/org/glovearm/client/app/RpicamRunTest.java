@@ -15,7 +15,7 @@ import java.util.concurrent.TimeUnit;
 import org.glovearm.client.TestVideos;
 import org.glovearm.client.capture.RpicamFrames;
 import org.glovearm.client.capture.RpicamLayout;
-import org.glovearm.client.vision.OpenCv;
+import org.glovearm.client.opencv.OpenCv;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;

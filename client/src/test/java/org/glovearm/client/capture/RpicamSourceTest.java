@@ -1,5 +1,6 @@
 package org.glovearm.client.capture;
 
+import org.glovearm.client.base.Clock;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
@@ -14,7 +15,7 @@ import java.util.Map;
 import java.util.Optional;
 import org.glovearm.client.TestVideos;
 import org.glovearm.client.testing.FakeClock;
-import org.glovearm.client.vision.OpenCv;
+import org.glovearm.client.opencv.OpenCv;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
