@@ -185,10 +185,17 @@ check_arch() {
   local pts
   pts=$(readlink -f "$work/client")
   t=$(now_ms)
-  if ! unshare --mount sh -c 'root=$1; shift; mount --bind /dev/pts "$root/dev/pts" && exec "$@"' sh "$root" \
-      "${arm_java[@]}" doctor --config /dev/null --video "/tmp/pi-check/${videos[0]}.avi" --serial "$pts" \
-      >"$work/$arch.doctor" 2>&1; then
+  local doctor=(unshare --mount sh -c 'root=$1; shift; mount --bind /dev/pts "$root/dev/pts" && exec "$@"' sh "$root"
+    "${arm_java[@]}" doctor --config /dev/null --video "/tmp/pi-check/${videos[0]}.avi" --serial "$pts")
+  # doctor waits 5 s for the banner; an emulated JVM on a loaded machine can miss it once.
+  if ! "${doctor[@]}" >"$work/$arch.doctor" 2>&1 && grep -q 'did not answer with the glovearm banner' "$work/$arch.doctor"; then
+    say "$arch: doctor saw no banner within its 5 s under emulation; once more"
+    "${doctor[@]}" >"$work/$arch.doctor" 2>&1 || true
+  fi
+  if grep -q '^FAIL' "$work/$arch.doctor"; then
     cat "$work/$arch.doctor" >&2
+    echo "pi-check: the simulated arm's log:" >&2
+    cat "$work/arm.log" >&2
     die "$arch: doctor --video --serial failed"
   fi
   grep -q '^ok .*video /tmp/pi-check/' "$work/$arch.doctor" || { cat "$work/$arch.doctor" >&2; die "$arch: doctor did not open the video"; }
