@@ -73,9 +73,16 @@ public final class Doctor {
     static final int SOFT_RESET = 0x18;
 
     private final Timeouts timeouts;
+    private final Clock clock;
 
     public Doctor(Timeouts timeouts) {
+        this(timeouts, Clock.SYSTEM);
+    }
+
+    /** As above; the banner's wait is measured on {@code clock}. */
+    public Doctor(Timeouts timeouts, Clock clock) {
         this.timeouts = timeouts;
+        this.clock = clock;
     }
 
     /** Every check {@code run} calls for, in the order a user would fix them. */
@@ -162,7 +169,7 @@ public final class Doctor {
             }
         }
         Mat frame = new Mat();
-        FrameSourceFactory factory = Cameras.factory(settings, Clock.SYSTEM);
+        FrameSourceFactory factory = Cameras.factory(settings, clock);
         try (FrameSource cam = factory.open()) {
             cam.read(frame);
             found.add(new Finding(Verdict.OK, String.format(Locale.ROOT, "%s opens and delivers %dx%d frames",
@@ -314,9 +321,9 @@ public final class Doctor {
     }
 
     private String awaitBanner(BlockingQueue<String> lines) throws InterruptedException {
-        long deadlineNs = System.nanoTime() + TimeUnit.MILLISECONDS.toNanos(timeouts.bannerMs());
+        long deadlineNs = clock.nowNs() + TimeUnit.MILLISECONDS.toNanos(timeouts.bannerMs());
         while (true) {
-            String line = lines.poll(Math.max(0, deadlineNs - System.nanoTime()), TimeUnit.NANOSECONDS);
+            String line = lines.poll(Math.max(0, deadlineNs - clock.nowNs()), TimeUnit.NANOSECONDS);
             if (line == null) {
                 return null;
             }
