@@ -159,6 +159,9 @@ class WebAppBrowserTest {
             }
             wait.until(b -> text(b, "#sources li[data-name=glove5] .angles").equals("(10,20,30,40,50)"));
         }
+        // Gone at the next status poll: wait for it, so that the list shrinking does not move the
+        // controls under the next step's taps.
+        new WebDriverWait(browser, WAIT).until(b -> text(b, "#sources li[data-name=glove5]").isEmpty());
     }
 
     /** "Wrist and claw" on: the sliders send the five-angle line; the wrist at 0, the claw at 180. */
