@@ -226,7 +226,7 @@ final class ClientRun {
             return;
         }
         try (HandDetector detector = Detectors.create(config.string("vision.detector"))) {
-            WarmUp.Result r = WarmUp.run(detector, controller(), widthPx, heightPx, warmUpFrames, clock);
+            WarmUp.Result r = WarmUp.run(detector, controller(), servos, widthPx, heightPx, warmUpFrames, clock);
             err.printf("client: warmed up on %d synthetic %dx%d frames in %d ms (the glove found in %d)%n",
                     r.frames(), widthPx, heightPx, r.elapsedNs() / 1_000_000, r.handFrames());
         }

@@ -41,8 +41,14 @@ final class WarmUp {
      */
     static Result run(HandDetector detector, ArmController controller, int widthPx, int heightPx, int frames,
             Clock clock) {
+        return run(detector, controller, ArmServos.PAPER, widthPx, heightPx, frames, clock);
+    }
+
+    /** As above, for {@code servos} servos: with 5, roll and grip are measured too, as in the run. */
+    static Result run(HandDetector detector, ArmController controller, int servos, int widthPx, int heightPx,
+            int frames, Clock clock) {
         long startNs = clock.nowNs();
-        ClientPipeline pipeline = new ClientPipeline(detector, controller, List.of());
+        ClientPipeline pipeline = new ClientPipeline(detector, controller, List.of(), servos);
         Mat frame = new Mat(heightPx, widthPx, CvType.CV_8UC1);
         int handFrames = 0;
         int commands = 0;
