@@ -28,12 +28,12 @@ public final class WristClawController implements ArmController {
     static final double ROLL_DEG_PER_NORM = 573;
     /**
      * Frame heights the smoothing stage sees per unit of grip. A grip change of 1 moves the thumb
-     * by its whole gap to the index, about 0.15 frame height; counting it twice that makes the One
-     * Euro stage open faster on a slow pinch (a 10 s pinch closes the claw 67 ms after the
-     * crossing instead of 100, docs/benchmarks.md), while the claw's band, not the filter, keeps a
-     * noisy grip from making it chatter.
+     * by its whole gap to the index, about 0.15 frame height; counting it four times that makes
+     * the One Euro stage open faster on a slow pinch (a 10 s pinch at five times the videos' grip
+     * noise closes the claw 100 ms after the crossing instead of 167, docs/benchmarks.md), while
+     * the claw's band, not the filter, keeps a noisy grip from making it chatter.
      */
-    static final double NORM_PER_GRIP = 0.3;
+    static final double NORM_PER_GRIP = 0.6;
     /** Part of the claw's open-closed travel kept as hysteresis band about the middle. */
     public static final double CLAW_BAND_FRACTION = 0.3;
     private static final double WRIST_START_DEG = 90;
