@@ -1,6 +1,7 @@
 package org.glovearm.client.capture;
 
 import org.glovearm.client.base.Clock;
+
 import java.io.IOException;
 import org.glovearm.client.opencv.OpenCv;
 import org.opencv.core.Mat;

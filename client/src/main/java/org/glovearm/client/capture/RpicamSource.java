@@ -1,6 +1,7 @@
 package org.glovearm.client.capture;
 
 import org.glovearm.client.base.Clock;
+
 import java.io.BufferedReader;
 import java.io.File;
 import java.io.IOException;
@@ -14,7 +15,6 @@ import java.util.ArrayList;
 import java.util.Deque;
 import java.util.List;
 import java.util.Map;
-import java.util.Locale;
 import java.util.Optional;
 import java.util.concurrent.TimeUnit;
 import org.glovearm.client.opencv.OpenCv;
@@ -98,7 +98,7 @@ public final class RpicamSource implements FrameSource {
     }
 
     private static String number(double v) {
-        return v == Math.rint(v) ? Long.toString((long) v) : String.format(Locale.ROOT, "%s", v);
+        return v == Math.rint(v) ? Long.toString((long) v) : Double.toString(v);
     }
 
     /** The first of {@link #TOOLS} found executable on {@code pathEnv} (a PATH value), if any. */
