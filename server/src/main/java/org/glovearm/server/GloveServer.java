@@ -5,6 +5,7 @@ import java.nio.file.Path;
 import java.util.List;
 import java.util.concurrent.Executors;
 import java.util.concurrent.ScheduledExecutorService;
+import java.util.concurrent.TimeUnit;
 import org.glovearm.protocol.net.ClientStatus;
 import org.glovearm.server.auth.TokenStore;
 import org.glovearm.server.auth.Tokens;
@@ -44,7 +45,8 @@ public final class GloveServer implements AutoCloseable {
         this.desk = desk;
         this.hub = new Hub(config.hubConfig(), tokens, desk);
         this.replayThread = Executors.newSingleThreadScheduledExecutor(r -> new Thread(r, "glovearm-replay"));
-        this.replayer = new Replayer(replayThread, config.nanoClock, hub::deliverToArm);
+        this.replayer = new Replayer((step, delayNanos) -> replayThread.schedule(step, delayNanos, TimeUnit.NANOSECONDS),
+                config.nanoClock, hub::deliverToArm);
         hub.replayer(replayer);
         this.bridge = config.mqtt == null ? null : new MqttBridge(config.mqtt, hub::deliverToArm);
         if (bridge != null) {

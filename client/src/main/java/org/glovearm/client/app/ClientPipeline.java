@@ -2,9 +2,9 @@ package org.glovearm.client.app;
 
 import java.util.List;
 import java.util.Optional;
+import org.glovearm.client.base.TrackingStatus;
 import org.glovearm.client.control.ArmController;
 import org.glovearm.client.control.HandSample;
-import org.glovearm.client.base.TrackingStatus;
 import org.glovearm.client.link.ArmLink;
 import org.glovearm.client.vision.HandDetection;
 import org.glovearm.client.vision.HandDetector;
@@ -36,6 +36,11 @@ public final class ClientPipeline {
     /** The paper's pipeline: every command is the three-angle line {@code (x,y,z)}. */
     public ClientPipeline(HandDetector detector, ArmController controller, List<ArmLink> links) {
         this(detector, controller, links, ArmServos.PAPER);
+    }
+
+    /** Five servos and no link: the wrist and the claw follow the hand (benchmarks, tests). */
+    public static ClientPipeline fiveServos(HandDetector detector, ArmController controller) {
+        return new ClientPipeline(detector, controller, List.of(), ArmServos.ALL);
     }
 
     /** @param servos 3, the paper's {@code (x,y,z)}, or 5, {@code (x,y,z,w,g)} ({@link ArmServos#toSend}) */

@@ -8,11 +8,12 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.concurrent.TimeUnit;
+import org.glovearm.client.base.Backoff;
 import org.glovearm.client.capture.CameraSettings;
+import org.glovearm.client.capture.Cameras;
 import org.glovearm.client.base.Clock;
 import org.glovearm.client.capture.FrameSourceFactory;
 import org.glovearm.client.capture.VideoFileSource;
-import org.glovearm.client.capture.WebcamSource;
 import org.glovearm.client.control.ArmController;
 import org.glovearm.client.control.CartesianMapping;
 import org.glovearm.client.control.WristClawController;
@@ -21,16 +22,15 @@ import org.glovearm.client.control.FuzzyArmController;
 import org.glovearm.client.control.fuzzy.Fcl;
 import org.glovearm.client.control.fuzzy.FclException;
 import org.glovearm.client.link.ArmLink;
-import org.glovearm.client.base.Backoff;
 import org.glovearm.client.link.LinkStats;
 import org.glovearm.client.link.SerialArmLink;
 import org.glovearm.client.link.SerialPortOpener;
 import org.glovearm.client.link.server.ClientTiming;
 import org.glovearm.client.link.server.ServerEndpoint;
 import org.glovearm.client.link.server.ServerLink;
+import org.glovearm.client.opencv.OpenCv;
 import org.glovearm.client.vision.Detectors;
 import org.glovearm.client.vision.HandDetector;
-import org.glovearm.client.opencv.OpenCv;
 
 /**
  * The {@code run} command: builds the links, the frame source and the pipeline from the config,
@@ -75,7 +75,7 @@ final class ClientRun {
         Path video = config.path("video");
         FrameSourceFactory sources = video != null
                 ? VideoFileSource.factory(video, !config.flag("video.fast"), clock)
-                : WebcamSource.factory(config.camera(), clock);
+                : Cameras.factory(config.camera(), clock);
         SourceInfo info = video != null ? SourceInfo.of(video) : SourceInfo.of(config.camera());
         ArmController controller = controller();
         ServerEndpoint endpoint = serverEndpoint();
@@ -226,7 +226,7 @@ final class ClientRun {
             return;
         }
         try (HandDetector detector = Detectors.create(config.string("vision.detector"))) {
-            WarmUp.Result r = WarmUp.run(detector, controller(), widthPx, heightPx, warmUpFrames, clock);
+            WarmUp.Result r = WarmUp.run(detector, controller(), servos, widthPx, heightPx, warmUpFrames, clock);
             err.printf("client: warmed up on %d synthetic %dx%d frames in %d ms (the glove found in %d)%n",
                     r.frames(), widthPx, heightPx, r.elapsedNs() / 1_000_000, r.handFrames());
         }

@@ -1,11 +1,10 @@
 package org.glovearm.client.capture;
 
-import org.glovearm.client.base.Clock;
-
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
+import org.glovearm.client.base.Clock;
 import org.glovearm.client.opencv.OpenCv;
 import org.opencv.core.Mat;
 import org.opencv.imgproc.Imgproc;
@@ -77,6 +76,9 @@ public final class WebcamSource implements FrameSource {
         if (s.manualExposure()) {
             capture.set(Videoio.CAP_PROP_AUTO_EXPOSURE, V4L2_MANUAL_EXPOSURE);
             capture.set(Videoio.CAP_PROP_EXPOSURE, s.exposure());
+        }
+        if (s.manualGain()) {
+            capture.set(Videoio.CAP_PROP_GAIN, s.gain());
         }
     }
 

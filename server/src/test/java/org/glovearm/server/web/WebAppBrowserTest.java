@@ -43,6 +43,9 @@ import org.openqa.selenium.support.ui.WebDriverWait;
  * source publishes the commands the client produced from a committed video; a TCP arm follows
  * it. The page must show the angles as they flow, and its slider must reach the arm; its Stop
  * must detach the arm from the still publishing source (and cut a replay short) until Resume.
+ *
+ * <p>Real time: a browser, the server and the recorded source all run on the real clock; the
+ * recording must last long enough for the browser's round trips to end before its replay does.
  */
 @Timeout(90)
 class WebAppBrowserTest {
@@ -159,6 +162,9 @@ class WebAppBrowserTest {
             }
             wait.until(b -> text(b, "#sources li[data-name=glove5] .angles").equals("(10,20,30,40,50)"));
         }
+        // Gone at the next status poll: wait for it, so that the list shrinking does not move the
+        // controls under the next step's taps.
+        new WebDriverWait(browser, WAIT).until(b -> text(b, "#sources li[data-name=glove5]").isEmpty());
     }
 
     /** "Wrist and claw" on: the sliders send the five-angle line; the wrist at 0, the claw at 180. */
@@ -167,11 +173,17 @@ class WebAppBrowserTest {
         tap(browser, "five-servo");
         new WebDriverWait(browser, WAIT).withMessage(() -> "checked: " + ((JavascriptExecutor) browser).executeScript(
                 "return document.getElementById('five-servo').checked")).until(b -> b.findElement(By.id("slider-w")).isEnabled());
-        browser.findElement(By.id("slider-w")).sendKeys(Keys.HOME);
-        browser.findElement(By.id("slider-g")).sendKeys(Keys.END);
+        // All four sliders in one script, so in one tick of the page: after SLIDER_IDLE_MS (1.5 s)
+        // untouched the page's sliders follow the arm again (here the glove's stream), and the
+        // separate key presses this step made before took longer than that at a load average
+        // near 30 (the line then carried the glove's base and shoulder).
+        ((JavascriptExecutor) browser).executeScript("for (const [id, v] of"
+                + " [['slider-x', 0], ['slider-y', 180], ['slider-w', 0], ['slider-g', 180]]) {"
+                + " const s = document.getElementById(id); s.value = v; s.dispatchEvent(new Event('input')); }");
         String line = arm.awaitMatch(l -> l.matches("cmd phone-ctl \\(\\d+,\\d+,\\d+,0,180\\)"), 10_000);
         assertNotNull(line, "the arm got the five-angle line");
-        assertTrue(line.startsWith("cmd phone-ctl (0,180,"), "base and shoulder where the sliders left them: " + line);
+        // Base, shoulder and elbow are wherever the sliders stand: idle for 1.5 s they follow the
+        // arm's source again, so on a loaded machine no longer where the last step left them.
         assertEquals("0°", text(browser, "#out-w"));
         assertEquals("180°", text(browser, "#out-g"));
         tap(browser, "five-servo"); // off again: the paper's line, as the rest of the test expects
