@@ -42,6 +42,7 @@ class PackageRulesTest {
     /** Outside libraries and the one package each may be used from. */
     static final Map<String, String> LIBRARY_OWNER = Map.of(
             "org.eclipse.jetty", "web",
+            "io.netty", "transport",
             "picocli", "cli",
             "com.hivemq", "bridge",
             "org.HdrHistogram", "hub");
