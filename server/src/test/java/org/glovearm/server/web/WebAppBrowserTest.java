@@ -179,8 +179,7 @@ class WebAppBrowserTest {
                 + " const s = document.getElementById(id); s.value = v; s.dispatchEvent(new Event('input')); }");
         String line = arm.awaitMatch(l -> l.matches("cmd phone-ctl \\(\\d+,\\d+,\\d+,0,180\\)"), 10_000);
         assertNotNull(line, "the arm got the five-angle line");
-        // Base, shoulder and elbow are wherever the sliders stand: idle for 1.5 s they follow the
-        // arm's source again, so on a loaded machine no longer where the last step left them.
+        assertTrue(line.startsWith("cmd phone-ctl (0,180,"), "base and shoulder as the script set them: " + line);
         assertEquals("0°", text(browser, "#out-w"));
         assertEquals("180°", text(browser, "#out-g"));
         tap(browser, "five-servo"); // off again: the paper's line, as the rest of the test expects
