@@ -35,7 +35,9 @@
     <!-- Serial ports: the one maintained pure-Java library that opens ptys by path. -->
     <jserialcomm.version>2.11.4</jserialcomm.version>
     <junit.version>5.14.2</junit.version>
-    <!-- SLF4J: one logging API for every module; slf4j-simple in the runnable jars only. -->
+    <!-- SLF4J: one logging API for every module; in the runnable jars its java.util.logging binding,
+         so that the JDK-only ConsoleLog (common-protocol) gives every program one console format
+         (slf4j-simple's format is fixed: thread, level and class name on every line). -->
     <slf4j.version>2.0.17</slf4j.version>
     <!-- picocli: help, version, options and sub-commands without hand-written parsing. -->
     <picocli.version>4.7.7</picocli.version>
@@ -80,7 +82,7 @@
       </dependency>
       <dependency>
         <groupId>org.slf4j</groupId>
-        <artifactId>slf4j-simple</artifactId>
+        <artifactId>slf4j-jdk14</artifactId>
         <version>${slf4j.version}</version>
       </dependency>
       <dependency>
@@ -135,7 +137,7 @@
           <version>3.5.2</version>
           <configuration>
             <!-- The OpenCV JNI library lives outside the JDK's default path. -->
-            <argLine>-Djava.library.path=${opencv.jni.dir}</argLine>
+            <argLine>-Djava.library.path=${opencv.jni.dir} -Djava.util.logging.manager=org.glovearm.protocol.console.ConsoleLog$Manager -Djava.util.logging.config.class=org.glovearm.protocol.console.ConsoleLog$Tests -Dglovearm.log.program=${project.artifactId}</argLine>
             <trimStackTrace>false</trimStackTrace>
             <systemPropertyVariables>
               <glovearm.repo.root>${maven.multiModuleProjectDirectory}</glovearm.repo.root>

@@ -19,7 +19,7 @@
     <dependency><groupId>org.glovearm</groupId><artifactId>common-protocol</artifactId></dependency>
     <dependency><groupId>org.slf4j</groupId><artifactId>slf4j-api</artifactId></dependency>
     <dependency><groupId>info.picocli</groupId><artifactId>picocli</artifactId></dependency>
-    <dependency><groupId>org.slf4j</groupId><artifactId>slf4j-simple</artifactId><scope>runtime</scope></dependency>
+    <dependency><groupId>org.slf4j</groupId><artifactId>slf4j-jdk14</artifactId><scope>runtime</scope></dependency>
     <!-- HdrHistogram: exact-enough percentiles at fixed memory per client for the status
          command's latency columns, and the benchmark's latency against intended send time;
          a hand-written histogram would be coarser and no smaller. No dependencies of its own. -->

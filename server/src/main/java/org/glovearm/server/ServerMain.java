@@ -1,5 +1,6 @@
 package org.glovearm.server;
 
+import org.glovearm.protocol.console.ConsoleLog;
 import java.io.IOException;
 import java.net.BindException;
 import java.net.InetAddress;
@@ -104,6 +105,7 @@ public final class ServerMain implements Callable<Integer> {
     }
 
     public static void main(String[] args) {
+        ConsoleLog.install("server", ConsoleLog.NORMAL);
         System.exit(commandLine().execute(args));
     }
 

@@ -1,5 +1,7 @@
 package org.glovearm.client.app;
 
+import java.util.logging.Level;
+import org.glovearm.protocol.console.ConsoleLog;
 import java.nio.file.AccessDeniedException;
 import java.nio.file.FileAlreadyExistsException;
 import java.nio.file.FileSystemException;
@@ -28,6 +30,7 @@ public final class ClientMain implements Callable<Integer> {
     RunOptions run;
 
     public static void main(String[] args) {
+        ConsoleLog.install("client", ConsoleLog.NORMAL); // -v and --quiet change the level once parsed
         System.exit(commandLine().execute(args));
     }
 
@@ -80,7 +83,12 @@ public final class ClientMain implements Callable<Integer> {
                 }
             }
         }
-        return new CommandLine.RunLast().execute(parsed);
+        Level before = ConsoleLog.level(); // -v and --quiet last as long as the command (tests run many)
+        try {
+            return new CommandLine.RunLast().execute(parsed);
+        } finally {
+            ConsoleLog.level(before);
+        }
     }
 
     @Override

@@ -1,5 +1,6 @@
 package org.glovearm.client.app;
 
+import org.glovearm.protocol.console.ConsoleLog;
 import java.io.IOException;
 import java.io.PrintStream;
 import java.nio.file.Path;
@@ -66,6 +67,9 @@ final class ClientRun {
      * resets an Arduino-class board.
      */
     int execute() throws IOException, InterruptedException {
+        if (options.quiet) {
+            ConsoleLog.quiet(); // warnings only: no info line between the commands' lines or over the progress bar
+        }
         OpenCv.load();
         Path video = config.path("video");
         FrameSourceFactory sources = video != null

@@ -1,5 +1,6 @@
 package org.glovearm.client.app;
 
+import org.glovearm.protocol.console.ConsoleLog;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -25,8 +26,7 @@ public final class ConfigOptions {
     /** Defaults, then the config file; sets the log level first, since loggers are made after parsing. */
     ClientConfig load() throws IOException {
         if (verbose) {
-            // Read by slf4j-simple when the first logger is made, which is after parsing.
-            System.setProperty("org.slf4j.simpleLogger.defaultLogLevel", "debug");
+            ConsoleLog.level(ConsoleLog.VERBOSE);
         }
         Path file = configFile();
         return file == null ? ClientConfig.defaults() : ClientConfig.load(file);

@@ -38,7 +38,7 @@ public final class RunSummary {
 
     @Override
     public String toString() {
-        return String.format("frames %d (ok %d, partial %d, lost %d), LEDs found %d (%.2f a frame), commands %d",
+        return String.format("frames %d (ok %d, partial %d, lost %d), LEDs found %d (%.2f a frame), new commands %d",
                 frames, frames(TrackingStatus.OK), frames(TrackingStatus.PARTIAL), frames(TrackingStatus.LOST),
                 ledsFound, frames == 0 ? 0.0 : (double) ledsFound / frames, commands);
     }

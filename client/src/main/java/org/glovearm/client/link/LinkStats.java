@@ -9,7 +9,10 @@ public record LinkStats(long submitted, long sent, long acknowledged, long rejec
         long timeouts, long reconnects) {
     /** The counters in words, as the client prints them at the end of a run. */
     public String summary() {
+        // submitted > the run's new commands puzzles a reader unless the line says why.
         return String.format("submitted %d, sent %d, acknowledged %d, rejected %d, superseded %d, timeouts %d,"
-                + " reconnects %d", submitted, sent, acknowledged, rejected, superseded, timeouts, reconnects);
+                + " reconnects %d (submitted: new commands and keep-alive re-sends of the last one while the hand"
+                + " rests; superseded: replaced by a newer one before going out)", submitted, sent, acknowledged,
+                rejected, superseded, timeouts, reconnects);
     }
 }

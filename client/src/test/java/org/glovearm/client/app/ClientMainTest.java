@@ -135,6 +135,7 @@ class ClientMainTest {
         assertTrue(o.err().contains("client: capture thread at normal priority: a replay as fast as possible"),
                 o.err());
         assertTrue(o.out().contains("client: frames 60 "), o.out());
+        assertTrue(!o.err().contains("START -> CONNECT"), "--quiet: no info line over the progress bar: " + o.err());
         assertTrue(o.err().matches("(?s).*client: warmed up on 300 synthetic 640x480 frames in [0-9]+ ms"
                 + " \\(the glove found in 288\\).*"), o.err());
     }

@@ -28,7 +28,7 @@ class ClientProcessTest {
         Path out = dir.resolve("client.out");
         Process client = new ProcessBuilder(javaBin.toString(), "-Xmx64m", "-Djava.library.path=/usr/lib/jni",
                 "-cp", System.getProperty("java.class.path"), ClientMain.class.getName(),
-                "run", "--camera", "/dev/video-absent", "--quiet")
+                "run", "--camera", "/dev/video-absent")
                 .redirectErrorStream(true).redirectOutput(out.toFile()).start();
         try {
             awaitLine(out, "the arm holds, retrying in", client);

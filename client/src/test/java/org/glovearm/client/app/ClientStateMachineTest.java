@@ -230,14 +230,14 @@ class ClientStateMachineTest {
         } finally {
             System.setErr(oldErr);
         }
-        List<String> lines = err.toString(StandardCharsets.UTF_8).lines().filter(l -> !l.contains(" DEBUG ")).toList();
-        List<String> warnings = lines.stream().filter(l -> l.contains(" WARN ")).toList();
+        List<String> lines = err.toString(StandardCharsets.UTF_8).lines().filter(l -> !l.contains(": debug: ")).toList();
+        List<String> warnings = lines.stream().filter(l -> l.startsWith("client: warning: ")).toList();
         assertEquals(2, warnings.size(), lines.toString());
         assertTrue(warnings.get(0).endsWith("camera twin failed: device unplugged; the arm holds, retrying in 100 ms, then at"
                 + " most 400 ms apart, until it is back"), warnings.get(0));
         assertTrue(warnings.get(1).endsWith("cannot open camera twin: no such device; the arm holds, retrying in 200 ms,"
                 + " then at most 400 ms apart, until it is back"), warnings.get(1));
-        assertEquals(1, lines.stream().filter(l -> l.contains(" INFO ") && l.contains("camera twin is back, ")
+        assertEquals(1, lines.stream().filter(l -> l.startsWith("client: camera twin is back, ")
                 && l.contains(" ms after it went away")).count(), lines.toString());
         assertTrue(lines.stream().noneMatch(l -> l.contains("ERROR")), "no per-attempt transition lines: " + lines);
     }

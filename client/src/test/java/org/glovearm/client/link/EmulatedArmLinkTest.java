@@ -164,7 +164,7 @@ class EmulatedArmLinkTest {
             assertTrue(lines.get(lines.size() - 1).contains("open on " + link + " again"), lines.toString());
             // A warning per new reason: the device vanishing, the port not there, the port there
             // but not yet openable while the emulator comes up. Never the same one twice.
-            List<String> warnings = lines.stream().filter(l -> l.contains("WARN")).toList();
+            List<String> warnings = lines.stream().filter(l -> l.contains(": warning: ")).toList();
             assertTrue(!warnings.isEmpty() && warnings.size() <= 3, warnings.size() + " warnings for one outage: " + lines);
             assertEquals(warnings.size(), warnings.stream().map(EmulatedArmLinkTest::reason).distinct().count(),
                     "a reason repeated: " + warnings);

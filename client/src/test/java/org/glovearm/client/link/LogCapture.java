@@ -7,7 +7,7 @@ import java.util.Arrays;
 import java.util.List;
 
 /**
- * Captures what the client logs while it is open: slf4j-simple, the client's logger, writes to
+ * Captures what the client logs while it is open: ConsoleLog (common-protocol), the logging handler, writes to
  * whatever {@code System.err} is at the time of each line. Tests read the lines a user would see.
  */
 public final class LogCapture implements AutoCloseable {

@@ -29,7 +29,7 @@ class SerialArmLinkOutageLogTest {
             device.mute(true);
             link.submit(new ArmCommand(4, 5, 6));
             await("four attempts after the board fell silent", () -> device.opens() >= 5);
-            List<String> warnings = log.linesContaining(" WARN ");
+            List<String> warnings = log.linesContaining(": warning: ");
             assertEquals(2, warnings.size(), "the timeout and the give-up, once: " + warnings);
             assertTrue(warnings.get(0).contains("no reply to (4,5,6) within 100 ms"), warnings.toString());
             assertTrue(warnings.get(1).contains("board answers no status query; retrying in"), warnings.toString());

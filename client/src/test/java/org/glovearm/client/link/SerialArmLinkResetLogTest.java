@@ -13,7 +13,7 @@ import org.junit.jupiter.api.Test;
 /**
  * What the user reads when the board resets. Opening an Uno's port resets it, so its banner before
  * any reply is the board starting (info); a reset in mid-session is a warning, and a brown-out says
- * what usually causes it: servos powered from the board. slf4j-simple writes to System.err as it is
+ * what usually causes it: servos powered from the board. ConsoleLog writes to System.err as it is
  * at the time, so the log is captured.
  */
 class SerialArmLinkResetLogTest {
@@ -37,8 +37,8 @@ class SerialArmLinkResetLogTest {
             System.setErr(oldErr);
         }
         String log = err.toString(StandardCharsets.UTF_8);
-        assertTrue(log.contains(" INFO org.glovearm.client.link.SerialArmLink - arm board started: glovearm "), log);
-        assertEquals(1, log.lines().filter(l -> l.contains(" WARN ") && l.contains("arm board reset: glovearm ")).count(),
+        assertTrue(log.contains("client: arm board started: glovearm "), log);
+        assertEquals(1, log.lines().filter(l -> l.contains(": warning: arm board reset: glovearm ")).count(),
                 log);
     }
 

@@ -1,5 +1,6 @@
 package org.glovearm.sim.arm;
 
+import org.glovearm.protocol.console.ConsoleLog;
 import java.io.FileInputStream;
 import java.io.FileOutputStream;
 import java.io.IOException;
@@ -28,6 +29,7 @@ public final class SimulatedArmMain implements Callable<Integer> {
     private boolean quiet;
 
     public static void main(String[] args) {
+        ConsoleLog.install("sim-arm", ConsoleLog.NORMAL);
         System.exit(commandLine().execute(args));
     }
 

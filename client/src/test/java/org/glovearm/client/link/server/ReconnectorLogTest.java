@@ -26,7 +26,7 @@ import org.junit.jupiter.api.io.TempDir;
 /**
  * What a user reads when the server link cannot get through: a wrong port or a wrong token must be
  * a plain warning saying what to check (once per outage and reason, {@code Outage}), not silence
- * (a camera run never ends to show its summary). slf4j-simple writes to whatever System.err is at the time, so the log is captured.
+ * (a camera run never ends to show its summary). ConsoleLog writes to whatever System.err is at the time, so the log is captured.
  */
 @Timeout(30)
 class ReconnectorLogTest {

@@ -67,11 +67,11 @@ class ServerOutageLogTest {
 
     private static void assertOneLineDownAndOneBack(List<String> lines, String role) {
         assertTrue(lines.get(0).contains("connected as " + role), lines.toString());
-        assertTrue(lines.get(1).contains("WARN") && lines.get(1).contains("connection lost"), lines.toString());
+        assertTrue(lines.get(1).contains(": warning: ") && lines.get(1).contains("connection lost"), lines.toString());
         assertTrue(lines.get(lines.size() - 1).contains("connected again as " + role), lines.toString());
         // Between them only a new reason (the refused connects) may add a line, never a repeat:
         // about ten attempts failed.
-        List<String> warnings = lines.stream().filter(l -> l.contains("WARN")).toList();
+        List<String> warnings = lines.stream().filter(l -> l.contains(": warning: ")).toList();
         assertTrue(warnings.size() <= 3, warnings.size() + " warnings for one outage: " + lines);
         assertEquals(warnings.size(), warnings.stream().map(ServerOutageLogTest::reason).distinct().count(),
                 "a reason repeated: " + warnings);
