@@ -10,7 +10,7 @@ import java.util.List;
 import java.util.Map;
 import java.util.concurrent.TimeUnit;
 import org.glovearm.client.capture.CameraSettings;
-import org.glovearm.client.capture.Clock;
+import org.glovearm.client.base.Clock;
 import org.glovearm.client.capture.FrameSourceFactory;
 import org.glovearm.client.capture.VideoFileSource;
 import org.glovearm.client.capture.WebcamSource;
@@ -20,7 +20,7 @@ import org.glovearm.client.control.FuzzyArmController;
 import org.glovearm.client.control.fuzzy.Fcl;
 import org.glovearm.client.control.fuzzy.FclException;
 import org.glovearm.client.link.ArmLink;
-import org.glovearm.client.link.Backoff;
+import org.glovearm.client.base.Backoff;
 import org.glovearm.client.link.LinkStats;
 import org.glovearm.client.link.SerialArmLink;
 import org.glovearm.client.link.SerialPortOpener;
@@ -29,7 +29,7 @@ import org.glovearm.client.link.server.ServerEndpoint;
 import org.glovearm.client.link.server.ServerLink;
 import org.glovearm.client.vision.Detectors;
 import org.glovearm.client.vision.HandDetector;
-import org.glovearm.client.vision.OpenCv;
+import org.glovearm.client.opencv.OpenCv;
 
 /**
  * The {@code run} command: builds the links, the frame source and the pipeline from the config,
@@ -86,7 +86,7 @@ final class ClientRun {
 
     private int execute(FrameSourceFactory sources, SourceInfo info, ArmController controller, HandDetector detector,
             ServerEndpoint endpoint, int priority) throws IOException, InterruptedException {
-        try (GracefulStop onSigterm = GracefulStop.install(this::requestStop)) {
+        try (GracefulStop onSigterm = GracefulStop.install(this::requestStop, config.isSet("serial.port"))) {
             try {
                 openLinks(endpoint, priority);
                 return runAndReport(sources, info, controller, detector, priority);
