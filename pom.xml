@@ -145,6 +145,7 @@
             <environmentVariables>
               <!-- Not the installed /etc/glovearm/client.properties: tests must not drive a real arm. -->
               <GLOVEARM_SYSTEM_CONFIG>${project.build.directory}/no-system-config.properties</GLOVEARM_SYSTEM_CONFIG>
+              <GLOVEARM_SERVER_CONFIG>${project.build.directory}/no-system-config.properties</GLOVEARM_SERVER_CONFIG>
               <!-- OpenCV's native warnings (videoio backends tried, absent cameras) as the launchers set it. -->
               <OPENCV_LOG_LEVEL>ERROR</OPENCV_LOG_LEVEL>
             </environmentVariables>
@@ -252,6 +253,7 @@
             </jvmArgs>
             <environmentVariables>
               <GLOVEARM_SYSTEM_CONFIG>${project.build.directory}/no-system-config.properties</GLOVEARM_SYSTEM_CONFIG>
+              <GLOVEARM_SERVER_CONFIG>${project.build.directory}/no-system-config.properties</GLOVEARM_SERVER_CONFIG>
             </environmentVariables>
             <timeoutConstant>8000</timeoutConstant>
           </configuration>

@@ -7,6 +7,8 @@
 #   DEMO_FRAME  the frame drawn in the figures (default 30)
 #   DEMO_ARM    firmware (default): the real ATmega328p firmware running in the simavr emulator,
 #               whose servo pulse widths are measured; java: the pure-Java simulated arm on a socat pty
+#   DEMO_KEEP   1: after the replay, keep the server, its web app and the arm up until Ctrl-C (to look
+#               at the web app, or to run the client or doctor against the arm yourself)
 set -euo pipefail
 export OPENCV_LOG_LEVEL="${OPENCV_LOG_LEVEL:-ERROR}" # OpenCV's native warnings off; set it to INFO to see them
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -25,26 +27,31 @@ case "$arm_kind" in
   java) start_java_arm ;;         # the pure-Java twin on a socat pty
   *) echo "demo: DEMO_ARM is firmware or java, not $arm_kind" >&2; exit 2 ;;
 esac
-start_server --web-port 0
+keep=${DEMO_KEEP:-0}
+start_server --web-port 0 --controller-link
 port=$server_port
 token=$source_token
-web_port=""
-for _ in $(seq 40); do # printed just after the server's own line
-  web_port=$(sed -n 's/^glovearm web app on port \([0-9]*\).*/\1/p' "$run/server.log")
-  [ -n "$web_port" ] && break
+web_link=""
+for _ in $(seq 40); do # the server prints its web app's links (first start) just after its own line
+  web_link=$(sed -n 's/^glovearm web app, to watch and control (keep it to yourself): //p' "$run/server.log")
+  [ -n "$web_link" ] && break
   sleep 0.05
 done
-observer=$(sed -n 's/^observer=//p' "$run/server/tokens.properties")
 echo "demo: server on 127.0.0.1:$port, $arm_kind arm on $run/client"
-[ -z "$web_port" ] || echo "demo: phone view at http://127.0.0.1:$web_port/#observer=$observer (while the demo runs)"
+if [ -n "$web_link" ]; then
+  if [ "$keep" = 1 ]; then when="until Ctrl-C"; else when="while the demo runs; DEMO_KEEP=1 keeps it up"; fi
+  echo "demo: web app (this machine's browser) at $web_link ($when)"
+fi
 
 # The client replays the video at its own frame rate into the arm and the server.
 java -Djava.library.path=/usr/lib/jni -jar client/target/client-0.1.0-SNAPSHOT.jar \
   --video "$video" --serial "$run/client" --server "127.0.0.1:$port" --name glove --token "$token" \
   --trace "$out/trace.csv" --figures "$out" --figure-frame "$frame"
 
-kill "$arm_pid" 2>/dev/null || true
-wait "$arm_pid" 2>/dev/null || true
+if [ "$keep" != 1 ]; then
+  kill "$arm_pid" 2>/dev/null || true
+  wait "$arm_pid" 2>/dev/null || true
+fi
 if [ "$arm_kind" = firmware ]; then
   # The last measured pulse width of each servo channel, in emulated time (docs/protocol.md).
   grep '^pulse ' "$run/arm.log" | awk '{ for (i = 2; i <= NF; i++) { split($i, kv, "="); f[kv[1]] = kv[2] }
@@ -58,3 +65,8 @@ echo "demo: trace in $out/trace.csv, figures in $out/fig2-binary.png and $out/fi
 echo "demo: next, with hardware: wire the glove and the arm (README, \"Wiring\"), flash the board"
 echo "      (make -C firmware flash PORT=/dev/ttyACM0) and check the set-up with the client's doctor:"
 echo "      java -Djava.library.path=/usr/lib/jni -jar client/target/client-0.1.0-SNAPSHOT.jar doctor --serial /dev/ttyACM0"
+if [ "$keep" = 1 ]; then
+  echo "demo: DEMO_KEEP=1: the server (127.0.0.1:$port, source token $token), its web app and the arm"
+  echo "      (serial device $run/client) stay up; Ctrl-C ends the demo and removes $run"
+  wait "$arm_pid" || true # until Ctrl-C (the EXIT/INT trap stops everything) or the arm ends
+fi

@@ -17,7 +17,7 @@ trap cleanup EXIT INT TERM
 
 # The real firmware ELF in the simavr harness, which makes the pty and links it at $run/client.
 start_firmware_arm() {
-  "${rig[@]}" build/sim/glovearm_sim --link "$run/client" --ignore-stdin firmware/build/glovearm-simavr.elf \
+  "${rig[@]}" build/sim/glovearm_sim --link "$run/client" --ignore-stdin --max-wall-s 0 firmware/build/glovearm-simavr.elf \
     >"$run/arm.log" 2>&1 &
   arm_pid=$!
   pids+=("$arm_pid")

@@ -120,8 +120,8 @@
               <mapper><type>perm</type><prefix>/lib/systemd/system</prefix><filemode>644</filemode></mapper>
             </data>
             <data>
-              <src>${project.basedir}/src/deb/glovearm-server.default</src>
-              <dst>/etc/default/glovearm-server</dst>
+              <src>${project.basedir}/src/deb/server.properties</src>
+              <dst>/etc/glovearm/server.properties</dst>
               <type>file</type>
               <conffile>true</conffile>
               <mapper><type>perm</type><filemode>644</filemode></mapper>

@@ -123,16 +123,15 @@ class InstalledPackageIT {
             String[] user = root.check("getent", "passwd", "glovearm-server").strip().split(":");
             assertEquals("/var/lib/glovearm-server", user[5]);
             assertTrue(Integer.parseInt(user[2]) < 1000, "a system user: " + String.join(":", user));
-            assertEquals("root:root 644", stat(root, "/etc/default/glovearm-server"));
-            assertEquals(Files.readString(Path.of("../server/src/deb/glovearm-server.default")),
-                    root.read("/etc/default/glovearm-server"));
+            assertEquals("root:root 644", stat(root, "/etc/glovearm/server.properties"));
+            assertEquals(Files.readString(Path.of("../server/src/deb/server.properties")),
+                    root.read("/etc/glovearm/server.properties"));
             assertEquals("root:root 755", stat(root, "/usr/bin/glovearm-server"));
             assertEnabled(root, "glovearm-server.service");
 
-            // The admin's edit of the conffile the unit reads (EnvironmentFile=): loopback only and
-            // any free port, so the test talks to 127.0.0.1 alone and collides with nothing.
-            root.check("sh", "-c", "echo 'GLOVEARM_SERVER_ARGS=\"--bind 127.0.0.1 --port 0\"'"
-                    + " > /etc/default/glovearm-server");
+            // The admin's edit of the conffile the unit reads (--config): loopback only and any free
+            // port, so the test talks to 127.0.0.1 alone and collides with nothing.
+            root.check("sed", "-i", "s/^bind=.*/bind=127.0.0.1/; s/^port=.*/port=0/", "/etc/glovearm/server.properties");
             SystemdUnit unit = SystemdUnit.parse(root.read("/lib/systemd/system/glovearm-server.service"));
             try (EmulatedService server = EmulatedService.start(root, unit, "glovearm-server")) {
                 int port = Integer.parseInt(server.awaitLine(SERVER_PORT, START_TIMEOUT).group(1));
@@ -146,7 +145,7 @@ class InstalledPackageIT {
                         welcome);
                 assertCleanStop(unit, server.stop());
             }
-            removeReinstallAndPurge(root, "glovearm-server", "/etc/default/glovearm-server",
+            removeReinstallAndPurge(root, "glovearm-server", "/etc/glovearm/server.properties",
                     "/var/lib/glovearm-server", List.of("/usr/bin/glovearm-server", "/usr/share/glovearm-server",
                             "/lib/systemd/system/glovearm-server.service", "/usr/share/doc/glovearm-server"));
             assertEquals(String.join(":", user), root.check("getent", "passwd", "glovearm-server").strip(),

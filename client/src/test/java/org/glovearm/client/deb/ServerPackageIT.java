@@ -31,7 +31,7 @@ class ServerPackageIT {
         assertTrue(contents.matches("(?s).*-rwxr-xr-x [^\n]* \\./usr/bin/glovearm-server\n.*"), contents);
         assertTrue(contents.contains("./usr/share/doc/glovearm-server/README.md"), contents);
         Path control = deb.control(tmp.resolve("control"));
-        assertEquals("/etc/default/glovearm-server", Files.readString(control.resolve("conffiles")).trim());
+        assertEquals("/etc/glovearm/server.properties", Files.readString(control.resolve("conffiles")).trim());
 
         Path root = deb.unpack(tmp.resolve("root"));
         String unit = Files.readString(root.resolve("lib/systemd/system/glovearm-server.service"));

@@ -99,6 +99,11 @@ public final class WebServer implements AutoCloseable {
         return connector.getLocalPort();
     }
 
+    /** True when the page is served over TLS (https and wss). */
+    public boolean secure() {
+        return secure;
+    }
+
     /** The page's address on the bound interface. */
     public URI pageUri() {
         String host = config.bindAddress.getHostAddress();

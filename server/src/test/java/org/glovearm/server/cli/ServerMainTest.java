@@ -104,4 +104,78 @@ class ServerMainTest {
             p.destroyForcibly();
         }
     }
+
+    /** Runs {@code args} in-process with stdout captured (the links and tokens are printed there). */
+    private static String stdout(String... args) {
+        java.io.PrintStream old = System.out;
+        java.io.ByteArrayOutputStream bytes = new java.io.ByteArrayOutputStream();
+        try {
+            System.setOut(new java.io.PrintStream(bytes, true, StandardCharsets.UTF_8));
+            StringWriter err = new StringWriter();
+            CommandLine cl = ServerMain.commandLine(args);
+            cl.setErr(new PrintWriter(err, true));
+            int status = cl.execute(args);
+            return status + "\n" + bytes.toString(StandardCharsets.UTF_8) + err;
+        } finally {
+            System.setOut(old);
+        }
+    }
+
+    @Test
+    void theConfigFileSetsOptionsTheCommandLineOverridesAndUnknownKeysAreRefused() throws Exception {
+        Path config = dir.resolve("server.properties");
+        java.nio.file.Files.writeString(config, "# the PC's server\ndata-dir=" + dir.resolve("data")
+                + "\nweb-port=8080\nlink-host=pc.local\n");
+        String link = stdout("--config", config.toString(), "--print-link");
+        assertTrue(link.startsWith("0\n"), link);
+        java.util.Properties tokens = new java.util.Properties();
+        try (var r = java.nio.file.Files.newBufferedReader(dir.resolve("data/tokens.properties"))) {
+            tokens.load(r);
+        }
+        assertTrue(link.contains("glovearm web app, to watch (open it on the phone): http://pc.local:8080/#observer="
+                + tokens.getProperty("observer") + "\n"), link);
+        assertTrue(!link.contains("controller="), "the controller token only when asked: " + link);
+        String both = stdout("-c", config.toString(), "--print-link", "--controller-link", "--web-port", "9090");
+        assertTrue(both.contains("http://pc.local:9090/#observer=" + tokens.getProperty("observer") + "&controller="
+                + tokens.getProperty("controller") + "\n"), "the command line wins over the file: " + both);
+
+        java.nio.file.Files.writeString(config, "data-dir=" + dir + "\nprot=7077\n");
+        String typo = stdout("-c", config.toString());
+        assertTrue(typo.startsWith("2\n"), typo);
+        assertTrue(typo.contains("glovearm-server: config file " + config + ": unknown key 'prot' (known keys: bind,"
+                + " port, data-dir,"), typo);
+        String help = stdout("-c", config.toString(), "--help");
+        assertTrue(help.startsWith("0\n") && help.contains("KEY its long name without the dashes: bind, port,"), help);
+        String noDir = stdout("--port", "0");
+        assertTrue(noDir.startsWith("2\n") && noDir.contains("--data-dir DIR is needed"), noDir);
+        String badLevel = stdout("--data-dir", dir.toString(), "--log-level", "loud");
+        assertTrue(badLevel.contains("--log-level is error, warn, info or debug, not 'loud'"), badLevel);
+    }
+
+    /** At the first start, with the web app on, the server prints the phone's link with the observer token. */
+    @Test
+    void theFirstStartPrintsTheWebAppsLink() throws Exception {
+        Process p = new ProcessBuilder(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
+                "-cp", System.getProperty("java.class.path"), ServerMain.class.getName(),
+                "--bind", "127.0.0.1", "--port", "0", "--web-port", "0", "--data-dir", dir.toString(), "--quiet")
+                .redirectErrorStream(true).start();
+        try {
+            BufferedReader out = new BufferedReader(new InputStreamReader(p.getInputStream(), StandardCharsets.UTF_8));
+            List<String> lines = new ArrayList<>();
+            String line;
+            while ((line = out.readLine()) != null && !line.startsWith("glovearm web app, to watch")) {
+                lines.add(line);
+            }
+            assertNotNull(line, "no link in " + lines);
+            String observer = lines.stream().filter(l -> l.startsWith("  observer = ")).findFirst().orElseThrow()
+                    .substring("  observer = ".length());
+            assertTrue(line.matches("glovearm web app, to watch \\(open it on the phone\\): http://127\\.0\\.0\\.1:"
+                    + "[0-9]+/#observer=" + observer), line);
+            assertTrue(lines.stream().noneMatch(l -> l.startsWith("server: ")), "--quiet: no info lines " + lines);
+        } finally {
+            p.destroy();
+            p.waitFor(20, TimeUnit.SECONDS);
+            p.destroyForcibly();
+        }
+    }
 }
