@@ -161,6 +161,8 @@
             <archive>
               <manifest>
                 <mainClass>${glovearm.main.class}</mainClass>
+                <!-- Implementation-Version: what each program's version option prints, the pom's version. -->
+                <addDefaultImplementationEntries>true</addDefaultImplementationEntries>
                 <addClasspath>true</addClasspath>
                 <classpathPrefix>lib/</classpathPrefix>
               </manifest>
@@ -202,6 +204,75 @@
           <groupId>org.apache.maven.plugins</groupId>
           <artifactId>maven-enforcer-plugin</artifactId>
           <version>3.5.0</version>
+        </plugin>
+        <plugin>
+          <!-- A package's generated documents, in target/deb-doc, for jdeb (declared before it in a
+               module, after the jar and dependency plugins): the man pages (picocli's
+               ManPageGenerator writes AsciiDoc from the command's own options, asciidoctor turns
+               it into troff), the bash completion (picocli's AutoComplete) and the changelog with
+               the package's version; gzip -9n as Debian policy asks. -->
+          <groupId>org.apache.maven.plugins</groupId>
+          <artifactId>maven-antrun-plugin</artifactId>
+          <version>3.1.0</version>
+          <dependencies>
+            <dependency>
+              <groupId>info.picocli</groupId>
+              <artifactId>picocli-codegen</artifactId>
+              <version>${picocli.version}</version>
+            </dependency>
+          </dependencies>
+          <executions>
+            <execution>
+              <id>deb-doc</id>
+              <phase>package</phase>
+              <goals><goal>run</goal></goals>
+              <configuration>
+                <target>
+                  <property name="doc" value="${project.build.directory}/deb-doc"/>
+                  <delete dir="${doc}"/>
+                  <mkdir dir="${doc}/adoc"/>
+                  <mkdir dir="${doc}/man1"/>
+                  <path id="program">
+                    <pathelement location="${project.build.outputDirectory}"/>
+                    <fileset dir="${project.build.directory}/lib" includes="*.jar"/>
+                    <path refid="maven.plugin.classpath"/>
+                  </path>
+                  <java classname="picocli.codegen.docgen.manpage.ManPageGenerator" classpathref="program"
+                        fork="true" failonerror="true">
+                    <arg value="--outdir=${doc}/adoc"/>
+                    <arg value="${glovearm.main.class}"/>
+                  </java>
+                  <apply executable="asciidoctor" parallel="true" failonerror="true">
+                    <arg value="--backend=manpage"/>
+                    <arg value="--destination-dir=${doc}/man1"/>
+                    <arg value="--attribute=mansource=glovearm ${project.version}"/>
+                    <arg value="--attribute=manmanual=glovearm"/>
+                    <arg value="--attribute=reproducible"/>
+                    <fileset dir="${doc}/adoc" includes="*.adoc"/>
+                  </apply>
+                  <apply executable="gzip" failonerror="true">
+                    <arg value="-9nf"/>
+                    <fileset dir="${doc}/man1" includes="*.1"/>
+                  </apply>
+                  <java classname="picocli.AutoComplete" classpathref="program" fork="true" failonerror="true">
+                    <arg value="--name=${deb.name}"/>
+                    <arg value="--completionScript=${doc}/${deb.name}"/>
+                    <arg value="--force"/>
+                    <arg value="${glovearm.main.class}"/>
+                  </java>
+                  <!-- Sourced by bash-completion, never run: no #! line (lintian). -->
+                  <replaceregexp file="${doc}/${deb.name}" match="\A#![^\n]*\n" replace=""/>
+                  <copy file="${project.basedir}/src/deb/changelog" tofile="${doc}/changelog">
+                    <filterset><filter token="DEB_VERSION" value="${deb.version}"/></filterset>
+                  </copy>
+                  <exec executable="gzip" failonerror="true" output="${doc}/changelog.gz" logError="true">
+                    <arg value="-9nc"/>
+                    <arg value="${doc}/changelog"/>
+                  </exec>
+                </target>
+              </configuration>
+            </execution>
+          </executions>
         </plugin>
         <plugin>
           <!-- jdeb builds .deb files in pure Java (no dpkg-buildpackage, no debian/ tree) from a

@@ -93,6 +93,11 @@
       <plugin><groupId>org.apache.maven.plugins</groupId><artifactId>maven-jar-plugin</artifactId></plugin>
       <plugin><groupId>org.apache.maven.plugins</groupId><artifactId>maven-dependency-plugin</artifactId></plugin>
       <plugin>
+        <!-- The man pages, bash completion and changelog the package carries (parent pom). -->
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-antrun-plugin</artifactId>
+      </plugin>
+      <plugin>
         <!-- The Debian package (src/deb, README "Install"); after the two plugins above. -->
         <groupId>org.vafer</groupId>
         <artifactId>jdeb</artifactId>
@@ -125,6 +130,40 @@
               <type>file</type>
               <conffile>true</conffile>
               <mapper><type>perm</type><filemode>644</filemode></mapper>
+            </data>
+            <data>
+              <!-- Debian policy 12.5 and 12.7: the licence terms and the changelog; lintian (the
+                   package tests) checks both. -->
+              <src>${project.basedir}/src/deb/copyright</src>
+              <type>file</type>
+              <mapper><type>perm</type><prefix>/usr/share/doc/glovearm-server</prefix><filemode>644</filemode></mapper>
+            </data>
+            <data>
+              <!-- The lintian warnings left, each with why (README.Debian says the same). -->
+              <src>${project.basedir}/src/deb/lintian-overrides</src>
+              <dst>/usr/share/lintian/overrides/glovearm-server</dst>
+              <type>file</type>
+              <mapper><type>perm</type><filemode>644</filemode></mapper>
+            </data>
+            <data>
+              <src>${project.basedir}/src/deb/README.Debian</src>
+              <type>file</type>
+              <mapper><type>perm</type><prefix>/usr/share/doc/glovearm-server</prefix><filemode>644</filemode></mapper>
+            </data>
+            <data>
+              <src>${project.build.directory}/deb-doc/changelog.gz</src>
+              <type>file</type>
+              <mapper><type>perm</type><prefix>/usr/share/doc/glovearm-server</prefix><filemode>644</filemode></mapper>
+            </data>
+            <data>
+              <src>${project.build.directory}/deb-doc/man1</src>
+              <type>directory</type>
+              <mapper><type>perm</type><prefix>/usr/share/man/man1</prefix><filemode>644</filemode></mapper>
+            </data>
+            <data>
+              <src>${project.build.directory}/deb-doc/glovearm-server</src>
+              <type>file</type>
+              <mapper><type>perm</type><prefix>/usr/share/bash-completion/completions</prefix><filemode>644</filemode></mapper>
             </data>
             <data>
               <src>${project.basedir}/../README.md</src>

@@ -2,6 +2,7 @@ package org.glovearm.client.app;
 
 import java.util.logging.Level;
 import org.glovearm.protocol.console.ConsoleLog;
+import org.glovearm.protocol.console.Versions;
 import java.nio.file.AccessDeniedException;
 import java.nio.file.FileAlreadyExistsException;
 import java.nio.file.FileSystemException;
@@ -100,8 +101,7 @@ public final class ClientMain implements Callable<Integer> {
     static final class Version implements CommandLine.IVersionProvider {
         @Override
         public String[] getVersion() {
-            String v = ClientMain.class.getPackage().getImplementationVersion();
-            return new String[] {"glovearm client " + (v == null ? "0.1.0-SNAPSHOT" : v),
+            return new String[] {Versions.of("client", ClientMain.class),
                 "Java " + System.getProperty("java.version") + " on " + System.getProperty("os.arch")};
         }
     }

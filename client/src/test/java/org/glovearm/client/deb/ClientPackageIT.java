@@ -38,7 +38,8 @@ class ClientPackageIT {
         assertTrue(contents.contains("./usr/share/glovearm-client/glovearm-client.jar"), contents);
         assertTrue(contents.contains("./usr/share/glovearm-client/lib/jSerialComm-"), contents);
         assertTrue(contents.contains("./usr/share/glovearm-client/lib/picocli-"), contents);
-        assertTrue(contents.contains("./usr/share/glovearm-client/lib/opencv-4.6.0.jar -> /usr/share/java/opencv.jar"),
+        // Relative, as policy 10.5 wants within /usr: it resolves in any root the package is installed into.
+        assertTrue(contents.contains("./usr/share/glovearm-client/lib/opencv-4.6.0.jar -> ../../java/opencv.jar"),
                 contents);
         assertFalse(contents.matches("(?s).*-rw[^\n]*opencv[^\n]*\\.jar\n.*"), "no OpenCV jar of its own: " + contents);
         assertFalse(contents.contains(".so"), "no native library of its own: " + contents);
@@ -65,9 +66,15 @@ class ClientPackageIT {
 
         String jar = root.resolve("usr/share/glovearm-client/glovearm-client.jar").toString();
         String version = run(java(), "-jar", jar, "--version");
-        assertTrue(version.startsWith("glovearm client "), version);
-        // doctor loads OpenCV through lib/opencv-4.6.0.jar -> /usr/share/java/opencv.jar and /usr/lib/jni;
-        // it exits non-zero here, as there is no camera on this machine.
+        // One version everywhere: the package's, the jar's, the changelog's (the pom's, with ~ for -).
+        assertTrue(version.startsWith("glovearm client " + VERSION.replace('~', '-') + "\n"), version);
+        String changelog = run("sh", "-c", "zcat " + root.resolve("usr/share/doc/glovearm-client/changelog.gz"));
+        assertTrue(changelog.startsWith("glovearm-client (" + VERSION + ") "), changelog);
+        // doctor loads OpenCV through lib/opencv-4.6.0.jar -> ../../java/opencv.jar and /usr/lib/jni; the
+        // dependency libopencv-java is this machine's, so its jar is linked into the unpacked root. It
+        // exits non-zero here, as there is no camera on this machine.
+        Files.createDirectories(root.resolve("usr/share/java"));
+        Files.createSymbolicLink(root.resolve("usr/share/java/opencv.jar"), Path.of("/usr/share/java/opencv.jar"));
         String report = DebianPackage.output(java(), "-Djava.library.path=/usr/lib/jni", "-jar", jar, "doctor",
                 "--config", root.resolve("etc/glovearm/client.properties").toString()).text();
         assertTrue(report.contains("ok    OpenCV native library found (OpenCV 4.6"), report);

@@ -54,6 +54,15 @@ class InstalledPackageIT {
         try (ThrowawayRoot root = ThrowawayRoot.open(tmp)) {
             assertFalse(root.exists("/run/systemd/system"), "no systemd running, as on this machine");
             install(root, deb, "glovearm-client");
+            // The manual and bash's tab completion, as a user finds them after the install.
+            String manual = root.check("env", "MANWIDTH=100", "man", "-P", "cat", "glovearm-client");
+            assertTrue(manual.contains("glovearm-client - Track the IR glove") && manual.contains("--config"), manual);
+            assertTrue(root.check("man", "-P", "cat", "glovearm-client-calibrate").contains("--save"));
+            String completion = "source /usr/share/bash-completion/completions/glovearm-client 2>/dev/null;"
+                    + " COMP_WORDS=(glovearm-client %s); COMP_CWORD=%d; _complete_glovearm-client 2>/dev/null;"
+                    + " echo \"${COMPREPLY[*]}\"";
+            assertEquals("doctor", root.check("bash", "-c", String.format(completion, "do", 1)).strip());
+            assertEquals("--steady-frames", root.check("bash", "-c", String.format(completion, "calibrate --st", 2)).strip());
             String[] user = root.check("getent", "passwd", "glovearm").strip().split(":");
             assertEquals("/var/lib/glovearm-client", user[5]);
             assertEquals("/usr/sbin/nologin", user[6]);
@@ -120,6 +129,7 @@ class InstalledPackageIT {
         try (ThrowawayRoot root = ThrowawayRoot.open(tmp)) {
             assertFalse(root.exists("/run/systemd/system"), "no systemd running, as on this machine");
             install(root, deb, "glovearm-server");
+            assertTrue(root.check("man", "-P", "cat", "glovearm-server").contains("--print-link"));
             String[] user = root.check("getent", "passwd", "glovearm-server").strip().split(":");
             assertEquals("/var/lib/glovearm-server", user[5]);
             assertTrue(Integer.parseInt(user[2]) < 1000, "a system user: " + String.join(":", user));

@@ -40,5 +40,8 @@ class ServerPackageIT {
         String help = run(java(), "-jar", root.resolve("usr/share/glovearm-server/glovearm-server.jar").toString(),
                 "--help");
         assertTrue(help.contains("--data-dir"), help);
+        String version = run(java(), "-jar", root.resolve("usr/share/glovearm-server/glovearm-server.jar").toString(),
+                "--version");
+        assertEquals("glovearm server " + VERSION.replace('~', '-') + "\n", version);
     }
 }

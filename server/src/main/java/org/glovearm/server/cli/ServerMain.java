@@ -1,6 +1,7 @@
 package org.glovearm.server.cli;
 
 import org.glovearm.protocol.console.ConsoleLog;
+import org.glovearm.protocol.console.Versions;
 import java.io.IOException;
 import java.io.Reader;
 import java.nio.charset.StandardCharsets;
@@ -208,8 +209,7 @@ public final class ServerMain implements Callable<Integer> {
     static final class Version implements CommandLine.IVersionProvider {
         @Override
         public String[] getVersion() {
-            String v = ServerMain.class.getPackage().getImplementationVersion();
-            return new String[] {"glovearm server " + (v == null ? "(development build)" : v)};
+            return new String[] {Versions.of("server", ServerMain.class)};
         }
     }
 

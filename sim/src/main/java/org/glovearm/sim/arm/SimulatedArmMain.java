@@ -19,7 +19,7 @@ import picocli.CommandLine.Option;
  * {@code socat}: the client opens the other end as if it were the board. Prints each accepted
  * command and, on exit (end of input or SIGTERM), a one-line summary.
  */
-@Command(name = "glovearm-sim-arm", mixinStandardHelpOptions = true, version = "glovearm sim-arm 0.1.0",
+@Command(name = "glovearm-sim-arm", mixinStandardHelpOptions = true, versionProvider = SimulatedArmMain.Version.class,
         description = "A simulated arm answering the (x,y,z) serial protocol on a tty or pty.")
 public final class SimulatedArmMain implements Callable<Integer> {
     @Option(names = "--port", required = true, description = "Serial device (pty) to serve.")
@@ -78,5 +78,13 @@ public final class SimulatedArmMain implements Callable<Integer> {
     private static void summarise(SimulatedArm arm) {
         System.out.println("sim-arm: accepted " + arm.received().size() + " commands, rejected "
                 + arm.errors() + " lines, last pose " + arm.pose());
+    }
+
+    /** The jar's version, the pom's, as every glovearm program reports it. */
+    static final class Version implements picocli.CommandLine.IVersionProvider {
+        @Override
+        public String[] getVersion() {
+            return new String[] {org.glovearm.protocol.console.Versions.of("sim-arm", SimulatedArmMain.class)};
+        }
     }
 }

@@ -10,7 +10,7 @@ import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 
 /** Writes the synthetic glove videos and their ground truth: {@code <name>.avi} and {@code <name>.truth.csv}. */
-@Command(name = "generate-videos", mixinStandardHelpOptions = true, version = "glovearm generate-videos 0.1.0",
+@Command(name = "generate-videos", mixinStandardHelpOptions = true, versionProvider = GenerateVideos.Version.class,
         description = "Render the synthetic glove videos with ground truth (deterministic, seeded).")
 public final class GenerateVideos implements Callable<Integer> {
     @Option(names = "--out", defaultValue = "test-videos", description = "Output folder (default: ${DEFAULT-VALUE}).")
@@ -53,5 +53,13 @@ public final class GenerateVideos implements Callable<Integer> {
             }
         }
         return avi;
+    }
+
+    /** The jar's version, the pom's, as every glovearm program reports it. */
+    static final class Version implements picocli.CommandLine.IVersionProvider {
+        @Override
+        public String[] getVersion() {
+            return new String[] {org.glovearm.protocol.console.Versions.of("generate-videos", GenerateVideos.class)};
+        }
     }
 }
