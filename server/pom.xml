@@ -17,6 +17,7 @@
   </properties>
   <dependencies>
     <dependency><groupId>org.glovearm</groupId><artifactId>common-protocol</artifactId></dependency>
+    <dependency><groupId>org.glovearm</groupId><artifactId>common-cli</artifactId></dependency>
     <dependency><groupId>org.slf4j</groupId><artifactId>slf4j-api</artifactId></dependency>
     <dependency><groupId>info.picocli</groupId><artifactId>picocli</artifactId></dependency>
     <dependency><groupId>org.slf4j</groupId><artifactId>slf4j-jdk14</artifactId><scope>runtime</scope></dependency>
@@ -52,14 +53,18 @@
             <configuration>
               <reportsDirectory>${project.build.directory}/pit-reports/hub</reportsDirectory>
               <targetClasses>
-              <param>org.glovearm.server.Outbox*</param>
-              <param>org.glovearm.server.StrikeBucket*</param>
-              <param>org.glovearm.server.Tokens</param>
+              <param>org.glovearm.server.hub.Outbox*</param>
+              <param>org.glovearm.server.hub.StrikeBucket*</param>
+              <param>org.glovearm.server.hub.Permissions*</param>
+              <param>org.glovearm.server.recording.Replayer*</param>
+              <param>org.glovearm.server.auth.Tokens</param>
               </targetClasses>
               <targetTests>
-              <param>org.glovearm.server.OutboxTest</param>
-              <param>org.glovearm.server.StrikeBucketTest</param>
-              <param>org.glovearm.server.TokensTest</param>
+              <param>org.glovearm.server.hub.OutboxTest</param>
+              <param>org.glovearm.server.hub.StrikeBucketTest</param>
+              <param>org.glovearm.server.hub.PermissionsTest</param>
+              <param>org.glovearm.server.recording.ReplayerTest</param>
+              <param>org.glovearm.server.auth.TokensTest</param>
               </targetTests>
             </configuration>
           </execution>
