@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # glovearm firmware for the ATmega328p (Arduino Uno, 16 MHz).
 #   make            both ELFs, their sizes checked against the budget, host tests and fuzzer
 #   make elf        build/glovearm.elf (the board), build/glovearm-simavr.elf (the emulator) and

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Fails when the firmware exceeds its budget. Flash = code + initialised data (.text + .data);
 # static RAM = .data + .bss + .noinit. Usage: check-size.sh ELF FLASH_BYTES RAM_BYTES
 set -euo pipefail

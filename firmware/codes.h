@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * codes.h - the codes of the serial protocol: the reply codes (ok, error:N) and the real-time
  * bytes. A leaf header, so that the pure modules (parser, settings, motion, serial_rx, report)

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * config.h - compile-time features of the glovearm firmware. Override with -D on the make line,
  * e.g. `make BAUD_RATE=115200`.

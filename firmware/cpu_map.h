@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * cpu_map.h - pins and timers of the ATmega328p (Arduino Uno). Only the *_init() functions and
  * the interrupt handlers use these names.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * defaults.h - factory settings, in the units their names carry. They are written to EEPROM when
  * it holds no valid settings and by $RST; docs/protocol.md lists the matching $N settings.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * main.c - glovearm firmware for the ATmega328p: receives (x,y,z) and (x,y,z,w,g) lines over the
  * UART and drives five hobby servos. Start-up order matters: the banner goes out before any

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* motion.c - see motion.h. Angles are kept in centidegrees so slow slew rates still move. */
 #include "motion.h"
 

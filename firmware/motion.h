@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * motion.h - where each servo is and where it is going: targets, the slew-rate limit, the angle
  * limits and the command timeout, stepped once per 20 ms servo frame. Pure logic: the caller

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* nvm.c - EEPROM access for settings.c. */
 #include "nvm.h"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * nvm.h - the byte store under the settings: the AVR's EEPROM in the firmware (nvm.c), an array
  * in the host tests. Only settings.c calls it.

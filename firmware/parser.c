@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * parser.c - the line grammar of docs/protocol.md, hand-written so that it is small and exactly
  * equal to the host codec.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * parser.h - turns one received line into a command. Pure logic: no I/O, compiled for the AVR and
  * for host tests. For every line that does not start with '$' the verdict equals that of the

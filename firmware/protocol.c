@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * protocol.c - assembles received bytes into lines, answers each one, and runs the real-time
  * requests and the 20 ms motion frames. Called from main's loop only.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * protocol.h - the line executor of the glovearm firmware: it assembles lines, answers each one
  * and runs the real-time requests and the servo frames. Its codes are in codes.h. Only main.c and

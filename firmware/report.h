@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * report.h - every line the firmware sends, in one place (docs/protocol.md lists them).
  */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* serial.c - see serial.h. The transmit ring is single-producer single-consumer with 8-bit
  * indices, so neither side needs to disable interrupts. The receive ring (serial_rx.c) is read
  * with interrupts off for a few cycles: its count of lost LFs is written by both sides. */

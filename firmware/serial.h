@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * serial.h - UART0, 8N1, interrupt driven both ways. The receive interrupt picks the real-time
  * bytes of codes.h off the stream into flags; everything else goes to a ring buffer.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* serial_rx.c - see serial_rx.h. */
 #include "serial_rx.h"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * serial_rx.h - the receive side's logic, without registers (serial.c's receive interrupt feeds
  * it, and host tests run it): the real-time requests picked off the stream, and the receive

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* servo.c - see servo.h. Timer1 counts CPU cycles (clk/1). Each compare interrupt is scheduled
  * EDGE_LEAD_TICKS early, waits in write_port_at() for the exact cycle of its edge, then ends one
  * pulse and starts the next with a single port write. So interrupt latency (another ISR running,

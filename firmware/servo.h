@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * servo.h - five servo signals from Timer1 compare A: within each 20 ms frame the channels are
  * pulsed one after another, each edge timed by one compare interrupt (the Arduino Servo

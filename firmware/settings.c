@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * settings.c - validation and storage of settings_t. EEPROM layout: [layout version]
  * [settings_t bytes][CRC-8 of the settings bytes]. A new layout gets a new version, so old

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * settings.h - the persistent settings ($N=V), validated before they are stored, kept in EEPROM
  * with a layout version and a checksum. Pure logic over nvm.h: host-testable.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * simavr_mcu.c - only in the SIMAVR build (build/glovearm-simavr.elf): the .mmcu section that
  * tells the emulator the MCU and its clock. The board build never links this file.

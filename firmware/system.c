@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* system.c - see system.h. */
 #include "system.h"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * system.h - reset cause, the AVR hardware watchdog, soft reset and idle sleep.
  */

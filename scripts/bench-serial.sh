@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Serial link benchmark: commands/s over the emulated 9600-bps link to the real firmware (simavr at
 # real-time speed), raw streaming on the port and the client's SerialArmLink (what submit costs the
 # caller). Usage: scripts/bench-serial.sh [commands per run]

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The server benchmark side by side with Mosquitto (docs/benchmarks.md, "Server").
 # Builds the server's test classes, then runs org.glovearm.server.LoadGenerator, which starts the
 # glovearm server (its own JVM) and Debian's mosquitto on 127.0.0.1 in turn. Arguments go to the

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The fuzzy controller's benchmarks (docs/benchmarks.md, "Fuzzy control"):
 #   scripts/benchmark-smoothing.sh              the jitter-against-lag table (about 10 s of compute)
 #   scripts/benchmark-smoothing.sh --cpu-time   per-frame cost in CPU time (about 20 s)

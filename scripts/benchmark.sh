@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Runs the JMH benchmarks of the client's test tree (client/src/test/java/org/glovearm/client/bench).
 # Usage: scripts/benchmark.sh [JMH arguments...]   e.g. scripts/benchmark.sh VisionBenchmark
 # Without arguments runs VisionBenchmark. Compiles the modules it needs first (no install).

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Client latency and footprint benchmark (docs/benchmarks.md, "Client application"): the client
 # replays a 640x480 glove video at its own 30 fps with -Xmx64m into a simulated arm behind a pty
 # and into the server on loopback, writes its trace (with per-frame latencies) and prints p50/p99

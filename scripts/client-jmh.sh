@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Runs the client's JMH benchmarks (client/src/test/java/org/glovearm/client/bench) on the test
 # class path; arguments go to JMH (e.g. a benchmark name pattern). Compiles first, in the reactor,
 # so the class path holds this tree's modules and never stale copies from ~/.m2.

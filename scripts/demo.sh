@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The main job on embedded defaults, with no hardware: the server on loopback, a simulated arm
 # behind a pseudo-terminal, and the client replaying a bundled glove video into both. Prints the
 # (x,y,z) stream, a summary, and writes the paper's Fig. 2 and Fig. 3 for one frame into build/demo/.

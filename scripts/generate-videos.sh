@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Regenerates the committed synthetic glove videos and their ground truth in test-videos/.
 # Deterministic: the same code writes the same bytes (a sim test checks this).
 set -euo pipefail

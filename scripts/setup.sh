@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Installs what glovearm needs on Debian 12 / Raspberry Pi OS, idempotently:
 #  1. the Debian packages listed in scripts/debian-packages.txt (apt-get, only when missing);
 #  2. Debian's OpenCV jar into the local Maven repository (MAVEN_REPO_LOCAL, default ~/.m2/repository)

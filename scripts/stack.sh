@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Sourced by demo.sh and client-benchmark.sh: starts the parts of a no-hardware glovearm set-up in
 # a scratch folder and stops them on exit. Each start_* leaves the serial device the client opens
 # at $run/client; start_server sets $server_port and $source_token.

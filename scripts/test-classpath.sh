@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Sourced by the scripts that run mains of the client's test tree: compiles the client and the
 # modules it needs (no install into ~/.m2) and sets $cp to the client's test class path. One
 # reactor build, so the project's own modules resolve to their freshly compiled classes.

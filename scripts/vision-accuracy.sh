@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The vision accuracy table: the default and the paper detector side by side on the committed
 # videos (test-videos/) and on the extended set, generated into a temporary folder.
 # Usage: scripts/vision-accuracy.sh [VIDEO_DIR] [--no-extended]

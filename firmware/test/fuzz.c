@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * fuzz.c - a seeded random and structured fuzzer of the parser, the settings and the motion
  * logic, built with the address/undefined sanitizers. Bounded by a time budget and an iteration

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* nvm_fake.c - see nvm_fake.h. Out-of-range addresses abort: settings.c must stay inside. */
 #include "nvm_fake.h"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* nvm_fake.h - the host tests' EEPROM: an array, erased to 0xff like a new chip. */
 #ifndef NVM_FAKE_H
 #define NVM_FAKE_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * unit_tests.c - host tests of the firmware's pure logic (parser, settings, motion), built with
  * gcc and the address/undefined sanitizers by `make test`. Exit status 0 only when all pass.

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Golden tables for glovearm's fuzzy engine, computed by scikit-fuzzy 0.5.0.
 
 Reads an FCL rule file (the subset docs/fuzzy.md describes) with a reader of its own, written

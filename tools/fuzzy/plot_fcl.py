@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Pictures of a rule file for docs/fuzzy.md: every variable's sets, and the control curves or
 surface computed by scikit-fuzzy (the same oracle as the golden tables).
 

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Regenerates the golden tables the Java fuzzy tests read, with scikit-fuzzy as the oracle.
 # Needs Python 3 and: pip install -r tools/fuzzy/requirements.txt. Takes 20..30 minutes on one
 # core: scikit-fuzzy spends ~50 ms on each grid point.

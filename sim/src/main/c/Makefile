@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The firmware emulation harness (glovearm_sim.c over Debian's libsimavr). Output goes to
 # build/sim/ at the repository root (git-ignored). Used by `make firmware` at the top.
 OUT ?= ../../../../build/sim

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * glovearm_sim - runs the real glovearm firmware ELF in simavr (libsimavr), bridges its UART0 to
  * a pseudo-terminal and reports the width of every servo pulse measured in emulated time.

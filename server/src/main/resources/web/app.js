@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The glovearm web app. Two WebSockets to /ws, each speaking the TCP protocol's lines
 // (docs/protocol.md): an observer that receives every source's stream and polls the status
 // table, and, when a controller token is set, a controller that sends the control commands.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Drawing of the Mark II arm (paper, section 3.B) from a command's angles, in side and top view,
 // and the trace of the hand's path. Pure geometry in armPose(); the rest only paints canvases.
 'use strict';

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * The glovearm server: {@link org.glovearm.server.GloveServer} wires the parts together (a
  * transport in front of the hub, the recording desk, the replayer, the MQTT bridge) and is the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * The program, above every other client package: the command line ({@link
  * org.glovearm.client.app.ClientMain} with {@code run}, {@code follow}, {@code calibrate},

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 package org.glovearm.client.base;
 
 /** How well a frame saw the glove; written to the trace as {@code ok}, {@code partial}, {@code lost}. */

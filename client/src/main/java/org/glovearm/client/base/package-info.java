@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * The small vocabulary every other client package may share, and nothing else: time as the
  * loops see it ({@link org.glovearm.client.base.Clock}, injected wherever a loop paces, waits or

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * Where frames come from: the {@link org.glovearm.client.capture.FrameSource} contract and its
  * makers ({@link org.glovearm.client.capture.FrameSourceFactory}), recorded video

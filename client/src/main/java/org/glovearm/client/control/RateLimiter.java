@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 package org.glovearm.client.control;
 
 /** Moves a value toward its target no faster than a rate, in degrees per second; dt is given. */

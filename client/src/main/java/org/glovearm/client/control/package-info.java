@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * From hand measurement to servo command, frame by frame: the {@link
  * org.glovearm.client.control.ArmController} contract the pipeline calls, its inputs ({@link

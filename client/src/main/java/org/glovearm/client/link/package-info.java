@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * Where commands leave the client: the {@link org.glovearm.client.link.ArmLink} contract (never
  * blocks; latest value wins; {@link org.glovearm.client.link.LinkStats}), and the serial arm:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * The paper's image stages, each a unit, and the two detectors that compose them (docs/vision.md):
  * {@link org.glovearm.client.vision.RangeStretch}, {@link org.glovearm.client.vision.BrightPass},

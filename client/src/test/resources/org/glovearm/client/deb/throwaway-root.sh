@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
 # A throw-away copy of this system for the package tests (InstalledPackageIT, via ThrowawayRoot).
 # Run as root inside its own mount namespace (`unshare --mount --propagation private sh THIS DIR`),
 # so none of these mounts is ever seen outside it. DIR gets a tmpfs holding an overlay whose lower

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 package org.glovearm.protocol.console;
 
 /** The version every glovearm program reports: its jar's Implementation-Version, the build's pom version. */

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 package org.glovearm.protocol.net;
 
 /** A TCP protocol line that could not be decoded, or a request that must be refused. */

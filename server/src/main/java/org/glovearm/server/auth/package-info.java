@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * Who may connect as what: {@link org.glovearm.server.auth.Tokens} (one token per role,
  * compared in constant time) and {@link org.glovearm.server.auth.TokenStore} (the owner-only

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * The MQTT bridge: every source's stream out to a broker, arm commands in from it, through the
  * HiveMQ client (its own threads). It taps the hub's stream and delivers to arms as the replayer

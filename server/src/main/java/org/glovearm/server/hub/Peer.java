@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 package org.glovearm.server.hub;
 
 /** The transport under a session (a TCP connection today, a WebSocket later), as the hub sees it. */

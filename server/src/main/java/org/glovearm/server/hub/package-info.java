@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * The server's logic, independent of any transport and of the disk:
  * {@link org.glovearm.server.hub.ClientProtocol} (a client's lines: hello first, deadlines),

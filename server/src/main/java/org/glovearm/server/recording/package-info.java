@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * Recordings and replays: {@link org.glovearm.server.recording.RecordingDesk} does every read
  * and write of a recording on its own thread behind a bounded queue, over a

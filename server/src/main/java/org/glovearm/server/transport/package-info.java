@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * How clients reach the hub: {@link org.glovearm.server.transport.NioTransport} (plain TCP, one
  * selector thread), {@link org.glovearm.server.transport.ThreadedTransport} with

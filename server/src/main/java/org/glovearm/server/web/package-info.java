@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * The web app: Jetty 12 serves the static page and a WebSocket whose messages are the TCP
  * protocol's lines; each socket reaches the hub through a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * The project's own Mamdani fuzzy engine and its rule-file reader: {@link
  * org.glovearm.client.control.fuzzy.Fcl} turns IEC 61131-7 FCL text into a {@link

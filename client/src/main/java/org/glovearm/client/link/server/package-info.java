@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * The client's side of the server (docs/protocol.md, TCP): {@link
  * org.glovearm.client.link.server.ServerLink} (an {@code ArmLink} that publishes as a source) and
