@@ -15,7 +15,7 @@ build: deps
 	$(MVN) -DskipTests install
 
 test: deps firmware-check
-	$(MVN) install
+	scripts/test-summary.sh $(MVN) install # a short summary; the whole log in build/make-test.log
 
 # The ATmega328p firmware (both ELFs, size budget) and its simavr harness build/sim/glovearm_sim,
 # which the Java link tests run; firmware-check adds the firmware's host unit tests and fuzzer.

@@ -47,7 +47,9 @@ class RealFootageTest {
                 return p;
             }
         }
-        assumeTrue(false, "real footage absent: " + file + " not in " + dirs);
+        assumeTrue(false, "real IR footage (not part of the project) absent: " + file + " is in none of " + dirs
+                + "; to run these tests, put the footage there or run `mvn -pl client test -Dtest=RealFootageTest"
+                + " -Dglovearm.real.footage=DIR`");
         throw new AssertionError("unreachable");
     }
 
