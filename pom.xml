@@ -133,8 +133,14 @@
           <artifactId>maven-compiler-plugin</artifactId>
           <version>3.13.0</version>
           <configuration>
+            <!-- Every lint but three: processing (JMH's annotation processor is not ours), serial
+                 (no class is ever serialised) and try. try-with-resources here scopes the life of a
+                 process or a guard (an emulated board, a throwaway root, a SIGTERM hook) whose
+                 close() waits for it to end and so may throw InterruptedException, or that the
+                 block never names: both are what javac's "try" lint reports (38 lines a build),
+                 and both are meant. -->
             <compilerArgs>
-              <arg>-Xlint:all,-processing,-serial</arg>
+              <arg>-Xlint:all,-processing,-serial,-try</arg>
             </compilerArgs>
           </configuration>
         </plugin>

@@ -81,6 +81,8 @@ fuzz: $(BUILD)/fuzz
 	$(BUILD)/fuzz $(FUZZ_SEED) $(FUZZ_SECONDS)
 
 flash: $(BUILD)/glovearm.hex
+	@command -v avrdude >/dev/null || { echo "make flash needs avrdude, which writes the firmware to the board:" \
+	  "sudo apt-get install avrdude" >&2; exit 1; }
 	avrdude -p $(MCU) -c arduino -P $(PORT) -b 115200 -U flash:w:$<:i
 
 $(BUILD):

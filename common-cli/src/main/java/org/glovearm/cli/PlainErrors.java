@@ -26,6 +26,7 @@ public final class PlainErrors {
      * {@code describe} words them on the command's err stream; others are rethrown.
      */
     @SafeVarargs
+    @SuppressWarnings("varargs") // List.of copies the array; it is never stored or written
     public static CommandLine.IExecutionExceptionHandler handler(String program, Function<Exception, String> describe,
             Class<? extends Exception>... plain) {
         List<Class<? extends Exception>> kinds = List.of(plain);

@@ -69,8 +69,9 @@ public final class WebSocketEndpoint implements Session.Listener.AutoDemanding, 
     }
 
     @Override
-    public void onWebSocketClose(int statusCode, String reason) {
+    public void onWebSocketClose(int statusCode, String reason, Callback callback) {
         end();
+        callback.succeed(); // Jetty 12.1's form; the one without a callback is deprecated for removal
     }
 
     @Override
