@@ -31,7 +31,12 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
 
-/** The client side against the real server on 127.0.0.1. */
+/**
+ * The client side against the real server on 127.0.0.1.
+ *
+ * <p>Real time on purpose: real sockets on loopback and the link's own threads, whose reads wait
+ * in the kernel; the reconnect policy itself is tested on stepped time in ReconnectLoopTest.
+ */
 @Timeout(60)
 class ServerLinkTest {
     private static final ClientTiming FAST = new ClientTiming(2_000, 20, 200);
@@ -190,7 +195,9 @@ class ServerLinkTest {
                 ServerLinkInlineTest.await(() -> hellos.size() >= 8, "eight attempts");
             }
         }
-        assertTrue(hellos.stream().allMatch(l -> l.startsWith("hello ")), hellos.toString());
+        // Only the first eight were read before close(): an attempt under way when the link closes
+        // may connect and hang up before its hello (a null line), which is the close, not a retry.
+        assertTrue(hellos.subList(0, 8).stream().allMatch(l -> l.startsWith("hello ")), hellos.toString());
         List<Long> sleeps = clock.sleepsMs();
         assertTrue(sleeps.size() >= 7, sleeps.toString());
         return sleeps.subList(0, 7);
