@@ -16,6 +16,7 @@ import java.nio.file.Path;
 import java.util.concurrent.Callable;
 import java.util.concurrent.CountDownLatch;
 import org.glovearm.cli.PlainErrors;
+import org.glovearm.protocol.net.Role;
 import org.glovearm.server.GloveServer;
 import org.glovearm.server.ServerConfig;
 import org.glovearm.server.auth.TokenStore;
@@ -184,10 +185,10 @@ public final class ServerMain implements Callable<Integer> {
     private void printLinks(String scheme, int port, Tokens tokens) throws IOException {
         String host = linkHost != null ? linkHost : WebLink.hostFor(InetAddress.getByName(bind));
         System.out.println("glovearm web app, to watch (open it on the phone): "
-                + WebLink.of(scheme, host, port, tokens, false));
+                + WebLink.of(scheme, host, port, tokens.of(Role.OBSERVER), null));
         if (controllerLink) {
             System.out.println("glovearm web app, to watch and control (keep it to yourself): "
-                    + WebLink.of(scheme, host, port, tokens, true));
+                    + WebLink.of(scheme, host, port, tokens.of(Role.OBSERVER), tokens.of(Role.CONTROLLER)));
         }
     }
 

@@ -7,8 +7,6 @@ import java.net.InetAddress;
 import java.net.NetworkInterface;
 import java.net.SocketException;
 import java.util.Collections;
-import org.glovearm.protocol.net.Role;
-import org.glovearm.server.auth.Tokens;
 
 /**
  * The web app's ready link: the page's address with the tokens in its fragment
@@ -19,11 +17,11 @@ public final class WebLink {
     private WebLink() {
     }
 
-    /** The link for {@code host}; with {@code controller}, the controls too. Pure. */
-    public static String of(String scheme, String host, int port, Tokens tokens, boolean controller) {
+    /** The link for {@code host}; with a controller token (not null), the controls too. Pure. */
+    public static String of(String scheme, String host, int port, String observerToken, String controllerToken) {
         String h = host.contains(":") && !host.startsWith("[") ? "[" + host + "]" : host;
-        return scheme + "://" + h + ":" + port + "/#observer=" + tokens.of(Role.OBSERVER)
-                + (controller ? "&controller=" + tokens.of(Role.CONTROLLER) : "");
+        return scheme + "://" + h + ":" + port + "/#observer=" + observerToken
+                + (controllerToken != null ? "&controller=" + controllerToken : "");
     }
 
     /**
