@@ -123,7 +123,7 @@ class NameTakenOverTest {
     private static void assertStaysOff(List<String> lines, String role) {
         assertEquals(1, lines.size(), lines.toString());
         String line = lines.get(0);
-        assertTrue(line.contains("ERROR") && line.contains("error:13") && line.contains("runs as " + role)
+        assertTrue(line.startsWith("client: error: ") && line.contains("error:13") && line.contains("runs as " + role)
                 && line.contains("--name"), line);
     }
 }
