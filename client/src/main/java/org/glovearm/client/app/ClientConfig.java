@@ -61,6 +61,7 @@ public final class ClientConfig {
         d.put("camera.fps", "30");
         d.put("camera.fourcc", "MJPG");
         d.put("camera.exposure", "");
+        d.put("camera.gain", "");
         d.put("video", "");
         d.put("video.fast", "false");
         d.put("vision.detector", Detectors.DEFAULT);
@@ -90,8 +91,11 @@ public final class ClientConfig {
     private static Map<String, Check> checkTable() {
         Check text = (c, k) -> { };
         Check device = (c, k) -> {
-            if (c.string(k).isBlank()) {
-                throw c.bad(k, "a camera index (0) or path (/dev/video0)");
+            try {
+                new CameraSettings(c.string(k), 2, 2, 1, "", Double.NaN); // refuses a device of no kind it knows
+            } catch (IllegalArgumentException e) {
+                throw c.bad(k, "a camera index (0) or path (/dev/video0), rpicam (rpicam:N), or gst:PIPELINE ending"
+                        + " in appsink");
             }
         };
         Check name = (c, k) -> {
@@ -127,6 +131,11 @@ public final class ClientConfig {
         m.put("camera.exposure", (c, k) -> {
             if (c.isSet(k)) {
                 c.number(k);
+            }
+        });
+        m.put("camera.gain", (c, k) -> {
+            if (c.isSet(k) && !(c.number(k) > 0)) {
+                throw c.bad(k, "an analogue gain above 0");
             }
         });
         m.put("video", text);
@@ -293,7 +302,8 @@ public final class ClientConfig {
         try {
             return new CameraSettings(string("camera.device"), integer("camera.width"), integer("camera.height"),
                     number("camera.fps"), string("camera.fourcc"),
-                    isSet("camera.exposure") ? number("camera.exposure") : Double.NaN);
+                    isSet("camera.exposure") ? number("camera.exposure") : Double.NaN,
+                    isSet("camera.gain") ? number("camera.gain") : Double.NaN);
         } catch (IllegalArgumentException e) {
             throw new IllegalArgumentException("camera settings: " + e.getMessage(), e);
         }

@@ -11,11 +11,11 @@ import java.util.List;
 import java.util.Map;
 import java.util.concurrent.TimeUnit;
 import org.glovearm.client.base.Backoff;
-import org.glovearm.client.base.Clock;
 import org.glovearm.client.capture.CameraSettings;
+import org.glovearm.client.capture.Cameras;
+import org.glovearm.client.base.Clock;
 import org.glovearm.client.capture.FrameSourceFactory;
 import org.glovearm.client.capture.VideoFileSource;
-import org.glovearm.client.capture.WebcamSource;
 import org.glovearm.client.control.ArmController;
 import org.glovearm.client.control.CartesianMapping;
 import org.glovearm.client.control.WristClawController;
@@ -80,7 +80,7 @@ final class ClientRun {
         Path video = config.path("video");
         FrameSourceFactory sources = video != null
                 ? VideoFileSource.factory(video, !config.flag("video.fast"), clock)
-                : WebcamSource.factory(config.camera(), clock);
+                : Cameras.factory(config.camera(), clock);
         SourceInfo info = video != null ? SourceInfo.of(video) : SourceInfo.of(config.camera());
         ArmController controller = controller();
         ServerEndpoint endpoint = serverEndpoint();
@@ -231,7 +231,7 @@ final class ClientRun {
             return;
         }
         try (HandDetector detector = Detectors.create(config.string("vision.detector"))) {
-            WarmUp.Result r = WarmUp.run(detector, controller(), widthPx, heightPx, warmUpFrames, clock);
+            WarmUp.Result r = WarmUp.run(detector, controller(), servos, widthPx, heightPx, warmUpFrames, clock);
             err.printf("client: warmed up on %d synthetic %dx%d frames in %d ms (the glove found in %d)%n",
                     r.frames(), widthPx, heightPx, r.elapsedNs() / 1_000_000, r.handFrames());
         }
