@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The two commands of the README: `make test` and `make demo`. Both install what is missing first.
 MVN ?= mvn -B --no-transfer-progress
 JAVA_LIB_PATH := /usr/lib/jni
@@ -14,7 +15,7 @@ build: deps
 	$(MVN) -DskipTests install
 
 test: deps firmware-check
-	$(MVN) install
+	scripts/test-summary.sh $(MVN) install # a short summary; the whole log in build/make-test.log
 
 # The ATmega328p firmware (both ELFs, size budget) and its simavr harness build/sim/glovearm_sim,
 # which the Java link tests run; firmware-check adds the firmware's host unit tests and fuzzer.

@@ -37,7 +37,9 @@
     <!-- Serial ports: the one maintained pure-Java library that opens ptys by path. -->
     <jserialcomm.version>2.11.4</jserialcomm.version>
     <junit.version>5.14.2</junit.version>
-    <!-- SLF4J: one logging API for every module; slf4j-simple in the runnable jars only. -->
+    <!-- SLF4J: one logging API for every module; in the runnable jars its java.util.logging binding,
+         so that the JDK-only ConsoleLog (common-protocol) gives every program one console format
+         (slf4j-simple's format is fixed: thread, level and class name on every line). -->
     <slf4j.version>2.0.17</slf4j.version>
     <!-- picocli: help, version, options and sub-commands without hand-written parsing. -->
     <picocli.version>4.7.7</picocli.version>
@@ -87,7 +89,7 @@
       </dependency>
       <dependency>
         <groupId>org.slf4j</groupId>
-        <artifactId>slf4j-simple</artifactId>
+        <artifactId>slf4j-jdk14</artifactId>
         <version>${slf4j.version}</version>
       </dependency>
       <dependency>
@@ -131,8 +133,14 @@
           <artifactId>maven-compiler-plugin</artifactId>
           <version>3.13.0</version>
           <configuration>
+            <!-- Every lint but three: processing (JMH's annotation processor is not ours), serial
+                 (no class is ever serialised) and try. try-with-resources here scopes the life of a
+                 process or a guard (an emulated board, a throwaway root, a SIGTERM hook) whose
+                 close() waits for it to end and so may throw InterruptedException, or that the
+                 block never names: both are what javac's "try" lint reports (38 lines a build),
+                 and both are meant. -->
             <compilerArgs>
-              <arg>-Xlint:all,-processing,-serial</arg>
+              <arg>-Xlint:all,-processing,-serial,-try</arg>
             </compilerArgs>
           </configuration>
         </plugin>
@@ -142,7 +150,7 @@
           <version>3.5.2</version>
           <configuration>
             <!-- The OpenCV JNI library lives outside the JDK's default path. -->
-            <argLine>-Djava.library.path=${opencv.jni.dir}</argLine>
+            <argLine>-Djava.library.path=${opencv.jni.dir} -Djava.util.logging.manager=org.glovearm.protocol.console.ConsoleLog$Manager -Djava.util.logging.config.class=org.glovearm.protocol.console.ConsoleLog$Tests -Dglovearm.log.program=${project.artifactId}</argLine>
             <trimStackTrace>false</trimStackTrace>
             <systemPropertyVariables>
               <glovearm.repo.root>${maven.multiModuleProjectDirectory}</glovearm.repo.root>
@@ -150,6 +158,7 @@
             <environmentVariables>
               <!-- Not the installed /etc/glovearm/client.properties: tests must not drive a real arm. -->
               <GLOVEARM_SYSTEM_CONFIG>${project.build.directory}/no-system-config.properties</GLOVEARM_SYSTEM_CONFIG>
+              <GLOVEARM_SERVER_CONFIG>${project.build.directory}/no-system-config.properties</GLOVEARM_SERVER_CONFIG>
               <!-- OpenCV's native warnings (videoio backends tried, absent cameras) as the launchers set it. -->
               <OPENCV_LOG_LEVEL>ERROR</OPENCV_LOG_LEVEL>
             </environmentVariables>
@@ -165,6 +174,8 @@
             <archive>
               <manifest>
                 <mainClass>${glovearm.main.class}</mainClass>
+                <!-- Implementation-Version: what each program's version option prints, the pom's version. -->
+                <addDefaultImplementationEntries>true</addDefaultImplementationEntries>
                 <addClasspath>true</addClasspath>
                 <classpathPrefix>lib/</classpathPrefix>
               </manifest>
@@ -206,6 +217,75 @@
           <groupId>org.apache.maven.plugins</groupId>
           <artifactId>maven-enforcer-plugin</artifactId>
           <version>3.5.0</version>
+        </plugin>
+        <plugin>
+          <!-- A package's generated documents, in target/deb-doc, for jdeb (declared before it in a
+               module, after the jar and dependency plugins): the man pages (picocli's
+               ManPageGenerator writes AsciiDoc from the command's own options, asciidoctor turns
+               it into troff), the bash completion (picocli's AutoComplete) and the changelog with
+               the package's version; gzip -9n as Debian policy asks. -->
+          <groupId>org.apache.maven.plugins</groupId>
+          <artifactId>maven-antrun-plugin</artifactId>
+          <version>3.1.0</version>
+          <dependencies>
+            <dependency>
+              <groupId>info.picocli</groupId>
+              <artifactId>picocli-codegen</artifactId>
+              <version>${picocli.version}</version>
+            </dependency>
+          </dependencies>
+          <executions>
+            <execution>
+              <id>deb-doc</id>
+              <phase>package</phase>
+              <goals><goal>run</goal></goals>
+              <configuration>
+                <target>
+                  <property name="doc" value="${project.build.directory}/deb-doc"/>
+                  <delete dir="${doc}"/>
+                  <mkdir dir="${doc}/adoc"/>
+                  <mkdir dir="${doc}/man1"/>
+                  <path id="program">
+                    <pathelement location="${project.build.outputDirectory}"/>
+                    <fileset dir="${project.build.directory}/lib" includes="*.jar"/>
+                    <path refid="maven.plugin.classpath"/>
+                  </path>
+                  <java classname="picocli.codegen.docgen.manpage.ManPageGenerator" classpathref="program"
+                        fork="true" failonerror="true">
+                    <arg value="--outdir=${doc}/adoc"/>
+                    <arg value="${glovearm.main.class}"/>
+                  </java>
+                  <apply executable="asciidoctor" parallel="true" failonerror="true">
+                    <arg value="--backend=manpage"/>
+                    <arg value="--destination-dir=${doc}/man1"/>
+                    <arg value="--attribute=mansource=glovearm ${project.version}"/>
+                    <arg value="--attribute=manmanual=glovearm"/>
+                    <arg value="--attribute=reproducible"/>
+                    <fileset dir="${doc}/adoc" includes="*.adoc"/>
+                  </apply>
+                  <apply executable="gzip" failonerror="true">
+                    <arg value="-9nf"/>
+                    <fileset dir="${doc}/man1" includes="*.1"/>
+                  </apply>
+                  <java classname="picocli.AutoComplete" classpathref="program" fork="true" failonerror="true">
+                    <arg value="--name=${deb.name}"/>
+                    <arg value="--completionScript=${doc}/${deb.name}"/>
+                    <arg value="--force"/>
+                    <arg value="${glovearm.main.class}"/>
+                  </java>
+                  <!-- Sourced by bash-completion, never run: no #! line (lintian). -->
+                  <replaceregexp file="${doc}/${deb.name}" match="\A#![^\n]*\n" replace=""/>
+                  <copy file="${project.basedir}/src/deb/changelog" tofile="${doc}/changelog">
+                    <filterset><filter token="DEB_VERSION" value="${deb.version}"/></filterset>
+                  </copy>
+                  <exec executable="gzip" failonerror="true" output="${doc}/changelog.gz" logError="true">
+                    <arg value="-9nc"/>
+                    <arg value="${doc}/changelog"/>
+                  </exec>
+                </target>
+              </configuration>
+            </execution>
+          </executions>
         </plugin>
         <plugin>
           <!-- jdeb builds .deb files in pure Java (no dpkg-buildpackage, no debian/ tree) from a
@@ -257,6 +337,7 @@
             </jvmArgs>
             <environmentVariables>
               <GLOVEARM_SYSTEM_CONFIG>${project.build.directory}/no-system-config.properties</GLOVEARM_SYSTEM_CONFIG>
+              <GLOVEARM_SERVER_CONFIG>${project.build.directory}/no-system-config.properties</GLOVEARM_SERVER_CONFIG>
             </environmentVariables>
             <timeoutConstant>8000</timeoutConstant>
           </configuration>

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Mutation testing of the firmware's host-side logic (docs/testing.md, `make mutation-firmware`).
 
 No C mutation tool fits this project: Debian packages none (mull is not in it), and PyPI's

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # make pi-check: the built client package on the Raspberry Pi's userland, under qemu user emulation.
 #
 # For each architecture in PI_ARCHES (default arm64: Raspberry Pi OS 64-bit; armhf stands in for

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Sourced by demo.sh and client-benchmark.sh: starts the parts of a no-hardware glovearm set-up in
 # a scratch folder and stops them on exit. Each start_* leaves the serial device the client opens
 # at $run/client; start_server sets $server_port and $source_token.
@@ -17,7 +18,7 @@ trap cleanup EXIT INT TERM
 
 # The real firmware ELF in the simavr harness, which makes the pty and links it at $run/client.
 start_firmware_arm() {
-  "${rig[@]}" build/sim/glovearm_sim --link "$run/client" --ignore-stdin firmware/build/glovearm-simavr.elf \
+  "${rig[@]}" build/sim/glovearm_sim --link "$run/client" --ignore-stdin --max-wall-s 0 firmware/build/glovearm-simavr.elf \
     >"$run/arm.log" 2>&1 &
   arm_pid=$!
   pids+=("$arm_pid")

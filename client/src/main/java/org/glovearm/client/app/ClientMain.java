@@ -1,6 +1,10 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 package org.glovearm.client.app;
 
 import java.io.IOException;
+import java.util.logging.Level;
+import org.glovearm.protocol.console.ConsoleLog;
+import org.glovearm.protocol.console.Versions;
 import java.util.concurrent.Callable;
 import org.glovearm.cli.PlainErrors;
 import picocli.CommandLine;
@@ -26,6 +30,7 @@ public final class ClientMain implements Callable<Integer> {
     RunOptions run;
 
     public static void main(String[] args) {
+        ConsoleLog.install("client", ConsoleLog.NORMAL); // -v and --quiet change the level once parsed
         System.exit(commandLine().execute(args));
     }
 
@@ -52,7 +57,12 @@ public final class ClientMain implements Callable<Integer> {
                 }
             }
         }
-        return new CommandLine.RunLast().execute(parsed);
+        Level before = ConsoleLog.level(); // -v and --quiet last as long as the command (tests run many)
+        try {
+            return new CommandLine.RunLast().execute(parsed);
+        } finally {
+            ConsoleLog.level(before);
+        }
     }
 
     @Override
@@ -64,8 +74,7 @@ public final class ClientMain implements Callable<Integer> {
     static final class Version implements CommandLine.IVersionProvider {
         @Override
         public String[] getVersion() {
-            String v = ClientMain.class.getPackage().getImplementationVersion();
-            return new String[] {"glovearm client " + (v == null ? "0.1.0-SNAPSHOT" : v),
+            return new String[] {Versions.of("client", ClientMain.class),
                 "Java " + System.getProperty("java.version") + " on " + System.getProperty("os.arch")};
         }
     }

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 package org.glovearm.client.app;
 
 import java.util.EnumMap;
@@ -38,7 +39,7 @@ public final class RunSummary {
 
     @Override
     public String toString() {
-        return String.format("frames %d (ok %d, partial %d, lost %d), LEDs found %d (%.2f a frame), commands %d",
+        return String.format("frames %d (ok %d, partial %d, lost %d), LEDs found %d (%.2f a frame), new commands %d",
                 frames, frames(TrackingStatus.OK), frames(TrackingStatus.PARTIAL), frames(TrackingStatus.LOST),
                 ledsFound, frames == 0 ? 0.0 : (double) ledsFound / frames, commands);
     }

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 package org.glovearm.client.deb;
 
 import static org.glovearm.client.deb.DebianPackage.VERSION;
@@ -31,7 +32,7 @@ class ServerPackageIT {
         assertTrue(contents.matches("(?s).*-rwxr-xr-x [^\n]* \\./usr/bin/glovearm-server\n.*"), contents);
         assertTrue(contents.contains("./usr/share/doc/glovearm-server/README.md"), contents);
         Path control = deb.control(tmp.resolve("control"));
-        assertEquals("/etc/default/glovearm-server", Files.readString(control.resolve("conffiles")).trim());
+        assertEquals("/etc/glovearm/server.properties", Files.readString(control.resolve("conffiles")).trim());
 
         Path root = deb.unpack(tmp.resolve("root"));
         String unit = Files.readString(root.resolve("lib/systemd/system/glovearm-server.service"));
@@ -40,5 +41,8 @@ class ServerPackageIT {
         String help = run(java(), "-jar", root.resolve("usr/share/glovearm-server/glovearm-server.jar").toString(),
                 "--help");
         assertTrue(help.contains("--data-dir"), help);
+        String version = run(java(), "-jar", root.resolve("usr/share/glovearm-server/glovearm-server.jar").toString(),
+                "--version");
+        assertEquals("glovearm server " + VERSION.replace('~', '-') + "\n", version);
     }
 }

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 package org.glovearm.client.link;
 
 import static org.glovearm.client.link.SerialArmLinkTest.await;
@@ -13,7 +14,7 @@ import org.junit.jupiter.api.Test;
 /**
  * What the user reads when the board resets. Opening an Uno's port resets it, so its banner before
  * any reply is the board starting (info); a reset in mid-session is a warning, and a brown-out says
- * what usually causes it: servos powered from the board. slf4j-simple writes to System.err as it is
+ * what usually causes it: servos powered from the board. ConsoleLog writes to System.err as it is
  * at the time, so the log is captured.
  *
  * <p>Real time on purpose: this is the shell (its threads, a device, the reply timeout as the io
@@ -41,8 +42,8 @@ class SerialArmLinkResetLogTest {
             System.setErr(oldErr);
         }
         String log = err.toString(StandardCharsets.UTF_8);
-        assertTrue(log.contains(" INFO org.glovearm.client.link.SerialArmLink - arm board started: glovearm "), log);
-        assertEquals(1, log.lines().filter(l -> l.contains(" WARN ") && l.contains("arm board reset: glovearm ")).count(),
+        assertTrue(log.contains("client: arm board started: glovearm "), log);
+        assertEquals(1, log.lines().filter(l -> l.contains(": warning: arm board reset: glovearm ")).count(),
                 log);
     }
 

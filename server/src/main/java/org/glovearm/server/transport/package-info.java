@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * How clients reach the hub, every connection on Netty's event loops
  * ({@link org.glovearm.server.transport.Transports}): the TCP listener, plain or TLS

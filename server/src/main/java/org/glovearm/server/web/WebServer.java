@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 package org.glovearm.server.web;
 
 import java.io.IOException;
@@ -38,6 +39,11 @@ public final class WebServer implements AutoCloseable {
 
     public int port() {
         return listener.port();
+    }
+
+    /** True when the page is served over TLS (https and wss). */
+    public boolean secure() {
+        return listener.secure();
     }
 
     /** The page's address on the bound interface. */

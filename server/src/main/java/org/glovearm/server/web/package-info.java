@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * The web app: the static page's files and headers ({@code StaticPages}) and the web app's limits
  * ({@code WebConfig}), served with a WebSocket whose messages are the TCP protocol's lines by
