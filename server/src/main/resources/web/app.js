@@ -260,7 +260,7 @@ function renderNow() {
   }
   syncSelect($('target-arm'), [...model.arms.keys()].map((n) => [n, n]));
   syncSelect($('record-source'), [...model.sources.keys()].map((n) => [n, n]));
-  syncSelect($('recording'), model.recordings.map((r) => [r.name, `${r.name} (${r.lines} lines, ${(r.duration_ms / 1000).toFixed(1)} s)`]));
+  syncSelect($('recording'), model.recordings.map((r) => [r.name, `${r.name} (${r.lines} lines, ${(r.duration_ms / 1000).toFixed(1)} s${r.damaged ? `, ${r.damaged} damaged: ${r.problem} at line ${r.first_bad}` : ''})`]));
   const focus = $('focus').value;
   let cmd = null;
   let traceSource = null;
@@ -457,7 +457,7 @@ function startController(settings) {
         noteArmState(halt[2], halt[1] === 'stop');   // the observer's line says so too; this is sooner
         render();
       }
-      const replay = /^ok replay (\S+) (\S+) lines=\d+ duration_ms=(\d+)$/.exec(first);
+      const replay = /^ok replay (\S+) (\S+) lines=\d+ duration_ms=(\d+)(?: damaged=\d+ first_bad=\d+ problem=\S+)?$/.exec(first);
       if (replay && model.arms.has(replay[2])) {
         model.arms.get(replay[2]).replay = { name: replay[1], untilMs: performance.now() + Number(replay[3]) };
         render();

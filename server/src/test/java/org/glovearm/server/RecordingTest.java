@@ -144,8 +144,9 @@ class RecordingTest {
                 Files.writeString(dir.resolve("recordings/four.rec"),
                         "# glovearm recording v=1 source=g\n0 (1,2,3,4,5)\n10 (1,2,3,4)\n");
                 ctl.send("replay four arm-1");
-                String reply = ctl.read();
-                assertTrue(reply.startsWith("error:15 four: line 3"), reply);
+                assertEquals("ok replay four arm-1 lines=1 duration_ms=0 damaged=1 first_bad=3 problem=malformed",
+                        ctl.read(), "the malformed line is skipped, the good one plays");
+                assertEquals("cmd four (1,2,3,4,5)", lastStep(arm, "cmd four (1,2,3,4,5)"));
             }
         }
     }
@@ -161,29 +162,63 @@ class RecordingTest {
     }
 
     @Test
-    void replayAndRecordRefuseWhatDoesNotExistOrIsMalformed() throws Exception {
+    void replayAndRecordRefuseWhatDoesNotExist() throws Exception {
         try (GloveServer server = ServerTestSupport.start(dir);
              LineClient ctl = LineClient.hello(server, Role.CONTROLLER, "panel", null);
              LineClient arm = LineClient.hello(server, Role.ARM, "arm-1", null)) {
             ctl.send("replay nothing arm-1");
             assertTrue(ctl.read().startsWith("error:15 no recording named nothing"));
-            Files.writeString(dir.resolve("recordings/bad.rec"),
-                    "# glovearm recording v=1 source=g\n0 (1,2,3)\n10 (1,2,\n");
-            ctl.send("replay bad arm-1");
-            String reply = ctl.read();
-            assertTrue(reply.startsWith("error:15 bad: line 3"), reply);
-            Files.writeString(dir.resolve("recordings/back.rec"),
-                    "# glovearm recording v=1 source=g\n50 (1,2,3)\n10 (1,2,3)\n");
-            ctl.send("replay back arm-1");
-            assertTrue(ctl.read().contains("goes back in time"));
-            ctl.send("replay bad arm-9");
+            Files.writeString(dir.resolve("recordings/junk.rec"), "not a recording\n0 (1,2,3)\n");
+            ctl.send("replay junk arm-1");
+            assertEquals("error:15 junk: line 1 is not a glovearm recording header", ctl.read());
+            ctl.send("replay junk arm-9");
             assertTrue(ctl.read().startsWith("error:15 no arm named arm-9"));
             ctl.send("record stop glove-1");
             assertTrue(ctl.read().startsWith("error:15 "));
-            ctl.send("recordings");
-            assertEquals("begin recordings 0", ctl.read(), "unreadable recordings are not listed");
-            assertEquals("end recordings", ctl.read());
             assertEquals(null, arm.poll(100), "nothing reached the arm");
+        }
+    }
+
+    /**
+     * A torn last line (power lost mid-write), a byte that is not ASCII, a malformed line and one
+     * going back in time each cost only their line: the rest replays, and the listing shows every
+     * file, the damaged ones with their good lines and the first problem.
+     */
+    @Test
+    void aDamagedLineIsSkippedAndTheRestReplaysAndIsListed() throws Exception {
+        String header = "# glovearm recording v=1 source=g\n";
+        Files.createDirectories(dir.resolve("recordings"));
+        Files.writeString(dir.resolve("recordings/torn.rec"), header + "0 (1,2,3)\n10 (4,5,6)\n20 (7,8,");
+        byte[] notAscii = (header + "0 (1,2,3)\n10 (4,5,6)\n20 (7,8,9)\n").getBytes(StandardCharsets.US_ASCII);
+        notAscii[header.length() + "0 (1,2,3)\n10 (4".length()] = (byte) 0xC3;
+        Files.write(dir.resolve("recordings/bytes.rec"), notAscii);
+        Files.writeString(dir.resolve("recordings/back.rec"), header + "50 (1,2,3)\n10 (1,2,3)\n60 (3,2,1)\n");
+        Files.writeString(dir.resolve("recordings/fine.rec"), header + "0 (1,2,3)\n");
+        Files.writeString(dir.resolve("recordings/junk.rec"), "\u0000\u0001 not a recording");
+        try (GloveServer server = ServerTestSupport.start(dir);
+             LineClient ctl = LineClient.hello(server, Role.CONTROLLER, "panel", null);
+             LineClient arm = LineClient.hello(server, Role.ARM, "arm-1", null)) {
+            ctl.send("replay torn arm-1");
+            assertEquals("ok replay torn arm-1 lines=2 duration_ms=10 damaged=1 first_bad=4 problem=torn", ctl.read());
+            assertEquals("cmd torn (4,5,6)", lastStep(arm, "cmd torn (4,5,6)"));
+            ctl.send("replay bytes arm-1");
+            assertEquals("ok replay bytes arm-1 lines=2 duration_ms=20 damaged=1 first_bad=3 problem=not_ascii",
+                    ctl.read());
+            assertEquals("cmd bytes (7,8,9)", lastStep(arm, "cmd bytes (7,8,9)"));
+            ctl.send("replay back arm-1");
+            assertEquals("ok replay back arm-1 lines=2 duration_ms=60 damaged=1 first_bad=3 problem=back_in_time",
+                    ctl.read());
+            assertEquals("cmd back (3,2,1)", lastStep(arm, "cmd back (3,2,1)"));
+            ctl.send("recordings");
+            assertEquals("begin recordings 5", ctl.read(), "every file is listed");
+            assertEquals("recording name=back lines=2 duration_ms=60 damaged=1 first_bad=3 problem=back_in_time",
+                    ctl.read());
+            assertEquals("recording name=bytes lines=2 duration_ms=20 damaged=1 first_bad=3 problem=not_ascii",
+                    ctl.read());
+            assertEquals("recording name=fine lines=1 duration_ms=0", ctl.read());
+            assertEquals("recording name=junk lines=0 duration_ms=0 damaged=1 first_bad=1 problem=no_header", ctl.read());
+            assertEquals("recording name=torn lines=2 duration_ms=10 damaged=1 first_bad=4 problem=torn", ctl.read());
+            assertEquals("end recordings", ctl.read());
         }
     }
 

@@ -128,10 +128,19 @@ public final class NetCodec {
             case "client":
                 return clientEntry(f);
             case "recording": {
-                arity(f, 4, 4);
-                Map<String, String> kv = keyValues(f, 1, Set.of("name", "lines", "duration_ms"));
-                return new ServerMessage.RecordingEntry(name(required(kv, "name")),
-                        number(required(kv, "lines")), number(required(kv, "duration_ms")));
+                if (f.length != 7) {
+                    arity(f, 4, 4); // three keys, or six for a damaged file
+                }
+                Map<String, String> kv = keyValues(f, 1,
+                        Set.of("name", "lines", "duration_ms", "damaged", "first_bad", "problem"));
+                String name = name(required(kv, "name"));
+                long lines = number(required(kv, "lines"));
+                long durationMs = number(required(kv, "duration_ms"));
+                if (f.length == 4) {
+                    return new ServerMessage.RecordingEntry(name, lines, durationMs);
+                }
+                return new ServerMessage.RecordingEntry(name, lines, durationMs, number(required(kv, "damaged")),
+                        number(required(kv, "first_bad")), name(required(kv, "problem")));
             }
             default:
                 throw new NetProtocolException(NetError.UNKNOWN_COMMAND, "unknown reply '" + printable(f[0]) + "'");

@@ -126,10 +126,20 @@ public sealed interface ServerMessage {
     }
 
     /** A row of the recordings list. */
-    record RecordingEntry(String name, long lines, long durationMs) implements ServerMessage {
+    /**
+     * A recording: its good lines and length; a damaged file adds how many lines are skipped, the
+     * number of the first and what is wrong with it in one word ({@code problem} null when none).
+     */
+    record RecordingEntry(String name, long lines, long durationMs, long damaged, long firstBad, String problem)
+            implements ServerMessage {
+        public RecordingEntry(String name, long lines, long durationMs) {
+            this(name, lines, durationMs, 0, 0, null);
+        }
+
         @Override
         public String line() {
-            return "recording name=" + name + " lines=" + lines + " duration_ms=" + durationMs;
+            return "recording name=" + name + " lines=" + lines + " duration_ms=" + durationMs
+                    + (problem == null ? "" : " damaged=" + damaged + " first_bad=" + firstBad + " problem=" + problem);
         }
     }
 }

@@ -87,6 +87,7 @@ class NetCodecTest {
                 new ServerMessage.ArmState("arm-1", true),
                 new ServerMessage.ArmState("arm-1", false),
                 new ServerMessage.RecordingEntry("wave", 300, 10000),
+                new ServerMessage.RecordingEntry("torn", 299, 9990, 1, 301, "torn"),
                 new ServerMessage.End("status"));
         for (ServerMessage m : all) {
             assertEquals(m, NetCodec.parseServer(m.line()), m.line());
@@ -198,5 +199,15 @@ class NetCodecTest {
                 assertEquals(serial.code(), net.code(), serial.name());
             }
         }
+    }
+
+    @Test
+    void aDamagedRecordingEntryCarriesAllThreeDamageKeys() {
+        NetProtocolException e = assertThrows(NetProtocolException.class,
+                () -> NetCodec.parseServer("recording name=a lines=1 duration_ms=0 damaged=1"));
+        assertEquals("'recording' takes 3 arguments, got 4", e.getMessage());
+        e = assertThrows(NetProtocolException.class,
+                () -> NetCodec.parseServer("recording name=a lines=1 duration_ms=0 damaged=1 first_bad=2 lines=3"));
+        assertEquals("key 'lines' given twice", e.getMessage());
     }
 }

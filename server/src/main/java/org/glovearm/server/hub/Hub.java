@@ -303,7 +303,9 @@ public final class Hub {
                 replayer.start(rec, m.arm());
             }
             s.reply(new ServerMessage.Ok("replay", rec.name() + " " + m.arm() + " lines=" + rec.steps().size()
-                    + " duration_ms=" + rec.durationMs()));
+                    + " duration_ms=" + rec.durationMs()
+                    + (rec.badLineCount() == 0 ? "" : " damaged=" + rec.badLineCount()
+                            + " first_bad=" + rec.badLines().get(0).line() + " problem=" + rec.badLines().get(0).problem())));
         });
     }
 
@@ -339,7 +341,10 @@ public final class Hub {
                 }
                 StringBuilder block = new StringBuilder();
                 for (RecordingDesk.Entry e : entries) {
-                    block.append(new ServerMessage.RecordingEntry(e.name(), e.lines(), e.durationMs()).line()).append('\n');
+                    block.append((e.firstBad() == null
+                            ? new ServerMessage.RecordingEntry(e.name(), e.lines(), e.durationMs())
+                            : new ServerMessage.RecordingEntry(e.name(), e.lines(), e.durationMs(), e.badLines(),
+                                    e.firstBad().line(), e.firstBad().problem())).line()).append('\n');
                 }
                 s.replyList("recordings", block(new ServerMessage.Begin("recordings", entries.size()), block,
                         new ServerMessage.End("recordings")));

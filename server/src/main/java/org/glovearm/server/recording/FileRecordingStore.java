@@ -1,8 +1,9 @@
 package org.glovearm.server.recording;
 
+import java.io.BufferedInputStream;
 import java.io.BufferedOutputStream;
-import java.io.BufferedReader;
 import java.io.IOException;
+import java.io.InputStream;
 import java.io.OutputStream;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.DirectoryStream;
@@ -18,7 +19,8 @@ import org.glovearm.protocol.ProtocolException;
  * Recordings of source streams, one text file each under {@code DATA/recordings/NAME.rec}:
  * a header line {@code # glovearm recording v=1 source=S}, then {@code OFFSET_MS (x,y,z)} or
  * {@code OFFSET_MS (x,y,z,w,g)} per command, as the source sent it, offsets counted from the
- * first command. The five-angle line needs no new version: a v=1 file of three-angle lines from
+ * first command. A damaged line (cut short by a crash, not ASCII, malformed, going back in time)
+ * is skipped and counted, so the rest of the recording still plays. The five-angle line needs no new version: a v=1 file of three-angle lines from
  * before it is read as it always was. Lines are buffered and put on disk when the
  * {@link RecordingDesk} flushes (whenever its queue runs empty), so a crash loses at most the
  * lines still queued.
@@ -26,6 +28,8 @@ import org.glovearm.protocol.ProtocolException;
 public final class FileRecordingStore implements RecordingStore {
     static final String SUFFIX = ".rec";
     private static final String HEADER = "# glovearm recording v=1 source=";
+    /** A written line is under 60 bytes; one far longer is damage, not a command. */
+    static final int MAX_LINE_BYTES = 512;
 
     private final Path dir;
 
@@ -50,24 +54,47 @@ public final class FileRecordingStore implements RecordingStore {
         if (!Files.isRegularFile(file)) {
             throw new IOException("no recording named " + name);
         }
-        try (BufferedReader r = Files.newBufferedReader(file, StandardCharsets.US_ASCII)) {
-            String header = r.readLine();
-            if (header == null || !header.startsWith(HEADER)) {
+        try (InputStream in = new BufferedInputStream(Files.newInputStream(file))) {
+            LineReader lines = new LineReader(in);
+            String header = lines.next();
+            if (header == null || !lines.ascii || lines.tooLong || !header.startsWith(HEADER)) {
                 throw new IOException(name + ": line 1 is not a glovearm recording header");
             }
             List<Step> steps = new ArrayList<>();
+            List<BadLine> bad = new ArrayList<>();
+            int badCount = 0;
             int lineNo = 1;
             long lastMs = 0;
-            for (String line = r.readLine(); line != null; line = r.readLine()) {
+            for (String line = lines.next(); line != null; line = lines.next()) {
                 lineNo++;
-                Step step = parseStep(name, lineNo, line);
-                if (step.offsetMs() < lastMs) {
-                    throw new IOException(name + ": line " + lineNo + " goes back in time");
+                BadLine problem;
+                if (lines.tooLong) {
+                    problem = new BadLine(lineNo, "too_long", "longer than " + MAX_LINE_BYTES + " bytes");
+                } else if (!lines.ascii) {
+                    problem = new BadLine(lineNo, "not_ascii", "holds bytes that are not ASCII text");
+                } else {
+                    try {
+                        Step step = parseStep(line);
+                        if (step.offsetMs() < lastMs) {
+                            problem = new BadLine(lineNo, "back_in_time", "goes back in time");
+                        } else {
+                            lastMs = step.offsetMs();
+                            steps.add(step);
+                            continue;
+                        }
+                    } catch (IOException e) {
+                        // A last line cut short by a crash or a full disk is the common case: say so.
+                        problem = lines.endedWithoutNewline
+                                ? new BadLine(lineNo, "torn", "is cut short (the file ends inside it)")
+                                : new BadLine(lineNo, "malformed", e.getMessage());
+                    }
                 }
-                lastMs = step.offsetMs();
-                steps.add(step);
+                badCount++;
+                if (bad.size() < Recording.KEPT_BAD_LINES) {
+                    bad.add(problem);
+                }
             }
-            return new Recording(name, header.substring(HEADER.length()), steps);
+            return new Recording(name, header.substring(HEADER.length()), steps, badCount, List.copyOf(bad));
         }
     }
 
@@ -84,20 +111,59 @@ public final class FileRecordingStore implements RecordingStore {
         return names;
     }
 
-    private static Step parseStep(String name, int lineNo, String line) throws IOException {
+    private static Step parseStep(String line) throws IOException {
         int space = line.indexOf(' ');
         if (space <= 0 || space > 12) {
-            throw new IOException(name + ": line " + lineNo
-                    + " is not 'OFFSET_MS (x,y,z)' or 'OFFSET_MS (x,y,z,w,g)'");
+            throw new IOException("is not 'OFFSET_MS (x,y,z)' or 'OFFSET_MS (x,y,z,w,g)'");
         }
         try {
             long offsetMs = Long.parseLong(line.substring(0, space));
             if (offsetMs < 0) {
-                throw new NumberFormatException("negative");
+                throw new NumberFormatException("negative offset");
             }
             return new Step(offsetMs, ArmCommandCodec.parse(line.substring(space + 1)));
         } catch (NumberFormatException | ProtocolException e) {
-            throw new IOException(name + ": line " + lineNo + ": " + e.getMessage(), e);
+            throw new IOException(e.getMessage(), e);
+        }
+    }
+
+    /**
+     * Splits a file into lines at {@code \n} without decoding it as a whole, so one bad byte
+     * damages only its line, and no line is held past {@link #MAX_LINE_BYTES}.
+     */
+    private static final class LineReader {
+        private final InputStream in;
+        private final byte[] buf = new byte[MAX_LINE_BYTES];
+        /** Facts about the line {@link #next} returned last. */
+        boolean ascii;
+        boolean tooLong;
+        boolean endedWithoutNewline;
+
+        LineReader(InputStream in) {
+            this.in = in;
+        }
+
+        /** The next line without its end, or null at the end of the file. */
+        String next() throws IOException {
+            int length = 0;
+            ascii = true;
+            tooLong = false;
+            endedWithoutNewline = false;
+            int b = in.read();
+            if (b < 0) {
+                return null;
+            }
+            for (; b >= 0 && b != '\n'; b = in.read()) {
+                if (length == buf.length) {
+                    tooLong = true;
+                } else {
+                    buf[length++] = (byte) b;
+                }
+                ascii &= b >= 0x20 && b < 0x7f || b == '\r' || b == '\t';
+            }
+            endedWithoutNewline = b < 0;
+            String line = new String(buf, 0, length, StandardCharsets.ISO_8859_1);
+            return line.endsWith("\r") ? line.substring(0, line.length() - 1) : line;
         }
     }
 

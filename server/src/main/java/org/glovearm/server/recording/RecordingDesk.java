@@ -61,8 +61,15 @@ public final class RecordingDesk implements AutoCloseable {
     public record Stopped(String name, long lines) {
     }
 
-    /** One line of the {@code recordings} list. */
-    public record Entry(String name, int lines, long durationMs) {
+    /**
+     * One line of the {@code recordings} list: good lines, and for a damaged file how many lines
+     * were skipped, the first of them and what is wrong with it (null when none).
+     */
+    public record Entry(String name, int lines, long durationMs, int badLines, RecordingStore.BadLine firstBad) {
+        static Entry of(RecordingStore.Recording r) {
+            return new Entry(r.name(), r.steps().size(), r.durationMs(), r.badLineCount(),
+                    r.badLines().isEmpty() ? null : r.badLines().get(0));
+        }
     }
 
     /** One recording in progress. The fields past {@code source} belong to the desk's thread. */
@@ -176,7 +183,9 @@ public final class RecordingDesk implements AutoCloseable {
         CompletableFuture<RecordingStore.Recording> done = new CompletableFuture<>();
         if (!request(() -> {
             try {
-                done.complete(store.read(name));
+                RecordingStore.Recording r = store.read(name);
+                warnOfDamage(r);
+                done.complete(r);
             } catch (IOException e) {
                 done.completeExceptionally(e);
             }
@@ -186,7 +195,20 @@ public final class RecordingDesk implements AutoCloseable {
         return done;
     }
 
-    /** Lists every readable recording, sorted by name; an unreadable one is logged and skipped. */
+    /** Logs each skipped line of a damaged recording (the first few: the rest as a count). */
+    private static void warnOfDamage(RecordingStore.Recording r) {
+        for (RecordingStore.BadLine bad : r.badLines()) {
+            LOG.warn("recording {}: skipping line {}: {}", r.name(), bad.line(), bad.detail());
+        }
+        if (r.badLineCount() > r.badLines().size()) {
+            LOG.warn("recording {}: skipping {} more damaged lines", r.name(), r.badLineCount() - r.badLines().size());
+        }
+    }
+
+    /**
+     * Lists every recording file, sorted by name; a damaged one is listed with its good lines and
+     * what is wrong, one without a recording header with no lines.
+     */
     public CompletableFuture<List<Entry>> list() {
         CompletableFuture<List<Entry>> done = new CompletableFuture<>();
         if (!request(() -> {
@@ -194,10 +216,11 @@ public final class RecordingDesk implements AutoCloseable {
                 List<Entry> entries = new ArrayList<>();
                 for (String name : store.names()) {
                     try {
-                        RecordingStore.Recording r = store.read(name);
-                        entries.add(new Entry(name, r.steps().size(), r.durationMs()));
+                        entries.add(Entry.of(store.read(name)));
                     } catch (IOException unreadable) {
-                        LOG.warn("skipping unreadable recording: {}", unreadable.getMessage());
+                        LOG.warn("unreadable recording: {}", unreadable.getMessage());
+                        entries.add(new Entry(name, 0, 0, 1,
+                                new RecordingStore.BadLine(1, "no_header", unreadable.getMessage())));
                     }
                 }
                 done.complete(entries);

@@ -18,8 +18,25 @@ public interface RecordingStore {
     record Step(long offsetMs, ArmCommand command) {
     }
 
-    /** A recording read back. */
-    record Recording(String name, String source, List<Step> steps) {
+    /**
+     * A line of a recording file that was skipped: its number, what is wrong in one word
+     * ({@code torn}, {@code not_ascii}, {@code too_long}, {@code malformed}, {@code back_in_time},
+     * {@code no_header}) and in words.
+     */
+    record BadLine(int line, String problem, String detail) {
+    }
+
+    /**
+     * A recording read back: its good steps, how many lines were skipped as damaged, and the first
+     * {@link #KEPT_BAD_LINES} of those (a file of garbage must not make the server hold a million).
+     */
+    record Recording(String name, String source, List<Step> steps, int badLineCount, List<BadLine> badLines) {
+        public static final int KEPT_BAD_LINES = 16;
+
+        public Recording(String name, String source, List<Step> steps) {
+            this(name, source, steps, 0, List.of());
+        }
+
         public long durationMs() {
             return steps.isEmpty() ? 0 : steps.get(steps.size() - 1).offsetMs();
         }
@@ -41,7 +58,10 @@ public interface RecordingStore {
     /** Creates a new recording; fails when the name is taken. */
     Recorder create(String name, String source) throws IOException;
 
-    /** Reads a recording; a malformed one fails with the line that is wrong. */
+    /**
+     * Reads a recording, skipping damaged lines (counted in the result); fails only when there is
+     * no such file or its first line is not a recording header.
+     */
     Recording read(String name) throws IOException;
 
     /** Names of all recordings, sorted. */
