@@ -7,11 +7,16 @@ import java.io.InputStream;
 import java.io.OutputStream;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.DirectoryStream;
+import java.nio.file.FileAlreadyExistsException;
 import java.nio.file.Files;
+import java.nio.file.LinkOption;
 import java.nio.file.Path;
 import java.nio.file.StandardOpenOption;
+import java.nio.file.attribute.PosixFilePermission;
+import java.nio.file.attribute.PosixFilePermissions;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Set;
 import org.glovearm.protocol.ArmCommandCodec;
 import org.glovearm.protocol.ProtocolException;
 
@@ -30,18 +35,48 @@ public final class FileRecordingStore implements RecordingStore {
     private static final String HEADER = "# glovearm recording v=1 source=";
     /** A written line is under 60 bytes; one far longer is damage, not a command. */
     static final int MAX_LINE_BYTES = 512;
+    private static final Set<PosixFilePermission> OWNER_DIR = PosixFilePermissions.fromString("rwx------");
+    private static final Set<PosixFilePermission> OWNER_FILE = PosixFilePermissions.fromString("rw-------");
 
     private final Path dir;
 
+    /**
+     * Opens {@code DATA/recordings}, creating it owner-only (rwx------) if new: the mode is given
+     * at creation, which a umask can only narrow, so even umask 000 leaves no one else a way in.
+     * An existing folder others may write is refused, as {@code tokens.properties} is: anyone who
+     * can plant a file there chooses what a controller's replay sends to an arm.
+     */
     public FileRecordingStore(Path dataDir) throws IOException {
-        this.dir = Files.createDirectories(dataDir.resolve("recordings"));
+        Path d = dataDir.resolve("recordings");
+        if (!Files.isDirectory(d, LinkOption.NOFOLLOW_LINKS)) {
+            Files.createDirectories(dataDir);
+            try {
+                Files.createDirectory(d, PosixFilePermissions.asFileAttribute(OWNER_DIR));
+            } catch (FileAlreadyExistsException raced) {
+                // Checked below like any existing folder.
+            }
+        }
+        this.dir = d;
+        checkNotWritableByOthers();
+    }
+
+    private void checkNotWritableByOthers() throws IOException {
+        if (Files.isSymbolicLink(dir) || !Files.isDirectory(dir)) {
+            throw new IOException(dir + " is not a folder (a link or a file is in its place)");
+        }
+        Set<PosixFilePermission> perms = Files.getPosixFilePermissions(dir);
+        if (perms.contains(PosixFilePermission.GROUP_WRITE) || perms.contains(PosixFilePermission.OTHERS_WRITE)) {
+            throw new IOException(dir + " may be written by others (" + PosixFilePermissions.toString(perms)
+                    + "), who could plant a recording to replay to an arm; run: chmod go-w " + dir);
+        }
     }
 
     @Override
     public Recorder create(String name, String source) throws IOException {
         Path file = dir.resolve(name + SUFFIX);
         OutputStream out = new BufferedOutputStream(
-                Files.newOutputStream(file, StandardOpenOption.CREATE_NEW, StandardOpenOption.WRITE));
+                Files.newOutputStream(Files.createFile(file, PosixFilePermissions.asFileAttribute(OWNER_FILE)),
+                        StandardOpenOption.WRITE));
         FileRecorder recorder = new FileRecorder(out);
         recorder.writeLine(HEADER + source);
         recorder.flush();
@@ -54,6 +89,8 @@ public final class FileRecordingStore implements RecordingStore {
         if (!Files.isRegularFile(file)) {
             throw new IOException("no recording named " + name);
         }
+        // Again at each read: a folder opened up after the start is no safer.
+        checkNotWritableByOthers();
         try (InputStream in = new BufferedInputStream(Files.newInputStream(file))) {
             LineReader lines = new LineReader(in);
             String header = lines.next();
