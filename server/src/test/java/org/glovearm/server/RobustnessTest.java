@@ -267,6 +267,7 @@ class RobustnessTest {
                 for (int i = 0; i < rows; i++) {
                     assertTrue(reader.read().startsWith("client "));
                 }
+                assertTrue(reader.read().startsWith("refused "));
                 assertEquals("end status", reader.read());
                 lists++;
             }

@@ -158,6 +158,7 @@ class RoutingTest {
             assertEquals("begin status 2", glove.read());
             String armRow = glove.read();
             String gloveRow = glove.read();
+            assertEquals("refused token=0 version=0 syntax=0 name=0 handshake=0 other=0", glove.read());
             assertEquals("end status", glove.read());
             assertTrue(armRow.startsWith("client name=arm-1 role=arm follow=glove-1 in=0 out=5 drops=0 "), armRow);
             assertTrue(gloveRow.startsWith("client name=glove-1 role=source follow=- in=7 out=0 drops=0 "), gloveRow);

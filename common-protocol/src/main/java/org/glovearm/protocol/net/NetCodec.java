@@ -127,6 +127,13 @@ public final class NetCodec {
                 return new ServerMessage.End(f[1]);
             case "client":
                 return clientEntry(f);
+            case "refused": {
+                arity(f, 7, 7);
+                Map<String, String> kv = keyValues(f, 1, Set.of("token", "version", "syntax", "name", "handshake", "other"));
+                return new ServerMessage.Refused(number(required(kv, "token")), number(required(kv, "version")),
+                        number(required(kv, "syntax")), number(required(kv, "name")), number(required(kv, "handshake")),
+                        number(required(kv, "other")));
+            }
             case "recording": {
                 if (f.length != 7) {
                     arity(f, 4, 4); // three keys, or six for a damaged file

@@ -142,4 +142,16 @@ public sealed interface ServerMessage {
                     + (problem == null ? "" : " damaged=" + damaged + " first_bad=" + firstBad + " problem=" + problem);
         }
     }
+
+    /**
+     * The last line of a {@code status} list, not counted in its {@code begin}: connections the
+     * server refused before their welcome since it started, by reason.
+     */
+    record Refused(long token, long version, long syntax, long name, long handshake, long other) implements ServerMessage {
+        @Override
+        public String line() {
+            return "refused token=" + token + " version=" + version + " syntax=" + syntax + " name=" + name
+                    + " handshake=" + handshake + " other=" + other;
+        }
+    }
 }

@@ -88,6 +88,7 @@ class NetCodecTest {
                 new ServerMessage.ArmState("arm-1", false),
                 new ServerMessage.RecordingEntry("wave", 300, 10000),
                 new ServerMessage.RecordingEntry("torn", 299, 9990, 1, 301, "torn"),
+                new ServerMessage.Refused(3, 1, 4, 1, 5, 9),
                 new ServerMessage.End("status"));
         for (ServerMessage m : all) {
             assertEquals(m, NetCodec.parseServer(m.line()), m.line());

@@ -122,6 +122,9 @@ public final class ClientProtocol implements LineFramer.Sink {
     }
 
     private void kick(NetError error, String detail) {
+        if (session == null) {
+            hub.refused(peer, error, detail);
+        }
         peer.closeAfter(new ServerMessage.Error(error, detail).line() + "\n");
     }
 }

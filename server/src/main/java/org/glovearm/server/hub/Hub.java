@@ -46,6 +46,8 @@ public final class Hub {
     private final Router router;
     private final RecordingDesk desk;
     private Replayer replayer;
+    /** Hellos refused; at most 20 logged in a burst, then 1 a second. */
+    private final Refusals refusals = new Refusals(20, 1);
 
     public Hub(HubConfig config, Tokens tokens, RecordingDesk desk) {
         this.config = config;
@@ -136,6 +138,18 @@ public final class Hub {
             }
         } else {
             refuse(s, NetError.HANDSHAKE_REQUIRED, "already greeted");
+        }
+    }
+
+    /**
+     * Counts a connection refused before its welcome and logs it at WARN with where it came from,
+     * rate-limited by {@link Refusals}; a line held back is counted in the next one logged.
+     */
+    void refused(Peer peer, NetError error, String detail) {
+        long held = refusals.refuse(error, nanoClock.getAsLong());
+        if (held >= 0) {
+            LOG.warn("refused {}: error:{} {}{}", peer.remoteAddress(), error.code(), detail,
+                    held == 0 ? "" : " (" + held + " more refusals not logged)");
         }
     }
 
@@ -360,6 +374,7 @@ public final class Hub {
         for (ClientStatus row : rows) {
             body.append(new ServerMessage.ClientEntry(row).line()).append('\n');
         }
+        body.append(refusals.status().line()).append('\n');
         return block(new ServerMessage.Begin("status", rows.size()), body, new ServerMessage.End("status"));
     }
 
