@@ -44,8 +44,8 @@ token=$source_token
 rt_priority=$(sed -n 's/^ExecStart=.*--realtime-priority[= ]\([0-9]*\).*/\1/p' "$unit")
 rt_priority=${REALTIME_PRIORITY:-${rt_priority:-0}}
 # shellcheck disable=SC2086 # JAVA_OPTS and CLIENT_ARGS are lists of options
-java $java_opts -Djava.library.path=/usr/lib/jni -jar client/target/client-0.1.0-SNAPSHOT.jar \
-  --video "$video" --serial "$run/client" --server "127.0.0.1:$port" --token "$token" \
+GLOVEARM_TOKEN="$token" java $java_opts -Djava.library.path=/usr/lib/jni -jar client/target/client-0.1.0-SNAPSHOT.jar \
+  --video "$video" --serial "$run/client" --server "127.0.0.1:$port" \
   --trace "$out/trace.csv" --realtime-priority "$rt_priority" ${CLIENT_ARGS:-} --quiet \
   >"$out/client.out" 2>"$out/client.err" &
 client=$!

@@ -39,8 +39,8 @@ echo "demo: server on 127.0.0.1:$port, $arm_kind arm on $run/client"
 [ -z "$web_port" ] || echo "demo: phone view at http://127.0.0.1:$web_port/#observer=$observer (while the demo runs)"
 
 # The client replays the video at its own frame rate into the arm and the server.
-java -Djava.library.path=/usr/lib/jni -jar client/target/client-0.1.0-SNAPSHOT.jar \
-  --video "$video" --serial "$run/client" --server "127.0.0.1:$port" --name glove --token "$token" \
+GLOVEARM_TOKEN="$token" java -Djava.library.path=/usr/lib/jni -jar client/target/client-0.1.0-SNAPSHOT.jar \
+  --video "$video" --serial "$run/client" --server "127.0.0.1:$port" --name glove \
   --trace "$out/trace.csv" --figures "$out" --figure-frame "$frame"
 
 kill "$arm_pid" 2>/dev/null || true

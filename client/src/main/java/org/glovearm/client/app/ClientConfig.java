@@ -242,6 +242,12 @@ public final class ClientConfig {
         return this;
     }
 
+    /** Sets a value from elsewhere than the command line or the file (a token file, the environment). */
+    public ClientConfig override(String key, String value, String origin) {
+        set(requireKnown(key), value, origin);
+        return this;
+    }
+
     private void set(String key, String value, String origin) {
         values.put(key, value);
         origins.put(key, origin);

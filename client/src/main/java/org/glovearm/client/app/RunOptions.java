@@ -40,7 +40,7 @@ public final class RunOptions {
     boolean quiet;
 
     /** These options over {@code c}. */
-    ClientConfig apply(ClientConfig c) {
+    ClientConfig apply(ClientConfig c) throws java.io.IOException {
         return links.apply(c).override("trace", trace).override("preview", preview)
                 .override("preview.record", recordPreview).override("control.rules", rules)
                 .override("control.mapping", mapping)
