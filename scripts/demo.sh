@@ -45,8 +45,8 @@ if [ -n "$web_link" ]; then
 fi
 
 # The client replays the video at its own frame rate into the arm and the server.
-java -Djava.library.path=/usr/lib/jni -jar client/target/client-0.1.0-SNAPSHOT.jar \
-  --video "$video" --serial "$run/client" --server "127.0.0.1:$port" --name glove --token "$token" \
+GLOVEARM_TOKEN="$token" java -Djava.library.path=/usr/lib/jni -jar client/target/client-0.1.0-SNAPSHOT.jar \
+  --video "$video" --serial "$run/client" --server "127.0.0.1:$port" --name glove \
   --trace "$out/trace.csv" --figures "$out" --figure-frame "$frame"
 
 if [ "$keep" != 1 ]; then

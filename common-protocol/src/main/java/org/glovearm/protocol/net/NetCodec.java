@@ -128,11 +128,27 @@ public final class NetCodec {
                 return new ServerMessage.End(f[1]);
             case "client":
                 return clientEntry(f);
+            case "refused": {
+                arity(f, 7, 7);
+                Map<String, String> kv = keyValues(f, 1, Set.of("token", "version", "syntax", "name", "handshake", "other"));
+                return new ServerMessage.Refused(number(required(kv, "token")), number(required(kv, "version")),
+                        number(required(kv, "syntax")), number(required(kv, "name")), number(required(kv, "handshake")),
+                        number(required(kv, "other")));
+            }
             case "recording": {
-                arity(f, 4, 4);
-                Map<String, String> kv = keyValues(f, 1, Set.of("name", "lines", "duration_ms"));
-                return new ServerMessage.RecordingEntry(name(required(kv, "name")),
-                        number(required(kv, "lines")), number(required(kv, "duration_ms")));
+                if (f.length != 7) {
+                    arity(f, 4, 4); // three keys, or six for a damaged file
+                }
+                Map<String, String> kv = keyValues(f, 1,
+                        Set.of("name", "lines", "duration_ms", "damaged", "first_bad", "problem"));
+                String name = name(required(kv, "name"));
+                long lines = number(required(kv, "lines"));
+                long durationMs = number(required(kv, "duration_ms"));
+                if (f.length == 4) {
+                    return new ServerMessage.RecordingEntry(name, lines, durationMs);
+                }
+                return new ServerMessage.RecordingEntry(name, lines, durationMs, number(required(kv, "damaged")),
+                        number(required(kv, "first_bad")), name(required(kv, "problem")));
             }
             default:
                 throw new NetProtocolException(NetError.UNKNOWN_COMMAND, "unknown reply '" + printable(f[0]) + "'");

@@ -127,10 +127,32 @@ public sealed interface ServerMessage {
     }
 
     /** A row of the recordings list. */
-    record RecordingEntry(String name, long lines, long durationMs) implements ServerMessage {
+    /**
+     * A recording: its good lines and length; a damaged file adds how many lines are skipped, the
+     * number of the first and what is wrong with it in one word ({@code problem} null when none).
+     */
+    record RecordingEntry(String name, long lines, long durationMs, long damaged, long firstBad, String problem)
+            implements ServerMessage {
+        public RecordingEntry(String name, long lines, long durationMs) {
+            this(name, lines, durationMs, 0, 0, null);
+        }
+
         @Override
         public String line() {
-            return "recording name=" + name + " lines=" + lines + " duration_ms=" + durationMs;
+            return "recording name=" + name + " lines=" + lines + " duration_ms=" + durationMs
+                    + (problem == null ? "" : " damaged=" + damaged + " first_bad=" + firstBad + " problem=" + problem);
+        }
+    }
+
+    /**
+     * The last line of a {@code status} list, not counted in its {@code begin}: connections the
+     * server refused before their welcome since it started, by reason.
+     */
+    record Refused(long token, long version, long syntax, long name, long handshake, long other) implements ServerMessage {
+        @Override
+        public String line() {
+            return "refused token=" + token + " version=" + version + " syntax=" + syntax + " name=" + name
+                    + " handshake=" + handshake + " other=" + other;
         }
     }
 }

@@ -47,6 +47,8 @@ public final class Hub {
     private final Router router;
     private final RecordingDesk desk;
     private Replayer replayer;
+    /** Hellos refused; at most 20 logged in a burst, then 1 a second. */
+    private final Refusals refusals = new Refusals(20, 1);
 
     public Hub(HubConfig config, Tokens tokens, RecordingDesk desk) {
         this.config = config;
@@ -137,6 +139,18 @@ public final class Hub {
             }
         } else {
             refuse(s, NetError.HANDSHAKE_REQUIRED, "already greeted");
+        }
+    }
+
+    /**
+     * Counts a connection refused before its welcome and logs it at WARN with where it came from,
+     * rate-limited by {@link Refusals}; a line held back is counted in the next one logged.
+     */
+    void refused(Peer peer, NetError error, String detail) {
+        long held = refusals.refuse(error, nanoClock.getAsLong());
+        if (held >= 0) {
+            LOG.warn("refused {}: error:{} {}{}", peer.remoteAddress(), error.code(), detail,
+                    held == 0 ? "" : " (" + held + " more refusals not logged)");
         }
     }
 
@@ -304,7 +318,9 @@ public final class Hub {
                 replayer.start(rec, m.arm());
             }
             s.reply(new ServerMessage.Ok("replay", rec.name() + " " + m.arm() + " lines=" + rec.steps().size()
-                    + " duration_ms=" + rec.durationMs()));
+                    + " duration_ms=" + rec.durationMs()
+                    + (rec.badLineCount() == 0 ? "" : " damaged=" + rec.badLineCount()
+                            + " first_bad=" + rec.badLines().get(0).line() + " problem=" + rec.badLines().get(0).problem())));
         });
     }
 
@@ -340,7 +356,10 @@ public final class Hub {
                 }
                 StringBuilder block = new StringBuilder();
                 for (RecordingDesk.Entry e : entries) {
-                    block.append(new ServerMessage.RecordingEntry(e.name(), e.lines(), e.durationMs()).line()).append('\n');
+                    block.append((e.firstBad() == null
+                            ? new ServerMessage.RecordingEntry(e.name(), e.lines(), e.durationMs())
+                            : new ServerMessage.RecordingEntry(e.name(), e.lines(), e.durationMs(), e.badLines(),
+                                    e.firstBad().line(), e.firstBad().problem())).line()).append('\n');
                 }
                 s.replyList("recordings", block(new ServerMessage.Begin("recordings", entries.size()), block,
                         new ServerMessage.End("recordings")));
@@ -356,6 +375,7 @@ public final class Hub {
         for (ClientStatus row : rows) {
             body.append(new ServerMessage.ClientEntry(row).line()).append('\n');
         }
+        body.append(refusals.status().line()).append('\n');
         return block(new ServerMessage.Begin("status", rows.size()), body, new ServerMessage.End("status"));
     }
 
