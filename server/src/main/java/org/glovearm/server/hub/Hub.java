@@ -219,8 +219,10 @@ public final class Hub {
 
     private void publish(Session s, ArmCommand command) {
         long now = nanoClock.getAsLong();
-        router.publish(s, command, now);
+        // Queued for the recording before it is routed: a controller that saw an arm get the
+        // command and then stops the recording finds it in the recording (the stop queues after).
         desk.append(s.name, now, command);
+        router.publish(s, command, now);
     }
 
     private void follow(Session s, String source) {
