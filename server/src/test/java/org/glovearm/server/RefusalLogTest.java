@@ -68,7 +68,7 @@ class RefusalLogTest {
             }
         }
         String[] warns = Arrays.stream(log.toString(StandardCharsets.UTF_8).split("\n"))
-                .filter(l -> l.contains(" WARN ") && l.contains("refused /127.0.0.1:")).toArray(String[]::new);
+                .filter(l -> l.contains("warning: refused /127.0.0.1:")).toArray(String[]::new);
         assertEquals(3, warns.length, String.join("\n", warns));
         assertTrue(warns[0].contains(": error:12 "), warns[0]);
         assertTrue(warns[1].contains(": error:1 ") && warns[1].contains("king"), warns[1]);
