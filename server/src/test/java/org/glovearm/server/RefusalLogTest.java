@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 package org.glovearm.server;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
@@ -15,7 +16,7 @@ import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
-/** A refused hello leaves a WARN with the peer's address and a count in {@code status}. */
+/** A refused hello leaves a warning with the peer's address and a count in {@code status}. */
 class RefusalLogTest {
     @TempDir
     Path dir;
@@ -25,7 +26,7 @@ class RefusalLogTest {
 
     @BeforeEach
     void captureLog() {
-        // slf4j-simple writes to whatever System.err is at each line.
+        // ConsoleLog writes to whatever System.err is at each line.
         System.setErr(new PrintStream(new OutputStream() {
             @Override
             public synchronized void write(int b) {
@@ -68,7 +69,7 @@ class RefusalLogTest {
             }
         }
         String[] warns = Arrays.stream(log.toString(StandardCharsets.UTF_8).split("\n"))
-                .filter(l -> l.contains(" WARN ") && l.contains("refused /127.0.0.1:")).toArray(String[]::new);
+                .filter(l -> l.contains(": warning: ") && l.contains("refused /127.0.0.1:")).toArray(String[]::new);
         assertEquals(3, warns.length, String.join("\n", warns));
         assertTrue(warns[0].contains(": error:12 "), warns[0]);
         assertTrue(warns[1].contains(": error:1 ") && warns[1].contains("king"), warns[1]);
