@@ -35,7 +35,10 @@ class WholeArmRunTest {
         try (PtyPair pty = new PtyPair(dir)) {
             SimulatedArm board = new SimulatedArm(System::currentTimeMillis);
             pty.serve(board);
-            ClientMainTest.Outcome o = ClientMainTest.run("run", "--video", video("pinch_320x240"), "--fast",
+            // At the video's own rate, not --fast: the serial link keeps only the newest command, so
+            // a replay faster than the board answers may supersede the pinch's few closed-claw
+            // frames before one reaches the board (seen under load), which a camera never does.
+            ClientMainTest.Outcome o = ClientMainTest.run("run", "--video", video("pinch_320x240"),
                     "--warmup-frames", "0", "--quiet", "--serial", pty.a.toString(), "--servos", "5", "--trace",
                     trace.toString());
             assertEquals(0, o.status(), o.err());
