@@ -62,7 +62,10 @@ import org.glovearm.server.cli.ServerMain;
  * time of every message and latency is measured against it (no coordinated omission). Reports
  * delivered/expected, latency p50/p99/max (HdrHistogram), the server's CPU time per wall
  * second, its thread count and RSS at the end of the point, and how long the observers took to
- * connect (TCP, TLS handshake, hello or CONNECT+SUBSCRIBE, all answered). Each target runs in
+ * connect (TCP, TLS handshake, hello or CONNECT+SUBSCRIBE, all answered; the same sliding window
+ * for both servers), first with the server fresh ("cold"), then again after those connections
+ * closed, with the CPU time the server and the generator spent on that second round and how much
+ * of it went to their JIT compilers. Each target runs in
  * turn at each point, so a machine shared with other work loads every target alike. Not a
  * unit test: run it with scripts/bench-server.sh.
  *
@@ -78,7 +81,9 @@ public final class LoadGenerator {
 
     /** One measured run of one target at one point. */
     record Result(String target, int sources, int observers, long expected, long delivered, Histogram latencyUs,
-            double serverCpuPercent, int connected, long setupMs, int serverThreads, long serverRssMb) {
+            double serverCpuPercent, int connected, long coldSetupMs, long setupMs, long setupServerCpuMs, long setupServerJitMs, long setupGeneratorCpuMs,
+            long setupGeneratorJitMs,
+            int serverThreads, long serverRssMb) {
     }
 
     /** The benchmark's certificate, made by scripts/bench-server.sh; both servers and all clients use it. */
@@ -111,14 +116,66 @@ public final class LoadGenerator {
     /** Connections the generator keeps in flight while it connects observers, below both servers' listen backlogs. */
     static final int CONNECT_WINDOW = 100;
 
+    /** Starts one observer's connection; the future completes once the server has answered its subscription. */
+    interface Connect {
+        CompletableFuture<?> start(int index) throws Exception;
+    }
+
+    /**
+     * The one way both targets connect their observers: {@link #CONNECT_WINDOW} in flight, the next
+     * started as soon as any one is set up (a sliding window, never waiting for a whole batch), from
+     * this thread while the clients' own event loops do the TCP, TLS and protocol work. Returns once
+     * all are set up; fails on the first that fails, or after 60 s.
+     */
+    static int connectWindowed(int count, Connect connect) throws Exception {
+        Semaphore window = new Semaphore(CONNECT_WINDOW);
+        CountDownLatch setUp = new CountDownLatch(count);
+        CompletableFuture<Void> failed = new CompletableFuture<>();
+        long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(60);
+        for (int i = 0; i < count; i++) {
+            while (!window.tryAcquire(100, TimeUnit.MILLISECONDS)) {
+                checkSetUp(failed, deadline, setUp, count);
+            }
+            checkSetUp(failed, deadline, setUp, count);
+            connect.start(i).whenComplete((ok, error) -> {
+                if (error != null) {
+                    failed.completeExceptionally(error);
+                }
+                setUp.countDown();
+                window.release();
+            });
+        }
+        while (!setUp.await(100, TimeUnit.MILLISECONDS)) {
+            checkSetUp(failed, deadline, setUp, count);
+        }
+        checkSetUp(failed, deadline, setUp, count);
+        return count;
+    }
+
+    private static void checkSetUp(CompletableFuture<Void> failed, long deadline, CountDownLatch setUp, int count)
+            throws Exception {
+        if (failed.isCompletedExceptionally()) {
+            failed.get();
+        }
+        if (System.nanoTime() > deadline) {
+            throw new IOException((count - setUp.getCount()) + " of " + count + " observers set up in 60 s");
+        }
+    }
+
     /** What the generator needs of a server: connect observers and sources, tell its pid. */
     interface Target extends AutoCloseable {
         String name();
 
         long pid();
 
-        /** Connects M observers whose every received message goes to {@code sink}; returns how many connected. */
-        int connectObservers(int count, Sink sink) throws Exception;
+        /**
+         * Connects M observers named {@code prefix0..} whose every received message goes to
+         * {@code sink}; returns how many connected.
+         */
+        int connectObservers(String prefix, int count, Sink sink) throws Exception;
+
+        /** Closes every observer connected so far and waits until each is closed. */
+        void closeObservers() throws Exception;
 
         List<Publisher> connectSources(int count) throws Exception;
 
@@ -177,9 +234,25 @@ public final class LoadGenerator {
             latencyUs.recordValue(Math.max(0, Math.min(latencyUs.getHighestTrackableValue(), (now - intended) / 1000)));
             delivered.increment();
         };
+        // A warm-up round of the same connections, closed again: a fresh JVM (this server's, and
+        // the generator's own) compiles its connection path during its first thousand or so
+        // connections, which Mosquitto, in C, does not. Both rounds are reported.
+        long coldStart = System.nanoTime();
+        target.connectObservers("w", observers, (source, seq, now) -> { });
+        long coldSetupMs = TimeUnit.NANOSECONDS.toMillis(System.nanoTime() - coldStart);
+        target.closeObservers();
+        long self = ProcessHandle.current().pid();
+        long setupServerTicks = cpuTicks(target.pid());
+        long setupJitTicks = jitTicks(target.pid());
+        long setupSelfTicks = cpuTicks(self);
+        long setupSelfJitTicks = jitTicks(self);
         long setupStart = System.nanoTime();
-        int connected = target.connectObservers(observers, sink);
+        int connected = target.connectObservers("o", observers, sink);
         long setupMs = TimeUnit.NANOSECONDS.toMillis(System.nanoTime() - setupStart);
+        long setupServerCpuMs = (cpuTicks(target.pid()) - setupServerTicks) * 1000 / CLK_TCK;
+        long setupServerJitMs = (jitTicks(target.pid()) - setupJitTicks) * 1000 / CLK_TCK;
+        long setupGeneratorCpuMs = (cpuTicks(self) - setupSelfTicks) * 1000 / CLK_TCK;
+        long setupGeneratorJitMs = (jitTicks(self) - setupSelfJitTicks) * 1000 / CLK_TCK;
         List<Publisher> publishers = target.connectSources(sources);
         Thread.sleep(500);
         startNanos[0] = System.nanoTime() + TimeUnit.MILLISECONDS.toNanos(100);
@@ -209,7 +282,8 @@ public final class LoadGenerator {
         }
         double cpuPercent = 100.0 * (cpuAfter - cpuBefore) / CLK_TCK / wallSeconds;
         return new Result(target.name(), sources, observers, (long) sources * observers * seconds * rateHz,
-                delivered.sum(), latencyUs, cpuPercent, connected, setupMs, procStatus(target.pid(), "Threads:"),
+                delivered.sum(), latencyUs, cpuPercent, connected, coldSetupMs, setupMs, setupServerCpuMs, setupServerJitMs, setupGeneratorCpuMs,
+                setupGeneratorJitMs, procStatus(target.pid(), "Threads:"),
                 procStatus(target.pid(), "VmRSS:") / 1024);
     }
 
@@ -221,6 +295,31 @@ public final class LoadGenerator {
             }
         }
         throw new IOException(field + " missing from /proc/" + pid + "/status");
+    }
+
+    /**
+     * utime + stime of the process's JIT compiler threads ({@code C1/C2 CompilerThre}), in clock
+     * ticks, from /proc: how much of a fresh JVM's CPU is warming up rather than serving. 0 for a
+     * process without them (Mosquitto).
+     */
+    static long jitTicks(long pid) throws IOException {
+        long ticks = 0;
+        try (var tasks = Files.list(Path.of("/proc/" + pid + "/task"))) {
+            for (Path task : (Iterable<Path>) tasks::iterator) {
+                String stat;
+                try {
+                    stat = Files.readString(task.resolve("stat"));
+                } catch (IOException threadEnded) {
+                    continue;
+                }
+                String comm = stat.substring(stat.indexOf('(') + 1, stat.lastIndexOf(')'));
+                if (comm.contains("CompilerThre")) {
+                    String[] f = stat.substring(stat.lastIndexOf(')') + 2).split(" ");
+                    ticks += Long.parseLong(f[11]) + Long.parseLong(f[12]);
+                }
+            }
+        }
+        return ticks;
     }
 
     /** utime + stime of a process, in clock ticks, from /proc. */
@@ -245,9 +344,14 @@ public final class LoadGenerator {
         private final TlsFiles tls;
         private final EventLoopGroup clientLoops = new NioEventLoopGroup(2, new DefaultThreadFactory("bench-observers", true));
         private final List<Channel> observers = new ArrayList<>();
+        private final SslContext ssl;
 
         GloveTarget(Path dir, TlsFiles tls) throws Exception {
             this.tls = tls;
+            // Netty's default provider, as the HiveMQ clients of the Mosquitto target get it:
+            // BoringSSL where netty-tcnative loads, so both servers face the same client TLS.
+            ssl = tls == null ? null : SslContextBuilder.forClient()
+                    .trustManager(tls.trust()).protocols("TLSv1.3").build();
             port = MosquittoProcess.freePort();
             Files.createDirectories(dir);
             List<String> command = new ArrayList<>(List.of(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
@@ -312,40 +416,46 @@ public final class LoadGenerator {
             return s;
         }
 
-        /** Connects {@link #CONNECT_WINDOW} observers at a time; returns once every one is welcomed. */
+        /** Connects the observers through {@link #connectWindowed}; each is set up once it is welcomed. */
         @Override
-        public int connectObservers(int count, Sink sink) throws Exception {
-            // Netty's default provider, as the HiveMQ clients of the Mosquitto target get it:
-            // BoringSSL where netty-tcnative loads, so both servers face the same client TLS.
-            SslContext ssl = tls == null ? null : SslContextBuilder.forClient()
-                    .trustManager(tls.trust()).protocols("TLSv1.3").build();
-            Semaphore window = new Semaphore(CONNECT_WINDOW);
-            CountDownLatch welcomed = new CountDownLatch(count);
+        public int connectObservers(String prefix, int count, Sink sink) throws Exception {
             Bootstrap b = new Bootstrap().group(clientLoops).channel(NioSocketChannel.class)
                     .option(ChannelOption.TCP_NODELAY, true);
-            for (int i = 0; i < count; i++) {
-                window.acquire();
-                String hello = "hello v=1 role=observer name=o" + i + " token=" + tokens.getProperty("observer") + "\n";
-                b.handler(new ChannelInitializer<SocketChannel>() {
+            return connectWindowed(count, i -> {
+                CompletableFuture<Void> welcomed = new CompletableFuture<>();
+                String hello = "hello v=1 role=observer name=" + prefix + i + " token=" + tokens.getProperty("observer") + "\n";
+                Bootstrap one = b.clone().handler(new ChannelInitializer<SocketChannel>() {
                     @Override
                     protected void initChannel(SocketChannel ch) {
                         if (ssl != null) {
                             ch.pipeline().addLast(ssl.newHandler(ch.alloc(), "127.0.0.1", port));
                         }
-                        ch.pipeline().addLast(new LineBasedFrameDecoder(64 * 1024), new ObserverHandler(sink, () -> {
-                            welcomed.countDown();
-                            window.release();
-                        }));
+                        ch.pipeline().addLast(new LineBasedFrameDecoder(64 * 1024),
+                                new ObserverHandler(sink, () -> welcomed.complete(null)));
                     }
                 });
-                ChannelFuture f = b.connect(InetAddress.getLoopbackAddress(), port).sync();
-                f.channel().writeAndFlush(Unpooled.copiedBuffer(hello, StandardCharsets.US_ASCII));
+                ChannelFuture f = one.connect(InetAddress.getLoopbackAddress(), port);
                 observers.add(f.channel());
+                f.addListener(done -> {
+                    if (done.isSuccess()) {
+                        f.channel().writeAndFlush(Unpooled.copiedBuffer(hello, StandardCharsets.US_ASCII));
+                    } else {
+                        welcomed.completeExceptionally(done.cause());
+                    }
+                });
+                return welcomed;
+            });
+        }
+
+        @Override
+        public void closeObservers() throws Exception {
+            for (Channel c : observers) {
+                c.close();
             }
-            if (!welcomed.await(60, TimeUnit.SECONDS)) {
-                throw new IOException((count - welcomed.getCount()) + " of " + count + " observers welcomed in 60 s");
+            for (Channel c : observers) {
+                c.closeFuture().await(10, TimeUnit.SECONDS);
             }
-            return count;
+            observers.clear();
         }
 
         /** One observer: counts its welcome, then hands every {@code cmd} line to the sink. */
@@ -436,33 +546,25 @@ public final class LoadGenerator {
             return c;
         }
 
+        /** Connects the observers through {@link #connectWindowed}; each is set up once its SUBSCRIBE is acknowledged. */
         @Override
-        public int connectObservers(int count, Sink sink) throws Exception {
-            int connected = 0;
-            for (int batch = 0; batch < count; batch += CONNECT_WINDOW) {
-                List<CompletableFuture<?>> pending = new ArrayList<>();
-                for (int i = batch; i < Math.min(count, batch + CONNECT_WINDOW); i++) {
-                    Mqtt3AsyncClient c = client("o" + i);
-                    pending.add(c.connectWith().cleanSession(true).keepAlive(600).send()
-                            .thenCompose(ack -> c.subscribeWith().topicFilter("bench/source/+").qos(MqttQos.AT_MOST_ONCE)
-                                    .callback(p -> {
-                                        String topic = p.getTopic().toString();
-                                        try {
-                                            ArmCommand cmd = ArmCommandCodec.parse(
-                                                    new String(p.getPayloadAsBytes(), StandardCharsets.US_ASCII));
-                                            sink.onMessage(sourceIndex(topic.substring(topic.lastIndexOf('/') + 1)),
-                                                    decode(cmd), System.nanoTime());
-                                        } catch (ProtocolException e) {
-                                            throw new IllegalStateException(e);
-                                        }
-                                    }).send()));
-                }
-                for (CompletableFuture<?> f : pending) {
-                    f.get(30, TimeUnit.SECONDS);
-                    connected++;
-                }
-            }
-            return connected;
+        public int connectObservers(String prefix, int count, Sink sink) throws Exception {
+            return connectWindowed(count, i -> {
+                Mqtt3AsyncClient c = client(prefix + i);
+                return c.connectWith().cleanSession(true).keepAlive(600).send()
+                        .thenCompose(ack -> c.subscribeWith().topicFilter("bench/source/+").qos(MqttQos.AT_MOST_ONCE)
+                                .callback(p -> {
+                                    String topic = p.getTopic().toString();
+                                    try {
+                                        ArmCommand cmd = ArmCommandCodec.parse(
+                                                new String(p.getPayloadAsBytes(), StandardCharsets.US_ASCII));
+                                        sink.onMessage(sourceIndex(topic.substring(topic.lastIndexOf('/') + 1)),
+                                                decode(cmd), System.nanoTime());
+                                    } catch (ProtocolException e) {
+                                        throw new IllegalStateException(e);
+                                    }
+                                }).send());
+            });
         }
 
         @Override
@@ -479,7 +581,18 @@ public final class LoadGenerator {
         }
 
         @Override
+        public void closeObservers() throws Exception {
+            disconnectAll();
+        }
+
+        @Override
         public void close() throws Exception {
+            disconnectAll();
+            broker.close();
+        }
+
+        /** Disconnects every client so far (observers and sources) and forgets them. */
+        private void disconnectAll() {
             List<CompletableFuture<Void>> closing = new ArrayList<>();
             for (Mqtt3AsyncClient c : clients) {
                 closing.add(c.disconnect());
@@ -491,7 +604,7 @@ public final class LoadGenerator {
                     // A client the broker dropped under load is gone already.
                 }
             }
-            broker.close();
+            clients.clear();
         }
     }
 
@@ -509,10 +622,11 @@ public final class LoadGenerator {
     static String row(Result r) {
         Histogram h = r.latencyUs();
         double ratio = r.expected() == 0 ? 0 : (double) r.delivered() / r.expected();
-        return String.format("| %d | %d | %s | %d/%d | %.4f | %.2f | %.2f | %.2f | %.0f%% | %d | %d | %d |", r.sources(),
+        return String.format("| %d | %d | %s | %d/%d | %.4f | %.2f | %.2f | %.2f | %.0f%% | %d | %d | %d | %d | %d (%d) / %d (%d) |", r.sources(),
                 r.observers(), r.target(), r.delivered(), r.expected(), ratio, h.getValueAtPercentile(50) / 1000.0,
                 h.getValueAtPercentile(99) / 1000.0, h.getMaxValue() / 1000.0, r.serverCpuPercent(), r.serverThreads(),
-                r.serverRssMb(), r.setupMs());
+                r.serverRssMb(), r.coldSetupMs(), r.setupMs(), r.setupServerCpuMs(), r.setupServerJitMs(),
+                r.setupGeneratorCpuMs(), r.setupGeneratorJitMs());
     }
 
     public static void main(String[] args) throws Exception {
@@ -555,8 +669,9 @@ public final class LoadGenerator {
         Path work = Files.createTempDirectory("glovearm-bench");
         LoadGenerator gen = new LoadGenerator(rate, seconds, warmup, work);
         System.out.println("| S | M | server | delivered/expected | ratio | p50 ms | p99 ms | max ms | server CPU"
-                + " | threads | RSS MB | connect M ms |");
-        System.out.println("|---|---|---|---|---|---|---|---|---|---|---|---|");
+                + " | threads | RSS MB | connect M ms, cold | connect M ms"
+                + " | its CPU ms: server (JIT) / generator (JIT) |");
+        System.out.println("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
         int run = 0;
         for (int[] point : points) {
             for (String t : targets) {
