@@ -69,10 +69,14 @@ service_java_opts() {
   sed -n 's/^Environment="JAVA_OPTS=\(.*\)"$/\1/p' "$root/lib/systemd/system/glovearm-client.service"
 }
 
-# x86: the same package unpacked on this machine (its OpenCV jar link resolves to the host's).
+# x86: the same package unpacked on this machine. Its OpenCV jar is a relative link
+# (lib/opencv-4.6.0.jar -> ../../java/opencv.jar, as lintian wants), so the unpacked tree gets
+# a link of its own to the host's Debian jar, as dpkg's install would find it.
 host=$work/host
 mkdir -p "$host"
 dpkg -x "$deb" "$host"
+mkdir -p "$host/usr/share/java"
+ln -sfn /usr/share/java/opencv.jar "$host/usr/share/java/opencv.jar"
 read -r -a host_opts <<<"$(service_java_opts "$host")"
 read -r -a host_launch <<<"$(launcher_opts "$host" | sed "s|/usr/share/glovearm-client|$host/usr/share/glovearm-client|g")"
 t0=$(now_ms)
