@@ -93,4 +93,65 @@ class BoardReplyTest {
             assertEquals(line, BoardReply.parse(line).line());
         }
     }
+
+    @Test
+    void anErrorNumberIsNineDigitsAtMostAndMayContainEveryDigit() {
+        // Nine digits always fit an int; a tenth could overflow, so such a reply still answers the
+        // line but carries no code.
+        assertEquals(123456789, ((BoardReply.Rejected) BoardReply.parse("error:123456789")).code());
+        assertEquals(-1, ((BoardReply.Rejected) BoardReply.parse("error:1234567890")).code());
+        assertEquals(0, ((BoardReply.Rejected) BoardReply.parse("error:0")).code());
+        assertEquals(9, ((BoardReply.Rejected) BoardReply.parse("error:9")).code());
+        assertEquals(-1, ((BoardReply.Rejected) BoardReply.parse("error:/")).code());
+        assertEquals(-1, ((BoardReply.Rejected) BoardReply.parse("error::")).code());
+    }
+
+    @Test
+    void aBannerWithAnEmptyVersionStillHasItsCause() {
+        // "glovearm " then " reset:x": the cause marker right at the start of what follows the prefix.
+        BoardReply.Banner b = assertInstanceOf(BoardReply.Banner.class, BoardReply.parse("glovearm  reset:por"));
+        assertEquals("", b.version());
+        assertEquals("por", b.cause());
+        assertEquals("glovearm  reset:por", b.line());
+        // The last " reset:" is the cause marker; a version cannot hide a second one.
+        assertEquals(new BoardReply.Banner("1 reset:a", "b"), BoardReply.parse("glovearm 1 reset:a reset:b"));
+    }
+
+    @Test
+    void aReportWithNoStateWordHasAnEmptyState() {
+        assertEquals("", ((BoardReply.Status) BoardReply.parse("<|A:1,2|C:1>")).state());
+        assertEquals(List.of(1, 2), ((BoardReply.Status) BoardReply.parse("<|A:1,2|C:1>")).anglesDeg());
+        assertEquals("run", ((BoardReply.Status) BoardReply.parse("<run>")).state());
+        assertEquals("run", ((BoardReply.Status) BoardReply.parse("<run")).state(), "a report cut short");
+        assertEquals("", ((BoardReply.Status) BoardReply.parse("<")).state());
+        assertEquals(List.of(), ((BoardReply.Status) BoardReply.parse("<run|C:1>")).anglesDeg(), "no A: field");
+        assertTrue(((BoardReply.Status) BoardReply.parse("<run|C:1>")).checkMode());
+        assertFalse(((BoardReply.Status) BoardReply.parse("<run|C:2>")).checkMode());
+        assertEquals(List.of(0, 9, 180), ((BoardReply.Status) BoardReply.parse("<run|A:0,9,180>")).anglesDeg());
+    }
+
+    @Test
+    void anOversizedLineIsKeptWhole() {
+        // A board that floods one line: nothing of it is dropped, whatever kind it parses to.
+        String angles = "1,".repeat(5_000) + "1";
+        BoardReply.Status s = assertInstanceOf(BoardReply.Status.class, BoardReply.parse("<run|A:" + angles + "|C:0>"));
+        assertEquals(5_001, s.anglesDeg().size());
+        String msg = "[MSG:" + "m".repeat(10_000) + "]";
+        assertEquals(msg, BoardReply.parse(msg).line());
+        String err = "error:" + "7".repeat(10_000);
+        assertEquals(err, BoardReply.parse(err).line());
+        assertEquals(-1, ((BoardReply.Rejected) BoardReply.parse(err)).code());
+    }
+
+    @Test
+    void eachReplyPrintsAsItsWireLine() {
+        // Logs and doctor print replies with toString(); what they print must be what the board sent.
+        for (String line : new String[] {"ok", "error:4", "error:zz", "glovearm 0.1.0 reset:watchdog", "glovearm 0.0.9",
+                "<stop|A:1,2,3,4,5|C:0>", "[MSG:settings restored to defaults]", "hello", ""}) {
+            BoardReply r = BoardReply.parse(line);
+            assertEquals(line, r.toString(), line);
+            assertEquals(r.line(), r.toString(), line);
+        }
+        assertEquals("error:1", BoardReply.Rejected.of(ErrorCode.BAD_SYNTAX).toString());
+    }
 }
