@@ -176,6 +176,30 @@ class WristClawControllerTest {
     }
 
     @Test
+    void afterRecentreAGripInsideTheClawsBandLeavesItOpenAsAtTheStart() {
+        // recentre() opens the claw's hysteresis too, not only the angle it reports: a grip just
+        // past the closing point, inside the band, keeps a closed claw closed but leaves the
+        // claw open after a recentre.
+        double inBand = closingGrip() + 0.01;
+        WristClawController kept = controller();
+        WristClawController recentred = controller();
+        for (WristClawController c : new WristClawController[] {kept, recentred}) {
+            c.update(at(0, 0, 1));
+            for (int k = 1; k < 30; k++) {
+                c.update(at(k * FRAME_MS, 0, 0.3));
+            }
+            assertEquals(30, c.clawDeg(), 0);
+        }
+        recentred.recentre();
+        for (int k = 30; k < 60; k++) {
+            kept.update(at(k * FRAME_MS, 0, inBand));
+            recentred.update(at(k * FRAME_MS, 0, inBand));
+        }
+        assertEquals(30, kept.clawDeg(), 0, "inside the band a closed claw stays closed");
+        assertEquals(90, recentred.clawDeg(), 0, "after recentre the same grip leaves it open");
+    }
+
+    @Test
     void aRuleFileWithoutTheWristAndClawVariablesIsRefused() {
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
                 () -> new WristClawController(FuzzyArmController.withDefaults(), Fcl.loadDefault(),
