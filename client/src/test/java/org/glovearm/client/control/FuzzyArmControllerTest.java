@@ -193,6 +193,24 @@ class FuzzyArmControllerTest {
     }
 
     @Test
+    void afterAGapBothFilterStagesForgetTheHandFromBeforeIt() {
+        // Not only the first frame after the gap: the tremor FIR's history and the One Euro
+        // stage's state both restart there, so a hand held at the new position stays aimed at it
+        // instead of being pulled back toward the frames before the gap.
+        double stepNorm = 0.02;
+        double targetDeg = 90 + TUNING.zGainDegPerNorm() * stepNorm;
+        FuzzyArmController c = new FuzzyArmController(rules, TUNING);
+        long tMs = 0;
+        for (int k = 0; k < 60; k++, tMs += 33) {
+            zAfter(c, tMs, 0);
+        }
+        tMs += (long) TUNING.gapResetMs();
+        for (int k = 0; k < 10; k++, tMs += 33) {
+            assertEquals(targetDeg, zAfter(c, tMs, stepNorm), 1e-6, "frame " + k + " after the gap");
+        }
+    }
+
+    @Test
     void recentreRestartsTheFiltersFromTheNextFrame() {
         FuzzyArmController c = new FuzzyArmController(rules, TUNING);
         for (int k = 0; k < 60; k++) {
