@@ -18,4 +18,30 @@ public interface FrameSourceFactory {
 
     /** What is opened, for log lines, e.g. {@code /dev/video0} or a file name. */
     String describe();
+
+    /** Opens one source; what {@link #of} calls on every {@link #open()}. */
+    @FunctionalInterface
+    interface Opener {
+        FrameSource open() throws IOException;
+    }
+
+    /** The factory every source uses: {@code opener} called anew on each open. */
+    static FrameSourceFactory of(String description, boolean live, Opener opener) {
+        return new FrameSourceFactory() {
+            @Override
+            public FrameSource open() throws IOException {
+                return opener.open();
+            }
+
+            @Override
+            public boolean live() {
+                return live;
+            }
+
+            @Override
+            public String describe() {
+                return description;
+            }
+        };
+    }
 }

@@ -6,7 +6,6 @@ import org.glovearm.client.base.Clock;
 import java.io.IOException;
 import org.glovearm.client.opencv.OpenCv;
 import org.opencv.core.Mat;
-import org.opencv.imgproc.Imgproc;
 import org.opencv.videoio.VideoCapture;
 import org.opencv.videoio.Videoio;
 import org.slf4j.Logger;
@@ -54,11 +53,7 @@ public final class GstreamerSource implements FrameSource {
         if (!capture.read(colour) || colour.empty()) {
             throw new IOException("GStreamer pipeline stopped delivering frames: " + pipeline);
         }
-        if (colour.channels() == 1) {
-            colour.copyTo(gray);
-        } else {
-            Imgproc.cvtColor(colour, gray, Imgproc.COLOR_BGR2GRAY);
-        }
+        Grey.of(colour, gray);
         widthPx = gray.cols();
         heightPx = gray.rows();
         rate.frameAt(clock.nowNs()).ifPresent(log::warn);
@@ -93,21 +88,7 @@ public final class GstreamerSource implements FrameSource {
 
     /** Starts the pipeline anew on every call. */
     public static FrameSourceFactory factory(CameraSettings settings, Clock clock) {
-        return new FrameSourceFactory() {
-            @Override
-            public FrameSource open() throws IOException {
-                return new GstreamerSource(settings, clock);
-            }
-
-            @Override
-            public boolean live() {
-                return true;
-            }
-
-            @Override
-            public String describe() {
-                return "GStreamer pipeline " + settings.gstreamerPipeline();
-            }
-        };
+        return FrameSourceFactory.of("GStreamer pipeline " + settings.gstreamerPipeline(), true,
+                () -> new GstreamerSource(settings, clock));
     }
 }

@@ -219,21 +219,7 @@ public final class RpicamSource implements FrameSource {
 
     /** Starts the tool anew on every call; the state machine's way back after it died. */
     public static FrameSourceFactory factory(CameraSettings settings, Clock clock) {
-        return new FrameSourceFactory() {
-            @Override
-            public FrameSource open() throws IOException {
-                return new RpicamSource(settings, clock);
-            }
-
-            @Override
-            public boolean live() {
-                return true;
-            }
-
-            @Override
-            public String describe() {
-                return "Pi camera " + settings.rpicamIndex() + " (rpicam-vid)";
-            }
-        };
+        return FrameSourceFactory.of("Pi camera " + settings.rpicamIndex() + " (rpicam-vid)", true,
+                () -> new RpicamSource(settings, clock));
     }
 }

@@ -9,7 +9,6 @@ import java.util.Arrays;
 import org.glovearm.client.base.Clock;
 import org.glovearm.client.opencv.OpenCv;
 import org.opencv.core.Mat;
-import org.opencv.imgproc.Imgproc;
 import org.opencv.videoio.VideoCapture;
 import org.opencv.videoio.Videoio;
 
@@ -137,11 +136,7 @@ public final class VideoFileSource implements FrameSource {
             return false;
         }
         framesRead++;
-        if (colour.channels() == 1) {
-            colour.copyTo(gray);
-        } else {
-            Imgproc.cvtColor(colour, gray, Imgproc.COLOR_BGR2GRAY);
-        }
+        Grey.of(colour, gray);
         return true;
     }
 
@@ -176,22 +171,9 @@ public final class VideoFileSource implements FrameSource {
      * fast as frames can be processed.
      */
     public static FrameSourceFactory factory(Path path, boolean paced, Clock clock) {
-        return new FrameSourceFactory() {
-            @Override
-            public FrameSource open() throws IOException {
-                VideoFileSource file = new VideoFileSource(path);
-                return paced ? new PacedSource(file, clock) : file;
-            }
-
-            @Override
-            public boolean live() {
-                return false;
-            }
-
-            @Override
-            public String describe() {
-                return "video " + path;
-            }
-        };
+        return FrameSourceFactory.of("video " + path, false, () -> {
+            VideoFileSource file = new VideoFileSource(path);
+            return paced ? new PacedSource(file, clock) : file;
+        });
     }
 }

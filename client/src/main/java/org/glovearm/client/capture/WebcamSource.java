@@ -8,7 +8,6 @@ import java.util.List;
 import org.glovearm.client.base.Clock;
 import org.glovearm.client.opencv.OpenCv;
 import org.opencv.core.Mat;
-import org.opencv.imgproc.Imgproc;
 import org.opencv.videoio.VideoCapture;
 import org.opencv.videoio.VideoWriter;
 import org.opencv.videoio.Videoio;
@@ -97,11 +96,7 @@ public final class WebcamSource implements FrameSource {
         if (!capture.read(colour) || colour.empty()) {
             throw new IOException("camera stopped delivering frames (unplugged?)");
         }
-        if (colour.channels() == 1) {
-            colour.copyTo(gray);
-        } else {
-            Imgproc.cvtColor(colour, gray, Imgproc.COLOR_BGR2GRAY);
-        }
+        Grey.of(colour, gray);
         rate.frameAt(clock.nowNs()).ifPresent(log::warn);
         return true;
     }
@@ -134,21 +129,6 @@ public final class WebcamSource implements FrameSource {
 
     /** Opens the camera anew on every call; the state machine's way back after an unplug. */
     public static FrameSourceFactory factory(CameraSettings settings, Clock clock) {
-        return new FrameSourceFactory() {
-            @Override
-            public FrameSource open() throws IOException {
-                return new WebcamSource(settings, clock);
-            }
-
-            @Override
-            public boolean live() {
-                return true;
-            }
-
-            @Override
-            public String describe() {
-                return "camera " + settings.device();
-            }
-        };
+        return FrameSourceFactory.of("camera " + settings.device(), true, () -> new WebcamSource(settings, clock));
     }
 }
