@@ -42,14 +42,13 @@ public final class FuzzyArmController implements ArmController {
     private static final double MAX_ABS_NORM = 4;
 
     private final ControllerTuning tuning;
+    private final FrameStep frames;
     private final JointMap map;
     private final AxisFilter[] filters = new AxisFilter[3];
     private final RateLimiter[] limiters = new RateLimiter[3];
     private final HysteresisQuantiser[] quantisers = new HysteresisQuantiser[3];
     private final double[] targetsDeg = {90, 90, 90};
     private final double[] mapTargetsDeg = new double[3];
-    private long lastTMs;
-    private boolean started;
     private boolean restartFilters = true;
     private boolean recentring;
     private ArmCommand lastSent;
@@ -65,6 +64,7 @@ public final class FuzzyArmController implements ArmController {
 
     private FuzzyArmController(JointMap map, ControllerTuning tuning) {
         this.tuning = tuning;
+        this.frames = new FrameStep(tuning);
         this.map = map;
         for (int axis = 0; axis < 3; axis++) {
             filters[axis] = new AxisFilter(tuning);
@@ -136,20 +136,14 @@ public final class FuzzyArmController implements ArmController {
             // A non-finite measurement is no measurement: holding beats poisoning the filters.
             return Optional.empty();
         }
-        if (started && sample.tMs() <= lastTMs) {
-            // A repeated or out-of-order frame carries no new time: it cannot be filtered honestly.
+        if (!frames.advance(sample.tMs())) {
             return Optional.empty();
         }
-        double dtMs = started ? sample.tMs() - lastTMs : tuning.framePeriodMs();
-        if (dtMs > tuning.gapResetMs()) {
+        if (frames.gap()) {
             restartFilters = true;
-            // The arm held still during the gap: it moves on from there one frame at a time.
-            dtMs = tuning.framePeriodMs();
         }
-        // The first frame moves nothing: it sends the centre, and the ramp starts from there.
-        double stepMs = started ? Math.min(dtMs, tuning.framePeriodMs() * 2) : 0;
-        started = true;
-        lastTMs = sample.tMs();
+        double dtMs = frames.dtMs();
+        double stepMs = frames.stepMs();
         double[] xNorm = {bounded(sample.dxNorm()), bounded(sample.dyNorm()), bounded(sample.zNorm())};
         smooth(xNorm, dtMs / 1000);
         updateTargets(xNorm);

@@ -42,6 +42,7 @@ public final class WristClawController implements ArmController {
     private final ArmController joints;
     private final FuzzySystem rules;
     private final ControllerTuning tuning;
+    private final FrameStep frames;
     private final int rollInput;
     private final int gripInput;
     private final int wristOutput;
@@ -57,8 +58,6 @@ public final class WristClawController implements ArmController {
     private double clawDeg;
     private ArmCommand lastJoints;
     private ArmCommand lastSent;
-    private long lastTMs;
-    private boolean started;
     private boolean restartFilters = true;
     private double smoothedRollDeg = Double.NaN;
     private double smoothedGrip = Double.NaN;
@@ -72,6 +71,7 @@ public final class WristClawController implements ArmController {
         this.joints = joints;
         this.rules = rules.copy();
         this.tuning = tuning;
+        this.frames = new FrameStep(tuning);
         this.rollInput = require(this.rules.inputIndex("rollDeg"), "input rollDeg");
         this.gripInput = require(this.rules.inputIndex("grip"), "input grip");
         this.wristOutput = require(this.rules.outputIndex("wrist"), "output wrist");
@@ -136,17 +136,14 @@ public final class WristClawController implements ArmController {
             restartFilters = true;
             return;
         }
-        if (started && sample.tMs() <= lastTMs) {
+        if (!frames.advance(sample.tMs())) {
             return;
         }
-        double dtMs = started ? sample.tMs() - lastTMs : tuning.framePeriodMs();
-        if (dtMs > tuning.gapResetMs()) {
+        if (frames.gap()) {
             restartFilters = true;
-            dtMs = tuning.framePeriodMs();
         }
-        double stepMs = started ? Math.min(dtMs, tuning.framePeriodMs() * 2) : 0;
-        started = true;
-        lastTMs = sample.tMs();
+        double dtMs = frames.dtMs();
+        double stepMs = frames.stepMs();
         double rollNorm = Math.max(-180, Math.min(180, sample.rollDeg())) / ROLL_DEG_PER_NORM;
         double gripNorm = Math.max(0, Math.min(4, sample.grip())) * NORM_PER_GRIP;
         if (restartFilters) {
